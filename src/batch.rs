@@ -1,0 +1,365 @@
+//! Shading many points at once: structure-of-arrays slices in, SIMD lanes inside.
+//!
+//! The kernels move slices into lanes, run the same code as [`crate::shade_point`] on each lane
+//! group, and write the lanes back; the last, partial group is padded with zeros and only its
+//! real lanes are written. Parameters (scene, material, slice lengths) are checked first, and an
+//! [`Error`] means nothing was written.
+//!
+//! # Accuracy against `shade_point`
+//! Every lane type computes bit-identical geometry to the scalar path (see [`crate::lanes`]);
+//! the one difference is `pow`, which the SIMD types evaluate with [`crate::pow`]'s polynomial
+//! instead of `libm::powf`. So each output channel differs from [`crate::shade_point`] by at most
+//! the `pow` error times the specular (and spot) weights it multiplies:
+//! `|batch - shade_point| <= 2⁻¹⁶ · max(1, S)` per channel, `S` the sum of the magnitudes of the
+//! terms (for non-negative colors, `S` is the color itself). That is 15 times tighter than the
+//! `1e-4 · max(1, |color|)` OpenGL parity asks for; `tests/batch.rs` enforces it for every lane
+//! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
+//! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.
+//!
+//! # Per-point data
+//! Positions, normals, albedo and visibility are not validated (that would cost a pass over the
+//! input). Lanes are independent: a NaN, an infinity or a zero normal in one point changes only
+//! that point's output, and every other point's output is bit-identical to a run without it,
+//! whichever lane group or tail it falls in.
+
+use crate::error::Error;
+use crate::lanes::{Lane, Widest};
+use crate::light::Light;
+use crate::material::Material;
+use crate::normal::NormalMatrix;
+use crate::scene::Scene;
+use crate::shade::{At, LightPlan, Prepared, Sums, add_light, begin, finish};
+use crate::vec3::Vec3x;
+
+/// Surface points as structure-of-arrays slices, all of the same length `len = position[0].len()`.
+#[derive(Clone, Copy, Debug)]
+pub struct Surfaces<'a> {
+    /// Positions `p`: `[x, y, z]`.
+    pub position: [&'a [f32]; 3],
+    /// Normals `N` (used as given: pass unit normals): `[x, y, z]`.
+    pub normal: [&'a [f32]; 3],
+    /// Per-point albedo `C_d`, multiplying the material's ambient and diffuse colors: `[r, g, b]`;
+    /// `None` is white.
+    pub albedo: Option<[&'a [f32]; 3]>,
+    /// Per-light, per-point visibility in `[0, 1]` (the lecture's semi-local shadow test,
+    /// computed by the caller): one slice per light, in the order of [`Scene::lights`]; it scales
+    /// that light's diffuse and specular terms (not its ambient term). `None` is fully visible.
+    pub visibility: Option<&'a [&'a [f32]]>,
+}
+
+impl<'a> Surfaces<'a> {
+    /// Points with these positions and normals, white albedo, fully visible.
+    #[must_use]
+    pub fn new(position: [&'a [f32]; 3], normal: [&'a [f32]; 3]) -> Self {
+        Surfaces {
+            position,
+            normal,
+            albedo: None,
+            visibility: None,
+        }
+    }
+
+    /// The number of points, `position[0].len()`.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.position[0].len()
+    }
+
+    /// Whether there are no points.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Checks that every slice has length `len()`, and that `visibility` has one slice per light.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] naming the first slice with another length, or
+    /// [`Error::VisibilityCount`].
+    pub fn validate(&self, lights: usize) -> Result<usize, Error> {
+        let n = self.len();
+        let same = |slice: &'static str, s: &[f32]| {
+            if s.len() == n {
+                Ok(())
+            } else {
+                Err(Error::LengthMismatch {
+                    slice,
+                    expected: n,
+                    found: s.len(),
+                })
+            }
+        };
+        same("position[1]", self.position[1])?;
+        same("position[2]", self.position[2])?;
+        same("normal[0]", self.normal[0])?;
+        same("normal[1]", self.normal[1])?;
+        same("normal[2]", self.normal[2])?;
+        if let Some(a) = self.albedo {
+            same("albedo[0]", a[0])?;
+            same("albedo[1]", a[1])?;
+            same("albedo[2]", a[2])?;
+        }
+        if let Some(v) = self.visibility {
+            if v.len() != lights {
+                return Err(Error::VisibilityCount {
+                    expected: lights,
+                    found: v.len(),
+                });
+            }
+            for s in v {
+                same("visibility[i]", s)?;
+            }
+        }
+        Ok(n)
+    }
+
+    /// The same points from index `start` on (empty past the end).
+    fn tail(&self, start: usize) -> Surfaces<'a> {
+        let t = |s: &'a [f32]| s.get(start..).unwrap_or(&[]);
+        let t3 = |s: [&'a [f32]; 3]| [t(s[0]), t(s[1]), t(s[2])];
+        Surfaces {
+            position: t3(self.position),
+            normal: t3(self.normal),
+            albedo: self.albedo.map(t3),
+            visibility: self.visibility,
+        }
+    }
+}
+
+/// Where a kernel's results go.
+trait Sink {
+    /// Writes lane group results at point index `at` (only the lanes that exist).
+    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>);
+}
+
+/// `primary + secondary` into one RGB array.
+struct Sum<'o>([&'o mut [f32]; 3]);
+
+/// `primary` and `secondary` into two RGB arrays.
+struct Split<'o>([&'o mut [f32]; 3], [&'o mut [f32]; 3]);
+
+fn rgb_at<'s>(out: &'s mut [&mut [f32]; 3], at: usize) -> [&'s mut [f32]; 3] {
+    let [r, g, b] = out;
+    [
+        r.get_mut(at..).unwrap_or(&mut []),
+        g.get_mut(at..).unwrap_or(&mut []),
+        b.get_mut(at..).unwrap_or(&mut []),
+    ]
+}
+
+impl Sink for Sum<'_> {
+    #[inline(always)]
+    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+        (primary + secondary).store(rgb_at(&mut self.0, at));
+    }
+}
+
+impl Sink for Split<'_> {
+    #[inline(always)]
+    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+        primary.store(rgb_at(&mut self.0, at));
+        secondary.store(rgb_at(&mut self.1, at));
+    }
+}
+
+fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Result<(), Error> {
+    for (s, slice) in out.iter().zip(names) {
+        if s.len() != n {
+            return Err(Error::LengthMismatch {
+                slice,
+                expected: n,
+                found: s.len(),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn check(scene: &Scene, material: &Material, surfaces: &Surfaces) -> Result<usize, Error> {
+    scene.validate()?;
+    material.validate()?;
+    surfaces.validate(scene.lights.len())
+}
+
+/// Shades every point of `surfaces` into `out` (linear RGB, `[r, g, b]`, each of the points'
+/// length): [`crate::shade_point`] for each point, within the bound in the [module docs](self),
+/// on the widest lane type that is fast for the build's target features ([`crate::lanes::Widest`]).
+///
+/// # Errors
+/// Before anything is written: the scene's or material's first invalid parameter
+/// ([`Scene::validate`], [`Material::validate`]), or a slice whose length differs from
+/// `position[0]`'s, or a `visibility` count other than the number of lights.
+pub fn shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    shade_lanes::<Widest>(scene, material, surfaces, out)
+}
+
+/// [`shade`] on the lane type `L`: `f32`, `wide::f32x4`, `wide::f32x8` or `wide::f32x16`.
+///
+/// # Errors
+/// As [`shade`].
+pub fn shade_lanes<L: Lane>(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
+    run::<L, _>(scene, material, surfaces, n, &mut Sum(out));
+    Ok(())
+}
+
+/// [`shade`] with the specular sum apart (OpenGL's separate specular color): `primary` gets
+/// everything but the specular terms, `secondary` the specular terms, as
+/// [`crate::shade_point_split`]; `primary + secondary` is what [`shade`] writes.
+///
+/// # Errors
+/// As [`shade`] (and for `primary` or `secondary` slices of the wrong length).
+pub fn shade_split(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    primary: [&mut [f32]; 3],
+    secondary: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    shade_split_lanes::<Widest>(scene, material, surfaces, primary, secondary)
+}
+
+/// [`shade_split`] on the lane type `L`.
+///
+/// # Errors
+/// As [`shade_split`].
+pub fn shade_split_lanes<L: Lane>(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    primary: [&mut [f32]; 3],
+    secondary: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
+    check_out(
+        &secondary,
+        ["secondary[0]", "secondary[1]", "secondary[2]"],
+        n,
+    )?;
+    run::<L, _>(scene, material, surfaces, n, &mut Split(primary, secondary));
+    Ok(())
+}
+
+/// Lights prepared at once; more lights are taken in chunks of this many.
+const CHUNK: usize = 16;
+/// Lane groups per block when the lights come in several chunks.
+const BLOCK: usize = 8;
+
+/// Loads lane group `at` (zero-padded past the end).
+#[inline(always)]
+fn load<L: Lane>(pre: &Prepared, s: &Surfaces, at: usize) -> At<L> {
+    let t = s.tail(at);
+    begin(pre, Vec3x::load(t.position), Vec3x::load(t.normal))
+}
+
+#[inline(always)]
+fn albedo<L: Lane>(s: &Surfaces, at: usize) -> Vec3x<L> {
+    match s.tail(at).albedo {
+        Some(a) => Vec3x::load(a),
+        None => Vec3x::splat(glam::Vec3::ONE),
+    }
+}
+
+#[inline(always)]
+fn visibility<L: Lane>(s: &Surfaces, light: usize, at: usize) -> Option<L> {
+    let v = s.visibility?;
+    Some(L::load(v.get(light)?.get(at..).unwrap_or(&[])))
+}
+
+/// Prepares `lights` into `plans` (the rest `OFF`), returning how many.
+fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> usize {
+    let mut k = 0;
+    for (p, l) in plans.iter_mut().zip(lights) {
+        *p = LightPlan::new(l, pre);
+        k += 1;
+    }
+    k
+}
+
+/// The kernel: every lane group through the lights in order, then the material.
+fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
+    let pre = Prepared::new(scene, material);
+    let mut plans = [LightPlan::OFF; CHUNK];
+    if scene.lights.len() <= CHUNK {
+        let k = prepare(&pre, scene.lights, &mut plans);
+        let plans = plans.get(..k).unwrap_or(&[]);
+        let mut at = 0;
+        while at < n {
+            let p = load::<L>(&pre, s, at);
+            let mut sums = Sums::zero();
+            for (i, light) in plans.iter().enumerate() {
+                add_light(&pre, light, &p, visibility(s, i, at), &mut sums);
+            }
+            let (primary, secondary) = finish(&pre, &p, albedo(s, at), &sums);
+            sink.put(at, primary, secondary);
+            at += L::LANES;
+        }
+        return;
+    }
+    // Many lights: a block of lane groups keeps its state while the light chunks go by, so each
+    // chunk is prepared once per block.
+    let mut state = [(load::<L>(&pre, s, n), Sums::<L>::zero()); BLOCK];
+    let mut at = 0;
+    while at < n {
+        let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
+        for (g, st) in state.iter_mut().take(groups).enumerate() {
+            *st = (load(&pre, s, at + g * L::LANES), Sums::zero());
+        }
+        for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
+            let k = prepare(&pre, chunk, &mut plans);
+            for (g, (p, sums)) in state.iter_mut().take(groups).enumerate() {
+                let o = at + g * L::LANES;
+                for (i, light) in plans.iter().take(k).enumerate() {
+                    add_light(&pre, light, p, visibility(s, c * CHUNK + i, o), sums);
+                }
+            }
+        }
+        for (g, (p, sums)) in state.iter().take(groups).enumerate() {
+            let o = at + g * L::LANES;
+            let (primary, secondary) = finish(&pre, p, albedo(s, o), sums);
+            sink.put(o, primary, secondary);
+        }
+        at += groups * L::LANES;
+    }
+}
+
+/// Transforms every normal of a structure-of-arrays array in place: `n ← normalize(M⁻ᵀ n)`
+/// (lecture pages 21-23), as [`NormalMatrix::transform`] does for one (bit-identical).
+///
+/// # Errors
+/// [`Error::LengthMismatch`] (nothing written) if the three slices differ in length.
+pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<(), Error> {
+    let [x, y, z] = normal;
+    let n = x.len();
+    for (slice, s) in [("normal[1]", &*y), ("normal[2]", &*z)] {
+        if s.len() != n {
+            return Err(Error::LengthMismatch {
+                slice,
+                expected: n,
+                found: s.len(),
+            });
+        }
+    }
+    let lanes = Widest::LANES;
+    for ((x, y), z) in x
+        .chunks_mut(lanes)
+        .zip(y.chunks_mut(lanes))
+        .zip(z.chunks_mut(lanes))
+    {
+        let v = Vec3x::<Widest>::load([&*x, &*y, &*z]);
+        m.transform_lanes(v).store([x, y, z]);
+    }
+    Ok(())
+}

@@ -1,0 +1,360 @@
+//! The lane types: `f32` and `wide`'s `f32x4`, `f32x8`, `f32x16`, behind one trait.
+//!
+//! This is the only file that knows about `wide`. Everything else in the crate is written once,
+//! generic over [`Lane`], so the scalar path ([`crate::shade_point`]) and every SIMD width run the
+//! same arithmetic in the same order.
+//!
+//! # Agreement between lane types
+//!
+//! Every operation here except [`Lane::pow`] is IEEE-754 arithmetic with round-to-nearest
+//! (`+ - * /`, `sqrt`, comparisons, selects), and [`Lane::mul_add`] follows one policy for every
+//! lane type in a given build (fused exactly when `wide`'s `f32x4` fuses). So every lane type computes
+//! bit-identical geometry: the same `L`, `V`, `H`, dot products, distances, attenuation factors and,
+//! above all, the same decisions at the model's discontinuities (the `N·L > 0` gate, the spot cone
+//! test, the two-sided facing test). Only `pow` differs: `f32` uses `libm::powf` (or `std` with the
+//! `std` feature), the SIMD types use [`crate::pow`]'s polynomial, whose error bound is stated there.
+
+use core::fmt::Debug;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use crate::pow::Exponent;
+
+mod sealed {
+    pub trait Sealed {}
+}
+
+/// A lane type: `f32` (one lane) or a `wide` SIMD vector of `f32` lanes.
+///
+/// The few operations the illumination model needs. Implemented for `f32`, [`wide::f32x4`],
+/// [`wide::f32x8`] and [`wide::f32x16`]; sealed, so the crate can add operations without breaking
+/// anyone. See the module docs for why every lane type computes bit-identical geometry.
+pub trait Lane:
+    sealed::Sealed
+    + Copy
+    + Debug
+    + Send
+    + Sync
+    + 'static
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The result of a lane-wise comparison: `bool` for `f32`, an all-ones/all-zeros lane mask
+    /// for the SIMD types.
+    type Mask: Copy;
+
+    /// Number of `f32` lanes.
+    const LANES: usize;
+
+    /// Every lane set to `x`.
+    fn splat(x: f32) -> Self;
+
+    /// Lanes from the first [`Self::LANES`](Lane::LANES) values of `src`; where `src` is shorter,
+    /// the missing lanes are `0.0`. Never reads past `src`.
+    fn load(src: &[f32]) -> Self;
+
+    /// Writes the lanes to the first `min(LANES, dst.len())` values of `dst`. Never writes past `dst`.
+    fn store(self, dst: &mut [f32]);
+
+    /// Lane `i` (`0.0` if `i >= LANES`).
+    fn lane(self, i: usize) -> f32;
+
+    /// `self * b + c`, with one rounding where the build's target has a fused multiply-add that
+    /// `wide` uses (x86 with `fma`, aarch64), two elsewhere; the same choice for every lane type.
+    fn mul_add(self, b: Self, c: Self) -> Self;
+
+    /// `if self > o { self } else { o }` lane-wise (so `max(NaN, o) = o`, `max(-0, +0) = +0`).
+    fn max(self, o: Self) -> Self;
+
+    /// `if self < o { self } else { o }` lane-wise (so `min(NaN, o) = o`).
+    fn min(self, o: Self) -> Self;
+
+    /// Correctly rounded square root.
+    fn sqrt(self) -> Self;
+
+    /// Lane-wise `self > o` (false where either is NaN).
+    fn gt(self, o: Self) -> Self::Mask;
+
+    /// Lane-wise `self >= o` (false where either is NaN).
+    fn ge(self, o: Self) -> Self::Mask;
+
+    /// Lane-wise `self == o` (false where either is NaN).
+    fn eq(self, o: Self) -> Self::Mask;
+
+    /// Lane-wise `if m { t } else { f }`.
+    fn select(m: Self::Mask, t: Self, f: Self) -> Self;
+
+    /// Lane-wise `a && b`.
+    fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask;
+
+    /// Lane-wise `!m`.
+    fn not(m: Self::Mask) -> Self::Mask;
+
+    /// Whether any lane of `m` is set.
+    fn any(m: Self::Mask) -> bool;
+
+    /// `x^n` lane-wise for finite `x >= 0`, with `0^0 = 1` as in IEEE `pow`.
+    ///
+    /// `f32` evaluates `libm::powf` (within 1 ulp); the SIMD types evaluate [`crate::pow::pow`],
+    /// whose bound and whose behaviour outside `x >= 0` are stated there.
+    fn pow(self, n: &Exponent) -> Self;
+
+    /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
+    /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
+    /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
+    fn split_exponent(self) -> (Self, Self);
+
+    /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
+    /// [`crate::pow`]): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
+    fn exp2_from_shifted(self) -> Self;
+}
+
+impl sealed::Sealed for f32 {}
+
+impl Lane for f32 {
+    type Mask = bool;
+    const LANES: usize = 1;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn load(src: &[f32]) -> Self {
+        src.first().copied().unwrap_or(0.0)
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32]) {
+        if let Some(d) = dst.first_mut() {
+            *d = self;
+        }
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        if i == 0 { self } else { 0.0 }
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        // The policy of `wide::f32x4::mul_add`, so the scalar path rounds exactly as the SIMD
+        // paths do; the compiler reduces this to one scalar instruction (or two).
+        wide::f32x4::splat(self)
+            .mul_add(wide::f32x4::splat(b), wide::f32x4::splat(c))
+            .as_array()[0]
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        if self > o { self } else { o }
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        if self < o { self } else { o }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::sqrt(self)
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::sqrtf(self)
+        }
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> bool {
+        self > o
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> bool {
+        self >= o
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> bool {
+        self == o
+    }
+    #[inline(always)]
+    fn select(m: bool, t: Self, f: Self) -> Self {
+        if m { t } else { f }
+    }
+    #[inline(always)]
+    fn and(a: bool, b: bool) -> bool {
+        a & b
+    }
+    #[inline(always)]
+    fn not(m: bool) -> bool {
+        !m
+    }
+    #[inline(always)]
+    fn any(m: bool) -> bool {
+        m
+    }
+    #[inline(always)]
+    fn pow(self, n: &Exponent) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::powf(self, n.value())
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::powf(self, n.value())
+        }
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        let small = self < f32::MIN_POSITIVE;
+        let x = if small { self * TWO_23 } else { self };
+        let i = x.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
+        let e = i >> 23;
+        let m = f32::from_bits(x.to_bits().wrapping_sub((e << 23) as u32));
+        let e = e as f32 - if small { 23.0 } else { 0.0 };
+        (m - 1.0, e)
+    }
+    #[inline(always)]
+    fn exp2_from_shifted(self) -> Self {
+        let k = self.to_bits().wrapping_sub(SHIFT_BITS) as i32;
+        f32::from_bits(((k + 127) as u32) << 23)
+    }
+}
+
+/// `2^23`, to lift subnormals into the normal range.
+const TWO_23: f32 = 8_388_608.0;
+/// Bits of `√½` rounded down: offsetting by it puts the mantissa in `[√½, √2)`.
+const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
+/// Bits of `1.5·2^23`, the shift of [`crate::pow`]'s rounding trick.
+const SHIFT_BITS: u32 = 0x4b40_0000;
+
+macro_rules! wide_lane {
+    ($t:ident, $u:ident, $i:ident, $n:literal) => {
+        impl sealed::Sealed for wide::$t {}
+
+        impl Lane for wide::$t {
+            type Mask = wide::$t;
+            const LANES: usize = $n;
+
+            #[inline(always)]
+            fn splat(x: f32) -> Self {
+                wide::$t::splat(x)
+            }
+            #[inline(always)]
+            fn load(src: &[f32]) -> Self {
+                match src.first_chunk::<$n>() {
+                    Some(a) => wide::$t::new(*a),
+                    None => {
+                        let mut a = [0.0; $n];
+                        for (d, s) in a.iter_mut().zip(src) {
+                            *d = *s;
+                        }
+                        wide::$t::new(a)
+                    }
+                }
+            }
+            #[inline(always)]
+            fn store(self, dst: &mut [f32]) {
+                match dst.first_chunk_mut::<$n>() {
+                    Some(d) => *d = self.to_array(),
+                    None => {
+                        for (d, s) in dst.iter_mut().zip(self.to_array()) {
+                            *d = s;
+                        }
+                    }
+                }
+            }
+            #[inline(always)]
+            fn lane(self, i: usize) -> f32 {
+                self.as_array().get(i).copied().unwrap_or(0.0)
+            }
+            #[inline(always)]
+            fn mul_add(self, b: Self, c: Self) -> Self {
+                wide::$t::mul_add(self, b, c)
+            }
+            #[inline(always)]
+            fn max(self, o: Self) -> Self {
+                // `fast_max` is `maxps` on x86 (`self > o ? self : o`); elsewhere spell it out so
+                // every target has the same semantics as the `f32` impl.
+                #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+                {
+                    wide::$t::fast_max(self, o)
+                }
+                #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+                {
+                    self.simd_gt(o).select(self, o)
+                }
+            }
+            #[inline(always)]
+            fn min(self, o: Self) -> Self {
+                #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+                {
+                    wide::$t::fast_min(self, o)
+                }
+                #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+                {
+                    self.simd_lt(o).select(self, o)
+                }
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                wide::$t::sqrt(self)
+            }
+            #[inline(always)]
+            fn gt(self, o: Self) -> Self {
+                self.simd_gt(o)
+            }
+            #[inline(always)]
+            fn ge(self, o: Self) -> Self {
+                self.simd_ge(o)
+            }
+            #[inline(always)]
+            fn eq(self, o: Self) -> Self {
+                self.simd_eq(o)
+            }
+            #[inline(always)]
+            fn select(m: Self, t: Self, f: Self) -> Self {
+                m.select(t, f)
+            }
+            #[inline(always)]
+            fn and(a: Self, b: Self) -> Self {
+                a & b
+            }
+            #[inline(always)]
+            fn not(m: Self) -> Self {
+                !m
+            }
+            #[inline(always)]
+            fn any(m: Self) -> bool {
+                m.any()
+            }
+            #[inline(always)]
+            fn pow(self, n: &Exponent) -> Self {
+                crate::pow::pow(self, n)
+            }
+            #[inline(always)]
+            fn split_exponent(self) -> (Self, Self) {
+                let small = self.simd_lt(wide::$t::splat(f32::MIN_POSITIVE));
+                let x = small.select(self * wide::$t::splat(TWO_23), self);
+                let bits: wide::$i = x.to_bits().cast_signed();
+                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
+                let e: wide::$i = i >> 23_u32;
+                let shifted: wide::$i = e << 23_u32;
+                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
+                let e = e.round_float() - (small & wide::$t::splat(23.0));
+                (m - wide::$t::splat(1.0), e)
+            }
+            #[inline(always)]
+            fn exp2_from_shifted(self) -> Self {
+                let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
+                let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
+                wide::$t::from_bits(biased.cast_unsigned())
+            }
+        }
+    };
+}
+
+wide_lane!(f32x4, u32x4, i32x4, 4);
+wide_lane!(f32x8, u32x8, i32x8, 8);
+wide_lane!(f32x16, u32x16, i32x16, 16);
+
+/// The lane type [`crate::batch::shade`] uses in this build: chosen by measurement (see
+/// `BENCHMARKS.md`) from the target features the crate is compiled with.
+pub type Widest = wide::f32x8;

@@ -1,0 +1,118 @@
+//! Normals under a transform: `n' = normalize(M⁻ᵀ n)` (lecture pages 21-23).
+
+use glam::{Affine3A, DMat3, Mat3, Mat4, Vec3};
+
+use crate::error::Error;
+use crate::lanes::Lane;
+use crate::vec3::Vec3x;
+
+/// The matrix that carries normals of a transformed object: a positive multiple of `M⁻ᵀ`.
+///
+/// If vertices move as `M v`, a normal `n` (with `nᵀ v = 0` for every tangent `v`) must move as
+/// `M⁻ᵀ n` to stay perpendicular, since `(M⁻ᵀ n)ᵀ (M v) = nᵀ M⁻¹ M v = 0` (page 22). The lecture's
+/// shear `M = [[1,1,0],[0,1,0],[0,0,1]]` maps the square's normals `(0,1)` and `(1,0)` to `(0,1)`
+/// and `(1,-1)` (page 23); a plain `M n` would give `(1,1)` and `(1,0)`, which are not normals.
+///
+/// Stored as `sign(det M) · cof(M)`, the cofactor matrix, which equals `|det M| · M⁻ᵀ`: no
+/// division, the same directions as `M⁻ᵀ`, mirrors (`det M < 0`) included. Before the cofactors
+/// are taken, `M` is scaled by the power of two that brings its largest entry into `[1, 2)` (exact
+/// in binary), so very large and very small matrices neither overflow nor lose precision; the
+/// cofactors are computed in `f64` from the `f32` entries (the products are exact) and rounded
+/// once. [`NormalMatrix::transform`] normalizes, so the scale never shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalMatrix {
+    m: Mat3,
+}
+
+impl NormalMatrix {
+    /// The normal matrix of `m`.
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteMatrix`] if an entry is NaN or infinite; [`Error::SingularMatrix`] if
+    /// `det M` is zero or negligible against the product of the column lengths
+    /// (`|det M| <= 2⁻²⁰ |m₀| |m₁| |m₂|`, Hadamard's bound, so the test does not depend on the
+    /// matrix's scale; `2⁻²⁰` is 16 times the determinant's uncertainty from rounding the entries
+    /// to `f32`).
+    pub fn from_mat3(m: Mat3) -> Result<NormalMatrix, Error> {
+        if !m.is_finite() {
+            return Err(Error::NonFiniteMatrix);
+        }
+        let largest = m.abs().to_cols_array().into_iter().fold(0.0_f32, f32::max);
+        if largest == 0.0 {
+            return Err(Error::SingularMatrix);
+        }
+        // 2^-e with 2^e <= largest < 2^(e+1) (from the exponent bits; e = -127 for subnormals):
+        // exact scaling, in f64 where it cannot overflow.
+        let e = (largest.to_bits() >> 23) as i64 - 127;
+        let scale = f64::from_bits(((1023 - e) as u64) << 52);
+        let d = DMat3::from_cols(
+            m.x_axis.as_dvec3() * scale,
+            m.y_axis.as_dvec3() * scale,
+            m.z_axis.as_dvec3() * scale,
+        );
+        // cof(M) = det(M) M^-T: column i of the cofactor matrix is the cross product of the
+        // other two columns of M.
+        let cof = DMat3::from_cols(
+            d.y_axis.cross(d.z_axis),
+            d.z_axis.cross(d.x_axis),
+            d.x_axis.cross(d.y_axis),
+        );
+        let det = d.x_axis.dot(cof.x_axis);
+        let hadamard = d.x_axis.length() * d.y_axis.length() * d.z_axis.length();
+        if !(det.abs() > hadamard * SINGULAR) {
+            return Err(Error::SingularMatrix);
+        }
+        let signed = if det < 0.0 { -cof } else { cof };
+        let m = signed.as_mat3();
+        if !m.is_finite() {
+            return Err(Error::NonFiniteMatrix);
+        }
+        Ok(NormalMatrix { m })
+    }
+
+    /// The normal matrix of an affine transform's linear part.
+    ///
+    /// # Errors
+    /// As [`NormalMatrix::from_mat3`].
+    pub fn from_affine3(a: Affine3A) -> Result<NormalMatrix, Error> {
+        Self::from_mat3(Mat3::from(a.matrix3))
+    }
+
+    /// The normal matrix of the upper-left 3x3 of `m` (translation and projection ignored).
+    ///
+    /// # Errors
+    /// As [`NormalMatrix::from_mat3`].
+    pub fn from_mat4(m: Mat4) -> Result<NormalMatrix, Error> {
+        Self::from_mat3(Mat3::from_mat4(m))
+    }
+
+    /// The matrix applied to normals: `sign(det M') · cof(M')` for `M' = 2⁻ᵉ M` (see the type's
+    /// docs), a positive multiple of `M⁻ᵀ`.
+    #[inline]
+    #[must_use]
+    pub fn matrix(&self) -> Mat3 {
+        self.m
+    }
+
+    /// The transformed unit normal `normalize(M⁻ᵀ n)`; `Vec3::ZERO` for `n = 0`. Any finite `n`
+    /// works (the product is rescaled before it is normalized); `n` need not be unit length.
+    #[inline]
+    #[must_use]
+    pub fn transform(&self, n: Vec3) -> Vec3 {
+        self.transform_lanes(Vec3x::from(n)).into()
+    }
+
+    /// [`NormalMatrix::transform`] for every lane: the code the scalar form and
+    /// [`crate::batch::transform_normals`] share.
+    #[inline(always)]
+    #[must_use]
+    pub fn transform_lanes<T: Lane>(&self, n: Vec3x<T>) -> Vec3x<T> {
+        let c = |v: Vec3| Vec3x::<T>::splat(v);
+        let (cx, cy, cz) = (c(self.m.x_axis), c(self.m.y_axis), c(self.m.z_axis));
+        let v = cz.scale_add(n.z, cy.scale_add(n.y, cx * n.x));
+        v.normalize_robust()
+    }
+}
+
+/// `2⁻²⁰`: below this fraction of Hadamard's bound a determinant counts as zero.
+const SINGULAR: f64 = 1.0 / 1_048_576.0;

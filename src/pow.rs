@@ -1,0 +1,148 @@
+//! `x^n` for a uniform exponent `n`: the SIMD lanes' `pow`.
+//!
+//! The specular and spot terms raise a cosine `x` in `[0, 1]` (more, for normals longer than 1) to
+//! a shininess `n` in `[0, 128]` that is the same for every lane of a batch, so the exponent is
+//! classified once ([`Exponent::new`]) and the kernel takes one of two paths:
+//!
+//! - **integer `n`** (the common case: GL shininess is usually an integer): exponentiation by
+//!   squaring, at most 7 squarings and 7 products. Each product rounds once, so the relative error
+//!   is at most about `(2n - 1)·2⁻²⁴` (`n = 128`: 1.5e-5; `n = 32`: 3.8e-6).
+//! - **other `n`**: `x^n = 2^(n·log2 x)`. `log2` splits `x = (1 + t)·2^e` with `1 + t` in `[√½, √2)`
+//!   and evaluates `log2(1 + t) = t·P(t)`, `P` of degree 7; `2^y` splits `y = k + f` (`k` by the
+//!   `1.5·2^23` rounding trick, `|f| <= ½`) and evaluates `2^f = Q(f)`, `Q` of degree 5, then scales
+//!   by `2^k` in the exponent bits. `P` and `Q` are minimax in relative error, fitted by
+//!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. For `x <= 1` the absolute error of
+//!   `x^n` is then at most about `(5.2/e + 3.6 + 2)` ulp of 1, i.e. below `5e-7`; for `x > 1` the
+//!   relative error grows like `|n·log2 x|·5.2 ulp`.
+//!
+//! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`), `0` where
+//! the result is below `2^-126` (no subnormal results) and `+∞` where it overflows; subnormal `x`
+//! is handled exactly. Negative, infinite and NaN `x` are outside the contract: the crate never
+//! passes one where it matters (a NaN cosine is always gated off), and the result there is
+//! unspecified (squaring keeps NaN; the polynomial path may return a finite value).
+//! `ACCURACY.md` has the measured errors against an `f64` reference.
+
+use crate::lanes::Lane;
+
+/// A shininess (or spot) exponent, classified once for [`Lane::pow`].
+///
+/// `n` is an integer in `0..=128`: squaring; anything else: `exp2`/`log2` polynomials.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exponent {
+    value: f32,
+    integer: Option<u8>,
+}
+
+impl Exponent {
+    /// Classifies `n` (any `f32`; the crate validates `n` in `[0, 128]` before it gets here).
+    #[inline]
+    #[must_use]
+    pub fn new(n: f32) -> Self {
+        let integer = if (0.0..=128.0).contains(&n) && n == (n as u8) as f32 {
+            Some(n as u8)
+        } else {
+            None
+        };
+        Exponent { value: n, integer }
+    }
+
+    /// The exponent `n`.
+    #[inline]
+    #[must_use]
+    pub fn value(&self) -> f32 {
+        self.value
+    }
+
+    /// `Some(n)` where `n` is an integer in `0..=128` (the squaring path).
+    #[inline]
+    #[must_use]
+    pub fn integer(&self) -> Option<u8> {
+        self.integer
+    }
+}
+
+/// `log2(1 + t) / t` on `[√½ - 1, √2 - 1]`, degree 7 (see `tools/fit_pow.py`).
+const LOG2_P: [f32; 8] = [
+    1.442_694_9,
+    -0.721_352_8,
+    0.480_923_24,
+    -0.360_239_65,
+    0.287_098_7,
+    -0.248_876_87,
+    0.234_042_35,
+    -0.145_811_65,
+];
+
+/// `2^f` on `[-½, ½]`, degree 5 (see `tools/fit_pow.py`).
+const EXP2_Q: [f32; 6] = [
+    1.000_000_1,
+    0.693_146_94,
+    0.240_221_2,
+    0.055_507_13,
+    0.009_675_541,
+    0.001_327_647_2,
+];
+
+/// `1.5·2^23`: adding it to `|y| < 2^22` rounds `y` to an integer (ties to even).
+const SHIFT: f32 = 12_582_912.0;
+
+#[inline(always)]
+fn horner<T: Lane>(x: T, c: &[f32]) -> T {
+    let mut acc = T::splat(0.0);
+    for &k in c.iter().rev() {
+        acc = acc.mul_add(x, T::splat(k));
+    }
+    acc
+}
+
+/// `x^n` for `x >= 0` by the polynomial path or by squaring, as the module docs describe.
+///
+/// Generic over every lane type, `f32` included, so the polynomial can be checked one lane at a
+/// time; the SIMD lane types' [`Lane::pow`] is this function.
+#[inline(always)]
+#[must_use]
+pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
+    match n.integer {
+        Some(k) => pow_int(x, k),
+        None => pow_poly(x, n.value),
+    }
+}
+
+/// `x^k` by squaring: `x^0 = 1`.
+#[inline(always)]
+fn pow_int<T: Lane>(x: T, k: u8) -> T {
+    if k == 0 {
+        return T::splat(1.0);
+    }
+    let mut k = k;
+    let mut base = x;
+    while k & 1 == 0 {
+        base = base * base;
+        k >>= 1;
+    }
+    let mut acc = base;
+    k >>= 1;
+    while k != 0 {
+        base = base * base;
+        if k & 1 == 1 {
+            acc = acc * base;
+        }
+        k >>= 1;
+    }
+    acc
+}
+
+/// `2^(n·log2 x)`, `0` at `x = 0`.
+#[inline(always)]
+fn pow_poly<T: Lane>(x: T, n: f32) -> T {
+    let (t, e) = x.split_exponent();
+    let log2x = t.mul_add(horner(t, &LOG2_P), e);
+    // Clamp into [-127, 128] with the operand order that keeps NaN.
+    let y = T::splat(-127.0).max(log2x * T::splat(n));
+    let y = T::splat(128.0).min(y);
+    let shifted = y + T::splat(SHIFT);
+    let k = shifted - T::splat(SHIFT);
+    let f = y - k;
+    let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
+    T::select(x.eq(T::splat(0.0)), T::splat(0.0), r)
+}

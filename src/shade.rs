@@ -1,0 +1,480 @@
+//! The aggregate illumination model, written once for every lane type.
+//!
+//! [`shade_point`] is this code at `T = f32`; [`crate::batch`] runs it at `T = f32x4/8/16`. The
+//! parameters are prepared once into plain scalar plans ([`Prepared`], [`LightPlan`]) that every
+//! path shares, so the scalar and SIMD paths see identical numbers and make identical decisions.
+
+use core::f32::consts::PI;
+
+use glam::Vec3;
+
+use crate::attenuation::Kind;
+use crate::geometry::normalize_robust;
+use crate::lanes::Lane;
+use crate::light::{Light, Source, SpotEdge};
+use crate::material::Material;
+use crate::pow::Exponent;
+use crate::scene::{Scene, Specular, Viewer};
+use crate::vec3::Vec3x;
+
+/// A material ready to shade with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MaterialPlan {
+    emissive: Vec3,
+    ambient: Vec3,
+    diffuse: Vec3,
+    /// `material.specular`, times the energy normalization if the model has one.
+    specular: Vec3,
+    exponent: Exponent,
+}
+
+impl MaterialPlan {
+    fn new(m: &Material, model: Specular) -> Self {
+        let norm = match model {
+            Specular::NormalizedBlinnPhong => (m.shininess + 8.0) / (8.0 * PI),
+            Specular::BlinnPhong | Specular::Phong => 1.0,
+        };
+        MaterialPlan {
+            emissive: m.emissive,
+            ambient: m.ambient,
+            diffuse: m.diffuse,
+            specular: m.specular * norm,
+            exponent: Exponent::new(m.shininess),
+        }
+    }
+}
+
+/// The viewer, prepared.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Eye {
+    /// The eye position.
+    Local(Vec3),
+    /// The unit direction toward the viewer.
+    Infinite(Vec3),
+}
+
+/// A scene and material ready to shade with (everything but the lights).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Prepared {
+    front: MaterialPlan,
+    back: MaterialPlan,
+    /// Two-sided with a back material that differs from the front one.
+    has_back: bool,
+    /// ... and whose shininess differs, so back faces need their own `pow`.
+    back_exponent: bool,
+    two_sided: bool,
+    global: Vec3,
+    eye: Eye,
+    phong: bool,
+    /// Some material has a nonzero specular color.
+    specular_on: bool,
+}
+
+impl Prepared {
+    /// Prepares `scene` and `material`. Does not validate: invalid parameters give unspecified
+    /// (but never panicking) results.
+    pub(crate) fn new(scene: &Scene, material: &Material) -> Self {
+        let front = MaterialPlan::new(material, scene.specular);
+        let back_material = match (scene.two_sided, scene.back) {
+            (true, Some(b)) => b,
+            _ => *material,
+        };
+        let back = MaterialPlan::new(&back_material, scene.specular);
+        let has_back = scene.two_sided && back != front;
+        let eye = match scene.viewer {
+            Viewer::Local(e) => Eye::Local(e),
+            Viewer::Infinite(v) => Eye::Infinite(normalize_robust(v).unwrap_or(Vec3::ZERO)),
+        };
+        Prepared {
+            front,
+            back,
+            has_back,
+            back_exponent: has_back && back.exponent != front.exponent,
+            two_sided: scene.two_sided,
+            global: scene.ambient,
+            eye,
+            phong: scene.specular == Specular::Phong,
+            specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
+        }
+    }
+}
+
+/// Where a light shines from, prepared.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Dir {
+    /// A point light's position.
+    Point(Vec3),
+    /// A directional light's unit `L`, and the constant unit `H` where the viewer is infinite
+    /// too (Blinn-Phong).
+    Directional { l: Vec3, h: Option<Vec3> },
+}
+
+/// A point light's spot cone, prepared.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Cone {
+    /// Unit axis `S`.
+    s: Vec3,
+    cos_cutoff: f32,
+    exponent: Exponent,
+    /// `1 / (cos_inner - cos_cutoff)` for a smooth edge.
+    smooth: Option<f32>,
+}
+
+impl Cone {
+    /// The spot factor for `c = -L·S`: `max(c, 0)^e` inside the cone (`c >= cos_cutoff`, the edge
+    /// inside), 0 outside; times `smoothstep(cos_cutoff, cos_inner, c)` for a smooth edge.
+    #[inline(always)]
+    fn factor<T: Lane>(&self, c: T) -> T {
+        let zero = T::splat(0.0);
+        let f = c.max(zero).pow(&self.exponent);
+        match self.smooth {
+            None => T::select(c.ge(T::splat(self.cos_cutoff)), f, zero),
+            Some(inv_width) => {
+                let t = ((c - T::splat(self.cos_cutoff)) * T::splat(inv_width)).max(zero);
+                let t = t.min(T::splat(1.0));
+                f * (t * t * (T::splat(3.0) - (t + t)))
+            }
+        }
+    }
+}
+
+/// A light ready to shade with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LightPlan {
+    dir: Dir,
+    attenuation: Kind,
+    cone: Option<Cone>,
+    ambient: Vec3,
+    diffuse: Vec3,
+    specular: Vec3,
+    has_ambient: bool,
+    has_specular: bool,
+    /// Contributes nothing (a directional light outside its own cone).
+    off: bool,
+}
+
+impl LightPlan {
+    /// A light that contributes nothing (fills unused plan slots).
+    pub(crate) const OFF: LightPlan = LightPlan {
+        dir: Dir::Point(Vec3::ZERO),
+        attenuation: Kind::None,
+        cone: None,
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ZERO,
+        specular: Vec3::ZERO,
+        has_ambient: false,
+        has_specular: false,
+        off: true,
+    };
+
+    /// Prepares `light` for `pre`. Does not validate.
+    pub(crate) fn new(light: &Light, pre: &Prepared) -> Self {
+        let cone = light.spot.map(|spot| Cone {
+            s: normalize_robust(spot.direction).unwrap_or(Vec3::ZERO),
+            cos_cutoff: spot.cos_cutoff,
+            exponent: Exponent::new(spot.exponent),
+            smooth: match light.spot_edge {
+                SpotEdge::Hard => None,
+                SpotEdge::Smooth { cos_inner } => Some(1.0 / (cos_inner - spot.cos_cutoff)),
+            },
+        });
+        let (mut ambient, mut diffuse, mut specular) =
+            (light.ambient, light.diffuse, light.specular);
+        let (dir, attenuation, cone) = match light.source {
+            Source::Point(p) => (Dir::Point(p), light.attenuation.kind(), cone),
+            Source::Directional(d) => {
+                let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
+                let h = match pre.eye {
+                    Eye::Infinite(v) if !pre.phong => Some(crate::half_vector(l, v)),
+                    _ => None,
+                };
+                // -L·S is the same everywhere: fold the spot factor into the colors.
+                if let Some(c) = cone {
+                    let f = c.factor(-l.dot(c.s));
+                    ambient *= f;
+                    diffuse *= f;
+                    specular *= f;
+                }
+                (Dir::Directional { l, h }, Kind::None, None)
+            }
+        };
+        let zero = |v: Vec3| v == Vec3::ZERO;
+        LightPlan {
+            dir,
+            attenuation,
+            cone,
+            ambient,
+            diffuse,
+            specular,
+            has_ambient: !zero(ambient),
+            has_specular: pre.specular_on && !zero(specular),
+            off: zero(ambient) && zero(diffuse) && zero(specular),
+        }
+    }
+}
+
+/// A lane group of surface points, ready for the lights.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct At<T: Lane> {
+    p: Vec3x<T>,
+    /// The normal, flipped where two-sided lighting sees the back face.
+    n: Vec3x<T>,
+    /// Unit direction toward the viewer (zero where the eye is at the point).
+    v: Vec3x<T>,
+    /// `N·V`, for Phong's `R·V = 2 (N·L)(N·V) - L·V`.
+    ndv: T,
+    /// Back-facing lanes (none unless two-sided).
+    back: T::Mask,
+}
+
+/// The per-light sums, before the material multiplies them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Sums<T: Lane> {
+    /// `Σ f_att spot · ambient_i`.
+    ambient: Vec3x<T>,
+    /// `Σ f_att spot vis · max(N·L, 0) · diffuse_i`.
+    diffuse: Vec3x<T>,
+    /// `Σ f_att spot vis · gate · spec^n · specular_i`.
+    specular: Vec3x<T>,
+}
+
+impl<T: Lane> Sums<T> {
+    #[inline(always)]
+    pub(crate) fn zero() -> Self {
+        let z = Vec3x::splat(Vec3::ZERO);
+        Sums {
+            ambient: z,
+            diffuse: z,
+            specular: z,
+        }
+    }
+}
+
+/// Starts a lane group at positions `p` with normals `n` (used as given, not normalized).
+#[inline(always)]
+pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> {
+    let zero = T::splat(0.0);
+    let (v, facing) = match pre.eye {
+        Eye::Local(e) => {
+            let d = Vec3x::splat(e) - p;
+            let d2 = d.length_squared();
+            let inv = T::select(d2.gt(zero), T::splat(1.0) / d2.sqrt(), zero);
+            (d.scale(inv), n.dot(d))
+        }
+        Eye::Infinite(v) => {
+            let v = Vec3x::splat(v);
+            (v, n.dot(v))
+        }
+    };
+    let (n, back) = if pre.two_sided {
+        let back = zero.gt(facing);
+        (Vec3x::select(back, -n, n), back)
+    } else {
+        (n, zero.gt(zero))
+    };
+    let ndv = if pre.phong { n.dot(v) } else { zero };
+    At { p, n, v, ndv, back }
+}
+
+/// Adds one light's contribution to `sums`. `vis` is the light's visibility for these lanes
+/// (`None`: fully visible); it scales the diffuse and specular terms, not the ambient one.
+#[inline(always)]
+pub(crate) fn add_light<T: Lane>(
+    pre: &Prepared,
+    light: &LightPlan,
+    at: &At<T>,
+    vis: Option<T>,
+    sums: &mut Sums<T>,
+) {
+    if light.off {
+        return;
+    }
+    let zero = T::splat(0.0);
+    match light.dir {
+        Dir::Point(pos) => {
+            let d = Vec3x::splat(pos) - at.p;
+            let d2 = d.length_squared();
+            let dist = d2.sqrt();
+            // A light at the point (d = 0) has no direction: L = 0, so no diffuse or specular.
+            let inv = T::select(d2.gt(zero), T::splat(1.0) / dist, zero);
+            let nd = at.n.dot(d);
+            let l = d.scale(inv);
+            let mut w = light.attenuation.factor(dist);
+            if let Some(cone) = &light.cone {
+                w = w * cone.factor(-l.dot(Vec3x::splat(cone.s)));
+            }
+            // The gate is decided on N·d, before the division: same sign as N·L.
+            terms(pre, light, at, l, nd.gt(zero), nd * inv, w, vis, sums);
+        }
+        Dir::Directional { l, h } => {
+            let l3 = Vec3x::splat(l);
+            let ndl = at.n.dot(l3);
+            let ndh = h.map(|h| at.n.dot(Vec3x::splat(h)));
+            terms_with(
+                pre,
+                light,
+                at,
+                l3,
+                ndl.gt(zero),
+                ndl,
+                T::splat(1.0),
+                vis,
+                ndh,
+                sums,
+            );
+        }
+    }
+}
+
+/// The light's terms given `L`, the gate `N·L > 0`, `N·L` and the weight `f_att · spot`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn terms<T: Lane>(
+    pre: &Prepared,
+    light: &LightPlan,
+    at: &At<T>,
+    l: Vec3x<T>,
+    lit: T::Mask,
+    ndl: T,
+    w: T,
+    vis: Option<T>,
+    sums: &mut Sums<T>,
+) {
+    terms_with(pre, light, at, l, lit, ndl, w, vis, None, sums);
+}
+
+/// [`terms`], with `N·H` given where it is known up front.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn terms_with<T: Lane>(
+    pre: &Prepared,
+    light: &LightPlan,
+    at: &At<T>,
+    l: Vec3x<T>,
+    lit: T::Mask,
+    ndl: T,
+    w: T,
+    vis: Option<T>,
+    ndh: Option<T>,
+    sums: &mut Sums<T>,
+) {
+    let zero = T::splat(0.0);
+    if light.has_ambient {
+        sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
+    }
+    let wv = match vis {
+        Some(v) => w * v,
+        None => w,
+    };
+    let diffuse = T::select(lit, ndl, zero);
+    sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
+    if light.has_specular {
+        let x = if pre.phong {
+            // R·V = 2 (N·L)(N·V) - L·V, without forming R.
+            (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
+        } else {
+            match ndh {
+                Some(ndh) => ndh,
+                None => {
+                    let hu = l + at.v;
+                    let hu2 = hu.length_squared();
+                    // L + V = 0: no half-vector, no highlight.
+                    T::select(hu2.gt(zero), at.n.dot(hu) / hu2.sqrt(), zero)
+                }
+            }
+        };
+        let x = x.max(zero);
+        let mut s = x.pow(&pre.front.exponent);
+        if pre.back_exponent {
+            s = T::select(at.back, x.pow(&pre.back.exponent), s);
+        }
+        let s = T::select(lit, s, zero);
+        sums.specular = Vec3x::splat(light.specular).scale_add(wv * s, sums.specular);
+    }
+}
+
+/// The material applied to the sums: `(primary, secondary)` with
+/// `primary = emissive + (I_a + A) ∘ ambient ∘ albedo + D ∘ diffuse ∘ albedo` and
+/// `secondary = S ∘ specular` (GL's separate specular color).
+#[inline(always)]
+pub(crate) fn finish<T: Lane>(
+    pre: &Prepared,
+    at: &At<T>,
+    albedo: Vec3x<T>,
+    sums: &Sums<T>,
+) -> (Vec3x<T>, Vec3x<T>) {
+    let pick = |f: Vec3, b: Vec3| {
+        if pre.has_back {
+            Vec3x::select(at.back, Vec3x::splat(b), Vec3x::splat(f))
+        } else {
+            Vec3x::splat(f)
+        }
+    };
+    let (f, b) = (&pre.front, &pre.back);
+    let emissive = pick(f.emissive, b.emissive);
+    let ambient = (Vec3x::splat(pre.global) + sums.ambient).mul_elem(pick(f.ambient, b.ambient));
+    let lit = ambient + sums.diffuse.mul_elem(pick(f.diffuse, b.diffuse));
+    let primary = lit.mul_elem_add(albedo, emissive);
+    let secondary = sums.specular.mul_elem(pick(f.specular, b.specular));
+    (primary, secondary)
+}
+
+/// Shades one surface point: the lecture's aggregate model (page 19) in OpenGL's general form,
+/// linear and unclamped.
+///
+/// ```text
+/// I = I_e + I_a ∘ M_a ∘ C_d
+///   + Σ_lights f_att · spot · [ I_a,l ∘ M_a ∘ C_d + I_d,l ∘ M_d ∘ C_d · max(N·L, 0)
+///                               + gate · I_s,l ∘ M_s · spec^n ]
+/// ```
+///
+/// with `gate = (N·L > 0)`, `spec = max(N·H, 0)` (Blinn-Phong) or `max(R·V, 0)` (Phong),
+/// `∘` the per-channel product, `M` the material's colors, `C_d = albedo` (pass `Vec3::ONE` for
+/// none), `f_att` the light's [`crate::Attenuation`] (point lights only) and `spot` its cone
+/// factor. `normal` is used as given (pass a unit normal; OpenGL does not normalize either).
+///
+/// # Accuracy
+/// The scalar reference: `libm::powf`, correctly rounded `sqrt` and division. Against the same
+/// formula in `f64` (from the same `f32` inputs), each channel is within
+/// `2⁻²⁰ · (1 + n) · S` where `S` is the sum of the magnitudes of the terms added and `n` the
+/// largest exponent (shininess or spot) in play; this is the measured bound of
+/// `tests/reference.rs` with a margin, and its derivation is in `ACCURACY.md`. Near the model's
+/// discontinuities (`N·L = 0`, the cone edge, `N·V = 0` under two-sided lighting, `L + V = 0`)
+/// the answer may be either side's.
+///
+/// Parameters are not validated here (that is [`Scene::validate`] and [`Material::validate`]);
+/// invalid ones give unspecified values, never a panic.
+#[must_use]
+pub fn shade_point(
+    scene: &Scene,
+    material: &Material,
+    position: Vec3,
+    normal: Vec3,
+    albedo: Vec3,
+) -> Vec3 {
+    let (primary, secondary) = shade_point_split(scene, material, position, normal, albedo);
+    primary + secondary
+}
+
+/// [`shade_point`] with the specular sum apart: `(primary, secondary)`, as OpenGL's separate
+/// specular color (`GL_SEPARATE_SPECULAR_COLOR`) has it; `shade_point = primary + secondary`.
+///
+/// `primary = I_e + I_a ∘ M_a ∘ C_d + Σ f_att spot [I_a,l ∘ M_a ∘ C_d + I_d,l ∘ M_d ∘ C_d max(N·L, 0)]`,
+/// `secondary = Σ f_att spot · gate · I_s,l ∘ M_s · spec^n`.
+#[must_use]
+pub fn shade_point_split(
+    scene: &Scene,
+    material: &Material,
+    position: Vec3,
+    normal: Vec3,
+    albedo: Vec3,
+) -> (Vec3, Vec3) {
+    let pre = Prepared::new(scene, material);
+    let at = begin::<f32>(&pre, position.into(), normal.into());
+    let mut sums = Sums::zero();
+    for light in scene.lights {
+        add_light(&pre, &LightPlan::new(light, &pre), &at, None, &mut sums);
+    }
+    let (p, s) = finish(&pre, &at, albedo.into(), &sums);
+    (p.into(), s.into())
+}
