@@ -23,7 +23,7 @@
 //! whichever lane group or tail it falls in.
 
 use crate::error::Error;
-use crate::lanes::{Lane, Widest};
+use crate::lanes::{Lane, Widest, X2};
 use crate::light::Light;
 use crate::material::Material;
 use crate::normal::NormalMatrix;
@@ -114,6 +114,7 @@ impl<'a> Surfaces<'a> {
     }
 
     /// The same points from index `start` on (empty past the end).
+    #[inline(always)]
     fn tail(&self, start: usize) -> Surfaces<'a> {
         let t = |s: &'a [f32]| s.get(start..).unwrap_or(&[]);
         let t3 = |s: [&'a [f32]; 3]| [t(s[0]), t(s[1]), t(s[2])];
@@ -122,6 +123,22 @@ impl<'a> Surfaces<'a> {
             normal: t3(self.normal),
             albedo: self.albedo.map(t3),
             visibility: self.visibility,
+        }
+    }
+
+    /// Points `start..start + len`, with `visibility` replaced by `vis` (the caller slices it).
+    #[cfg(feature = "rayon")]
+    fn range<'v>(&self, start: usize, len: usize, vis: Option<&'v [&'v [f32]]>) -> Surfaces<'v>
+    where
+        'a: 'v,
+    {
+        let t = |s: &'a [f32]| s.get(start..start + len).unwrap_or(&[]);
+        let t3 = |s: [&'a [f32]; 3]| [t(s[0]), t(s[1]), t(s[2])];
+        Surfaces {
+            position: t3(self.position),
+            normal: t3(self.normal),
+            albedo: self.albedo.map(t3),
+            visibility: vis,
         }
     }
 }
@@ -210,7 +227,7 @@ pub fn shade_lanes<L: Lane>(
 ) -> Result<(), Error> {
     let n = check(scene, material, surfaces)?;
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run::<L, _>(scene, material, surfaces, n, &mut Sum(out));
+    run::<X2<L>, _>(scene, material, surfaces, n, &mut Sum(out));
     Ok(())
 }
 
@@ -254,7 +271,8 @@ pub fn shade_split_lanes<L: Lane>(
 
 /// Lights prepared at once; more lights are taken in chunks of this many.
 const CHUNK: usize = 16;
-/// Lane groups per block when the lights come in several chunks.
+/// Lane groups per block: each light runs over a block before the next light does. 8 groups
+/// of `f32x16` keep 1.2 KiB of state per group in L1 (about 10 KiB).
 const BLOCK: usize = 8;
 
 /// Loads lane group `at` (zero-padded past the end).
@@ -288,45 +306,43 @@ fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> 
     k
 }
 
-/// The kernel: every lane group through the lights in order, then the material.
+/// The kernel. Points go in blocks of [`BLOCK`] lane groups; each light runs over the whole
+/// block before the next light (so one light's long `sqrt` → divide → `pow` chains of different
+/// groups overlap, and its kind is decided once per block), then the material finishes each
+/// group. Every point still sums its lights in scene order, exactly as `shade_point` does.
 fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
-    if scene.lights.len() <= CHUNK {
-        let k = prepare(&pre, scene.lights, &mut plans);
-        let plans = plans.get(..k).unwrap_or(&[]);
-        let mut at = 0;
-        while at < n {
-            let p = load::<L>(&pre, s, at);
-            let mut sums = Sums::zero();
-            for (i, light) in plans.iter().enumerate() {
-                add_light(&pre, light, &p, visibility(s, i, at), &mut sums);
-            }
-            let (primary, secondary) = finish(&pre, &p, albedo(s, at), &sums);
-            sink.put(at, primary, secondary);
-            at += L::LANES;
-        }
-        return;
-    }
-    // Many lights: a block of lane groups keeps its state while the light chunks go by, so each
-    // chunk is prepared once per block.
+    // Fewer lights than a chunk: prepare them once for the whole batch.
+    let once = scene.lights.len() <= CHUNK;
+    let k_once = if once {
+        prepare(&pre, scene.lights, &mut plans)
+    } else {
+        0
+    };
     let mut state = [(load::<L>(&pre, s, n), Sums::<L>::zero()); BLOCK];
     let mut at = 0;
     while at < n {
         let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
-        for (g, st) in state.iter_mut().take(groups).enumerate() {
+        let block = state.get_mut(..groups).unwrap_or(&mut []);
+        for (g, st) in block.iter_mut().enumerate() {
             *st = (load(&pre, s, at + g * L::LANES), Sums::zero());
         }
         for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
-            let k = prepare(&pre, chunk, &mut plans);
-            for (g, (p, sums)) in state.iter_mut().take(groups).enumerate() {
-                let o = at + g * L::LANES;
-                for (i, light) in plans.iter().take(k).enumerate() {
-                    add_light(&pre, light, p, visibility(s, c * CHUNK + i, o), sums);
+            let k = if once {
+                k_once
+            } else {
+                prepare(&pre, chunk, &mut plans)
+            };
+            for (i, light) in plans.iter().take(k).enumerate() {
+                let index = c * CHUNK + i;
+                for (g, (p, sums)) in block.iter_mut().enumerate() {
+                    let vis = visibility(s, index, at + g * L::LANES);
+                    add_light(&pre, light, p, vis, sums);
                 }
             }
         }
-        for (g, (p, sums)) in state.iter().take(groups).enumerate() {
+        for (g, (p, sums)) in block.iter().enumerate() {
             let o = at + g * L::LANES;
             let (primary, secondary) = finish(&pre, p, albedo(s, o), sums);
             sink.put(o, primary, secondary);
@@ -361,5 +377,44 @@ pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<()
         let v = Vec3x::<Widest>::load([&*x, &*y, &*z]);
         m.transform_lanes(v).store([x, y, z]);
     }
+    Ok(())
+}
+
+/// Points per task of [`par_shade`]: 4096 points are 144 KiB of input and output, about an L2's
+/// share per core, and enough work (16k lane-lights for 4 lights) to dwarf the scheduling.
+#[cfg(feature = "rayon")]
+const PAR_CHUNK: usize = 4096;
+
+/// [`shade`] across threads (feature `rayon`): the batch is split into chunks of 4096 points,
+/// shaded in parallel on rayon's global pool. Same contract and the same results, bit for bit,
+/// as [`shade`].
+///
+/// # Errors
+/// As [`shade`], before any thread starts.
+#[cfg(feature = "rayon")]
+pub fn par_shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let n = check(scene, material, surfaces)?;
+    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
+    let [r, g, b] = out;
+    r.par_chunks_mut(PAR_CHUNK)
+        .zip(g.par_chunks_mut(PAR_CHUNK))
+        .zip(b.par_chunks_mut(PAR_CHUNK))
+        .enumerate()
+        .for_each(|(i, ((r, g), b))| {
+            let (start, len) = (i * PAR_CHUNK, r.len());
+            let vis: Option<std::vec::Vec<&[f32]>> = surfaces.visibility.map(|v| {
+                v.iter()
+                    .map(|s| s.get(start..start + len).unwrap_or(&[]))
+                    .collect()
+            });
+            let part = surfaces.range(start, len, vis.as_deref());
+            run::<Widest, _>(scene, material, &part, len, &mut Sum([r, g, b]));
+        });
     Ok(())
 }

@@ -43,7 +43,7 @@ pub trait Lane:
 {
     /// The result of a lane-wise comparison: `bool` for `f32`, an all-ones/all-zeros lane mask
     /// for the SIMD types.
-    type Mask: Copy;
+    type Mask: Copy + Debug + Send + Sync;
 
     /// Number of `f32` lanes.
     const LANES: usize;
@@ -100,6 +100,12 @@ pub trait Lane:
     /// `f32` evaluates `libm::powf` (within 1 ulp); the SIMD types evaluate [`crate::pow::pow`],
     /// whose bound and whose behaviour outside `x >= 0` are stated there.
     fn pow(self, n: &Exponent) -> Self;
+
+    /// `y^(n/2)` lane-wise for `y >= 0`: `x^n` given `y = x²`, so a caller that has the square
+    /// of a cosine (`(N·H)² = (N·(L+V))² / |L+V|²`) needs no square root.
+    ///
+    /// `f32` evaluates `powf(y, n/2)`; the SIMD types [`crate::pow::pow_sq`].
+    fn pow_sq(self, n: &Exponent) -> Self;
 
     /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
     /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
@@ -199,6 +205,17 @@ impl Lane for f32 {
         #[cfg(not(feature = "std"))]
         {
             libm::powf(self, n.value())
+        }
+    }
+    #[inline(always)]
+    fn pow_sq(self, n: &Exponent) -> Self {
+        #[cfg(feature = "std")]
+        {
+            f32::powf(self, n.half())
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            libm::powf(self, n.half())
         }
     }
     #[inline(always)]
@@ -330,6 +347,10 @@ macro_rules! wide_lane {
                 crate::pow::pow(self, n)
             }
             #[inline(always)]
+            fn pow_sq(self, n: &Exponent) -> Self {
+                crate::pow::pow_sq(self, n)
+            }
+            #[inline(always)]
             fn split_exponent(self) -> (Self, Self) {
                 let small = self.simd_lt(wide::$t::splat(f32::MIN_POSITIVE));
                 let x = small.select(self * wide::$t::splat(TWO_23), self);
@@ -358,3 +379,125 @@ wide_lane!(f32x16, u32x16, i32x16, 16);
 /// The lane type [`crate::batch::shade`] uses in this build: chosen by measurement (see
 /// `BENCHMARKS.md`) from the target features the crate is compiled with.
 pub type Widest = wide::f32x8;
+
+/// Two lane groups side by side: the batch kernels run `X2<L>` so that every instruction of the
+/// model's long dependency chains (`sqrt` → divide → `pow`) has an independent twin next to it.
+/// Lane for lane the same arithmetic as `L`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct X2<L>(L, L);
+
+macro_rules! x2_op {
+    ($tr:ident, $f:ident) => {
+        impl<L: Lane> core::ops::$tr for X2<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                X2(self.0.$f(o.0), self.1.$f(o.1))
+            }
+        }
+    };
+}
+x2_op!(Add, add);
+x2_op!(Sub, sub);
+x2_op!(Mul, mul);
+x2_op!(Div, div);
+
+impl<L: Lane> Neg for X2<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        X2(-self.0, -self.1)
+    }
+}
+
+impl<L: Lane> sealed::Sealed for X2<L> {}
+
+impl<L: Lane> Lane for X2<L> {
+    type Mask = X2<L::Mask>;
+    const LANES: usize = 2 * L::LANES;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        X2(L::splat(x), L::splat(x))
+    }
+    #[inline(always)]
+    fn load(src: &[f32]) -> Self {
+        let (a, b) = src.split_at(L::LANES.min(src.len()));
+        X2(L::load(a), L::load(b))
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32]) {
+        let (a, b) = dst.split_at_mut(L::LANES.min(dst.len()));
+        self.0.store(a);
+        self.1.store(b);
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        if i < L::LANES {
+            self.0.lane(i)
+        } else {
+            self.1.lane(i - L::LANES)
+        }
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        X2(self.0.mul_add(b.0, c.0), self.1.mul_add(b.1, c.1))
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        X2(self.0.max(o.0), self.1.max(o.1))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        X2(self.0.min(o.0), self.1.min(o.1))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        X2(self.0.sqrt(), self.1.sqrt())
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self::Mask {
+        X2(self.0.gt(o.0), self.1.gt(o.1))
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self::Mask {
+        X2(self.0.ge(o.0), self.1.ge(o.1))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self::Mask {
+        X2(self.0.eq(o.0), self.1.eq(o.1))
+    }
+    #[inline(always)]
+    fn select(m: Self::Mask, t: Self, f: Self) -> Self {
+        X2(L::select(m.0, t.0, f.0), L::select(m.1, t.1, f.1))
+    }
+    #[inline(always)]
+    fn and(a: Self::Mask, b: Self::Mask) -> Self::Mask {
+        X2(L::and(a.0, b.0), L::and(a.1, b.1))
+    }
+    #[inline(always)]
+    fn not(m: Self::Mask) -> Self::Mask {
+        X2(L::not(m.0), L::not(m.1))
+    }
+    #[inline(always)]
+    fn any(m: Self::Mask) -> bool {
+        L::any(m.0) || L::any(m.1)
+    }
+    #[inline(always)]
+    fn pow(self, n: &Exponent) -> Self {
+        X2(self.0.pow(n), self.1.pow(n))
+    }
+    #[inline(always)]
+    fn pow_sq(self, n: &Exponent) -> Self {
+        X2(self.0.pow_sq(n), self.1.pow_sq(n))
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        let (a, b) = (self.0.split_exponent(), self.1.split_exponent());
+        (X2(a.0, b.0), X2(a.1, b.1))
+    }
+    #[inline(always)]
+    fn exp2_from_shifted(self) -> Self {
+        X2(self.0.exp2_from_shifted(), self.1.exp2_from_shifted())
+    }
+}

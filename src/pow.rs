@@ -53,6 +53,13 @@ impl Exponent {
         self.value
     }
 
+    /// `n / 2`, the exponent of [`pow_sq`]'s base.
+    #[inline]
+    #[must_use]
+    pub fn half(&self) -> f32 {
+        self.value * 0.5
+    }
+
     /// `Some(n)` where `n` is an integer in `0..=128` (the squaring path).
     #[inline]
     #[must_use]
@@ -108,28 +115,41 @@ pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
     }
 }
 
-/// `x^k` by squaring: `x^0 = 1`.
+/// `y^(n/2)` for `y >= 0`, i.e. `x^n` given `y = x²`: for integer `n`, `y^(n/2)` by squaring
+/// when `n` is even and `y^((n-1)/2) · √y` when it is odd; otherwise `2^((n/2)·log2 y)`. The
+/// SIMD lanes' [`Lane::pow_sq`].
+#[inline(always)]
+#[must_use]
+pub fn pow_sq<T: Lane>(y: T, n: &Exponent) -> T {
+    match n.integer {
+        Some(k) if k % 2 == 0 => pow_int(y, k / 2),
+        Some(k) => pow_int(y, k / 2) * y.sqrt(),
+        None => pow_poly(y, n.half()),
+    }
+}
+
+/// `x^k` by squaring: `x^0 = 1`. Straight-line code over the 8 bits of `k`: every branch is on
+/// `k` alone, so for the uniform exponent of a batch each one always goes the same way (a loop
+/// whose trip count is `k`'s bit length mispredicts its exit).
 #[inline(always)]
 fn pow_int<T: Lane>(x: T, k: u8) -> T {
-    if k == 0 {
-        return T::splat(1.0);
-    }
-    let mut k = k;
+    let mut acc: Option<T> = None;
     let mut base = x;
-    while k & 1 == 0 {
-        base = base * base;
-        k >>= 1;
-    }
-    let mut acc = base;
-    k >>= 1;
-    while k != 0 {
-        base = base * base;
-        if k & 1 == 1 {
-            acc = acc * base;
+    for bit in 0..8 {
+        if bit > 0 {
+            if k >> bit == 0 {
+                break;
+            }
+            base = base * base;
         }
-        k >>= 1;
+        if (k >> bit) & 1 == 1 {
+            acc = Some(match acc {
+                Some(a) => a * base,
+                None => base,
+            });
+        }
     }
-    acc
+    acc.unwrap_or(T::splat(1.0))
 }
 
 /// `2^(n·log2 x)`, `0` at `x = 0`.

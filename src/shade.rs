@@ -221,7 +221,7 @@ pub(crate) struct At<T: Lane> {
     n: Vec3x<T>,
     /// Unit direction toward the viewer (zero where the eye is at the point).
     v: Vec3x<T>,
-    /// `N·V`, for Phong's `R·V = 2 (N·L)(N·V) - L·V`.
+    /// `N·V`, for Phong's `R·V = 2 (N·L)(N·V) - L·V` and Blinn-Phong's `N·(d + |d| V)`.
     ndv: T,
     /// Back-facing lanes (none unless two-sided).
     back: T::Mask,
@@ -272,7 +272,7 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
     } else {
         (n, zero.gt(zero))
     };
-    let ndv = if pre.phong { n.dot(v) } else { zero };
+    let ndv = n.dot(v);
     At { p, n, v, ndv, back }
 }
 
@@ -290,72 +290,85 @@ pub(crate) fn add_light<T: Lane>(
         return;
     }
     let zero = T::splat(0.0);
-    match light.dir {
+    let spec = light.has_specular;
+    let (lit, ndl, w, y) = match light.dir {
         Dir::Point(pos) => {
             let d = Vec3x::splat(pos) - at.p;
-            let d2 = d.length_squared();
-            let dist = d2.sqrt();
-            // A light at the point (d = 0) has no direction: L = 0, so no diffuse or specular.
-            let inv = T::select(d2.gt(zero), T::splat(1.0) / dist, zero);
+            let dist = d.length_squared().sqrt();
             let nd = at.n.dot(d);
-            let l = d.scale(inv);
+            let tiny = T::splat(f32::MIN_POSITIVE);
+            // A light at the point (d = 0) gets a finite 1/|d|, so L = 0: no diffuse, no
+            // specular, no NaN.
+            let inv = T::splat(1.0) / dist.max(tiny);
+            let ndl = nd * inv;
             let mut w = light.attenuation.factor(dist);
             if let Some(cone) = &light.cone {
-                w = w * cone.factor(-l.dot(Vec3x::splat(cone.s)));
+                w = w * cone.factor(-d.dot(Vec3x::splat(cone.s)) * inv);
             }
-            // The gate is decided on N·d, before the division: same sign as N·L.
-            terms(pre, light, at, l, nd.gt(zero), nd * inv, w, vis, sums);
+            let y = if !spec {
+                zero
+            } else if pre.phong {
+                squared(phong_cos(at, d.scale(inv), ndl))
+            } else {
+                // H ∝ L + V ∝ d + |d| V, and N·(d + |d| V) = N·d + |d| N·V: the squared
+                // cosine (N·H)² without a square root.
+                let hu = at.v.scale_add(dist, d);
+                blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared())
+            };
+            // The gate is decided on N·d, before the division: the sign of N·L.
+            (nd.gt(zero), ndl, w, y)
         }
         Dir::Directional { l, h } => {
-            let l3 = Vec3x::splat(l);
-            let ndl = at.n.dot(l3);
-            let ndh = h.map(|h| at.n.dot(Vec3x::splat(h)));
-            terms_with(
-                pre,
-                light,
-                at,
-                l3,
-                ndl.gt(zero),
-                ndl,
-                T::splat(1.0),
-                vis,
-                ndh,
-                sums,
-            );
+            let l = Vec3x::splat(l);
+            let ndl = at.n.dot(l);
+            let y = if !spec {
+                zero
+            } else if pre.phong {
+                squared(phong_cos(at, l, ndl))
+            } else if let Some(h) = h {
+                squared(at.n.dot(Vec3x::splat(h)))
+            } else {
+                blinn_sq(ndl + at.ndv, (l + at.v).length_squared())
+            };
+            (ndl.gt(zero), ndl, T::splat(1.0), y)
         }
-    }
+    };
+    accumulate(pre, light, at, lit, ndl, w, y, vis, sums);
 }
 
-/// The light's terms given `L`, the gate `N·L > 0`, `N·L` and the weight `f_att · spot`.
+/// `max(x, 0)²`.
+#[inline(always)]
+fn squared<T: Lane>(x: T) -> T {
+    let x = x.max(T::splat(0.0));
+    x * x
+}
+
+/// `(N·H)²` from `N·u` and `|u|²` for `u ∝ L + V`: `max(N·u, 0)² / |u|²`, and `0` where `u`
+/// vanishes (`L + V = 0`: no half-vector, no highlight), since then `N·u = 0` too.
+#[inline(always)]
+fn blinn_sq<T: Lane>(nu: T, u2: T) -> T {
+    squared(nu) / u2.max(T::splat(f32::MIN_POSITIVE))
+}
+
+/// Phong's `R·V = 2 (N·L)(N·V) - L·V`, without forming `R`.
+#[inline(always)]
+fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
+    (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
+}
+
+/// Adds the light's terms given the gate `N·L > 0`, `N·L`, the weight `f_att · spot` and the
+/// squared specular cosine `y` (`max(N·H, 0)²` or `max(R·V, 0)²`).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn terms<T: Lane>(
+fn accumulate<T: Lane>(
     pre: &Prepared,
     light: &LightPlan,
     at: &At<T>,
-    l: Vec3x<T>,
     lit: T::Mask,
     ndl: T,
     w: T,
+    y: T,
     vis: Option<T>,
-    sums: &mut Sums<T>,
-) {
-    terms_with(pre, light, at, l, lit, ndl, w, vis, None, sums);
-}
-
-/// [`terms`], with `N·H` given where it is known up front.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn terms_with<T: Lane>(
-    pre: &Prepared,
-    light: &LightPlan,
-    at: &At<T>,
-    l: Vec3x<T>,
-    lit: T::Mask,
-    ndl: T,
-    w: T,
-    vis: Option<T>,
-    ndh: Option<T>,
     sums: &mut Sums<T>,
 ) {
     let zero = T::splat(0.0);
@@ -369,24 +382,9 @@ fn terms_with<T: Lane>(
     let diffuse = T::select(lit, ndl, zero);
     sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
     if light.has_specular {
-        let x = if pre.phong {
-            // R·V = 2 (N·L)(N·V) - L·V, without forming R.
-            (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
-        } else {
-            match ndh {
-                Some(ndh) => ndh,
-                None => {
-                    let hu = l + at.v;
-                    let hu2 = hu.length_squared();
-                    // L + V = 0: no half-vector, no highlight.
-                    T::select(hu2.gt(zero), at.n.dot(hu) / hu2.sqrt(), zero)
-                }
-            }
-        };
-        let x = x.max(zero);
-        let mut s = x.pow(&pre.front.exponent);
+        let mut s = y.pow_sq(&pre.front.exponent);
         if pre.back_exponent {
-            s = T::select(at.back, x.pow(&pre.back.exponent), s);
+            s = T::select(at.back, y.pow_sq(&pre.back.exponent), s);
         }
         let s = T::select(lit, s, zero);
         sums.specular = Vec3x::splat(light.specular).scale_add(wv * s, sums.specular);

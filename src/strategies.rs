@@ -16,8 +16,6 @@
 //! });
 //! ```
 
-extern crate std;
-
 use std::vec::Vec;
 
 use core::ops::RangeInclusive;

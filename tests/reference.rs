@@ -1,35 +1,73 @@
-//! `shade_point` against the `f64` reference over the whole valid domain.
+//! `shade_point` against the `f64` reference over the whole valid domain: scenes of 1-8 lights of
+//! every kind, shininess 0-128, both viewers, every specular model, one- and two-sided, with
+//! non-negative colors and with OpenGL's signed ones.
+//!
+//! The documented bound (see `shade_point`): each channel lies within `2⁻¹⁹ · S` of the model
+//! evaluated exactly with every cosine moved by at most `2⁻¹⁹` (scaled by the lengths involved),
+//! `S` the sum of the magnitudes of the terms.
 
 mod common;
 
-use common::{U, excess, reference};
+use common::{excess, reference};
 use phong::strategies::{scene, scene_with, signed_color, surface_point};
 use proptest::prelude::*;
 
-/// Slack on the cosines, in units of `U` (times the lengths involved): what an `f32`
-/// evaluation of `N·L`, `N·H`, `R·V`, `-L·S` and `N·V` may be off by.
-const SLACK: f64 = 8.0;
-/// Then the result may be off by this many `U` of the magnitude.
-const ULPS: f64 = 16.0;
+/// Slack on the cosines, in units of `2⁻²⁴`: `2⁻¹⁹`.
+const SLACK: f64 = 32.0;
+/// Then the result may be off by this many `2⁻²⁴` of the magnitude: `2⁻¹⁹ S`.
+const ULPS: f64 = 32.0;
+
+fn check(
+    s: &phong::strategies::SceneSpec,
+    p: glam::Vec3,
+    n: glam::Vec3,
+    albedo: glam::Vec3,
+) -> Result<(), TestCaseError> {
+    let scene = s.scene();
+    let (prim, sec) = phong::shade_point_split(&scene, &s.material, p, n, albedo);
+    let total = phong::shade_point(&scene, &s.material, p, n, albedo);
+    prop_assert_eq!(total, prim + sec);
+    let r = reference(&scene, &s.material, p, n, albedo, None, SLACK);
+    for c in 0..3 {
+        for (name, got, want) in [
+            ("primary", prim[c], r.primary[c]),
+            ("secondary", sec[c], r.secondary[c]),
+            ("total", total[c], r.total()[c]),
+        ] {
+            let e = excess(got, want, r.magnitude[c]);
+            prop_assert!(
+                e <= ULPS,
+                "{name}[{c}] = {got} outside {want:?} by {e:.1} ulps of S = {}",
+                r.magnitude[c]
+            );
+        }
+    }
+    Ok(())
+}
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200000))]
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
     #[test]
-    fn measure(s in scene(1..=8), (p, n, albedo) in surface_point()) {
-        let scene = s.scene();
-        let (prim, sec) = phong::shade_point_split(&scene, &s.material, p, n, albedo);
-        let r = reference(&scene, &s.material, p, n, albedo, None, SLACK);
-        let mut worst: f64 = 0.0;
-        for c in 0..3 {
-            worst = worst.max(excess(prim[c], r.primary[c], r.magnitude[c]));
-            worst = worst.max(excess(sec[c], r.secondary[c], r.magnitude[c]));
-        }
-        let m = f64::from_bits(MAX.load(std::sync::atomic::Ordering::Relaxed));
-        if worst > m { MAX.store(worst.to_bits(), std::sync::atomic::Ordering::Relaxed); eprintln!("excess {worst:.3}: {prim:?} {sec:?} {:?} {:?} {:?} n={}", r.primary, r.secondary, r.magnitude, s.material.shininess); }
+    fn shade_point_is_within_the_bound(s in scene(1..=8), (p, n, albedo) in surface_point()) {
+        check(&s, p, n, albedo)?;
     }
-}
-static MAX: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-#[test]
-fn zz_report() {
-    std::thread::sleep(std::time::Duration::from_secs(0));
+
+    /// OpenGL allows any finite color, negative included.
+    #[test]
+    fn shade_point_is_within_the_bound_for_signed_colors(s in scene_with(1..=8, signed_color()), (p, n, albedo) in surface_point()) {
+        check(&s, p, n, albedo)?;
+    }
+
+    /// Points near the lights and lights near the surface: the hard part of the geometry.
+    #[test]
+    fn shade_point_is_within_the_bound_close_up(s in scene(1..=3), (p, n, albedo) in surface_point(), t in 0.0f32..1.0) {
+        let mut s = s;
+        for l in &mut s.lights {
+            if let phong::Source::Point(q) = &mut l.source {
+                *q = p + (*q - p) * t * t * 0.01;
+            }
+        }
+        check(&s, p, n, albedo)?;
+    }
 }

@@ -231,9 +231,15 @@ fn one_side(
                 let dv = d(q) - p;
                 let dist = dv.length();
                 let l = if dist > 0.0 { dv / dist } else { DVec3::ZERO };
-                (l, attenuation(light, dist))
+                // The factor falls with distance: its range over the distance moved by `s`
+                // (relative). Steep near a window's radius, where that matters.
+                let att = R::new(
+                    attenuation(light, dist * (1.0 - s)),
+                    attenuation(light, dist * (1.0 + s)),
+                );
+                (l, att)
             }
-            Source::Directional(dir) => (d(dir).normalize_or_zero(), 1.0),
+            Source::Directional(dir) => (d(dir).normalize_or_zero(), R::at(1.0)),
         };
         let spot = match light.spot {
             None => R::at(1.0),
@@ -259,7 +265,7 @@ fn one_side(
                 }
             }
         };
-        let w = spot.scale(att);
+        let w = spot.mul(att);
         let vis = visibility.map_or(1.0, |v| f64::from(v[i]));
 
         let ndl = n.dot(l);

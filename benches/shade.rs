@@ -1,0 +1,248 @@
+//! Throughput of the batch kernels on the reference workload (`shared/bench/workload.md`):
+//! Blinn-Phong, 4 colored point lights with the lecture's clamped attenuation, a local viewer,
+//! per-point albedo; 16,384 points (cache resident) and 1,048,576 (memory).
+//!
+//! `Throughput::Elements` counts lane-lights: points × lights. Every kernel of a group runs in
+//! the same process on the same data, so the ratios between them are what to read.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::Vec3;
+use phong::batch::{self, Surfaces};
+use phong::wide::{f32x4, f32x8, f32x16};
+use phong::{Attenuation, Lane, Light, Material, NormalMatrix, Scene, Viewer};
+use std::hint::black_box;
+
+/// A small deterministic generator (xorshift64*), so every run shades the same points.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32) / (1u64 << 24) as f32
+    }
+    fn signed(&mut self) -> f32 {
+        2.0 * self.next() - 1.0
+    }
+}
+
+/// The workload's points, structure of arrays.
+struct Points {
+    p: [Vec<f32>; 3],
+    n: [Vec<f32>; 3],
+    c: [Vec<f32>; 3],
+}
+
+impl Points {
+    fn new(count: usize) -> Self {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut p = [vec![], vec![], vec![]];
+        let mut n = [vec![], vec![], vec![]];
+        let mut c = [vec![], vec![], vec![]];
+        for _ in 0..count {
+            for a in &mut p {
+                a.push(r.signed());
+            }
+            // Uniform unit normals by rejection from the cube.
+            let v = loop {
+                let v = Vec3::new(r.signed(), r.signed(), r.signed());
+                if (0.01..=1.0).contains(&v.length_squared()) {
+                    break v.normalize();
+                }
+            };
+            n[0].push(v.x);
+            n[1].push(v.y);
+            n[2].push(v.z);
+            for a in &mut c {
+                a.push(r.next());
+            }
+        }
+        Points { p, n, c }
+    }
+
+    fn surfaces(&self) -> Surfaces<'_> {
+        fn s(a: &[Vec<f32>; 3]) -> [&[f32]; 3] {
+            [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()]
+        }
+        Surfaces {
+            albedo: Some(s(&self.c)),
+            ..Surfaces::new(s(&self.p), s(&self.n))
+        }
+    }
+}
+
+const EYE: Vec3 = Vec3::new(0.0, 0.0, 5.0);
+const LIGHTS: [(Vec3, Vec3); 4] = [
+    (Vec3::new(2.0, 2.0, 2.0), Vec3::new(1.0, 1.0, 1.0)),
+    (Vec3::new(-2.0, 1.0, 3.0), Vec3::new(1.0, 0.6, 0.3)),
+    (Vec3::new(0.0, -3.0, 1.0), Vec3::new(0.3, 0.5, 1.0)),
+    (Vec3::new(1.0, 0.0, -2.5), Vec3::new(0.8, 0.8, 0.2)),
+];
+const C: (f32, f32, f32) = (1.0, 0.09, 0.032);
+const K: (f32, f32, f32) = (0.1, 0.7, 0.5);
+
+fn lights() -> Vec<Light> {
+    let att = Attenuation::new(C.0, C.1, C.2).unwrap();
+    LIGHTS
+        .iter()
+        .map(|&(p, c)| Light::point(p, c, att))
+        .collect()
+}
+
+fn material(shininess: f32) -> Material {
+    Material {
+        emissive: Vec3::splat(0.01),
+        ..Material::from_coefficients(Vec3::ONE, K.0, K.1, K.2, shininess)
+    }
+}
+
+/// The baseline a user writes without this crate: glam `Vec3`, array of structs, `f32::powf`.
+struct Aos {
+    p: Vec3,
+    n: Vec3,
+    c: Vec3,
+}
+
+fn glam_loop(points: &[Aos], out: &mut [Vec3], shininess: f32) {
+    let (ka, kd, ks) = K;
+    let ambient = Vec3::splat(0.2);
+    for (pt, o) in points.iter().zip(out.iter_mut()) {
+        let v = (EYE - pt.p).normalize();
+        let mut color = Vec3::splat(0.01) + ambient * ka * pt.c;
+        for &(pos, col) in &LIGHTS {
+            let d = pos - pt.p;
+            let dist = d.length();
+            let l = d / dist;
+            let ndl = pt.n.dot(l);
+            if ndl > 0.0 {
+                let att = (1.0 / (C.0 + C.1 * dist + C.2 * dist * dist)).min(1.0);
+                let h = (l + v).normalize();
+                let spec = pt.n.dot(h).max(0.0).powf(shininess);
+                color += att * col * (kd * pt.c * ndl + Vec3::splat(ks * spec));
+            }
+        }
+        *o = color;
+    }
+}
+
+fn out_buffers(n: usize) -> [Vec<f32>; 3] {
+    [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
+}
+
+fn lanes<L: Lane>(scene: &Scene, m: &Material, s: &Surfaces, out: &mut [Vec<f32>; 3]) {
+    let [r, g, b] = out;
+    batch::shade_lanes::<L>(scene, m, s, [r, g, b]).unwrap();
+}
+
+fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool) {
+    let pts = Points::new(count);
+    let aos: Vec<Aos> = (0..count)
+        .map(|i| Aos {
+            p: Vec3::new(pts.p[0][i], pts.p[1][i], pts.p[2][i]),
+            n: Vec3::new(pts.n[0][i], pts.n[1][i], pts.n[2][i]),
+            c: Vec3::new(pts.c[0][i], pts.c[1][i], pts.c[2][i]),
+        })
+        .collect();
+    let lights = lights();
+    let scene = Scene {
+        ambient: Vec3::splat(0.2),
+        ..Scene::new(&lights, Viewer::Local(EYE))
+    };
+    let m = material(shininess);
+    let s = pts.surfaces();
+    let mut out = out_buffers(count);
+    let mut aos_out = vec![Vec3::ZERO; count];
+
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements((count * lights.len()) as u64));
+    if count > 100_000 {
+        g.sample_size(20);
+    }
+    g.bench_function("batch::shade", |b| {
+        b.iter(|| {
+            let [r, gg, bb] = &mut out;
+            batch::shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
+        })
+    });
+    #[cfg(feature = "rayon")]
+    g.bench_function("batch::par_shade", |b| {
+        b.iter(|| {
+            let [r, gg, bb] = &mut out;
+            batch::par_shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
+        })
+    });
+    if all {
+        g.bench_function(BenchmarkId::new("shade_lanes", "f32x16"), |b| {
+            b.iter(|| lanes::<f32x16>(&scene, &m, black_box(&s), &mut out))
+        });
+        g.bench_function(BenchmarkId::new("shade_lanes", "f32x8"), |b| {
+            b.iter(|| lanes::<f32x8>(&scene, &m, black_box(&s), &mut out))
+        });
+        g.bench_function(BenchmarkId::new("shade_lanes", "f32x4"), |b| {
+            b.iter(|| lanes::<f32x4>(&scene, &m, black_box(&s), &mut out))
+        });
+        g.bench_function(BenchmarkId::new("shade_lanes", "f32"), |b| {
+            b.iter(|| lanes::<f32>(&scene, &m, black_box(&s), &mut out))
+        });
+        g.bench_function("shade_point loop", |b| {
+            b.iter(|| {
+                for (i, o) in aos_out.iter_mut().enumerate() {
+                    let a = &aos[i];
+                    *o = phong::shade_point(&scene, &m, a.p, a.n, a.c);
+                }
+                black_box(&aos_out);
+            })
+        });
+    }
+    g.bench_function("glam AoS loop (baseline)", |b| {
+        b.iter(|| glam_loop(black_box(&aos), &mut aos_out, shininess))
+    });
+    g.finish();
+}
+
+fn workload(c: &mut Criterion) {
+    group(c, "shade/16k/n=32", 16_384, 32.0, true);
+    group(c, "shade/16k/n=32.5", 16_384, 32.5, true);
+    group(c, "shade/1M/n=32", 1_048_576, 32.0, false);
+}
+
+fn micro(c: &mut Criterion) {
+    let count = 16_384;
+    let pts = Points::new(count);
+    let m = NormalMatrix::from_mat3(glam::Mat3::from_cols(
+        Vec3::new(1.0, 0.2, 0.0),
+        Vec3::new(0.5, 2.0, 0.1),
+        Vec3::new(0.0, -0.3, 0.7),
+    ))
+    .unwrap();
+    let mut g = c.benchmark_group("micro/16k");
+    g.throughput(Throughput::Elements(count as u64));
+    let mut n = pts.n.clone();
+    g.bench_function("transform_normals", |b| {
+        b.iter(|| {
+            let [x, y, z] = &mut n;
+            batch::transform_normals(&m, [x, y, z]).unwrap()
+        })
+    });
+    let a = Attenuation::new(C.0, C.1, C.2).unwrap();
+    let d: Vec<f32> = pts.p[0].iter().map(|x| x.abs() * 10.0).collect();
+    let mut f = vec![0.0f32; count];
+    g.bench_function("attenuation factor_lanes (f32x8)", |b| {
+        b.iter(|| {
+            for (o, d) in f.chunks_exact_mut(8).zip(black_box(&d).chunks_exact(8)) {
+                a.factor_lanes(f32x8::load(d)).store(o);
+            }
+        })
+    });
+    g.bench_function("attenuation factor (scalar)", |b| {
+        b.iter(|| {
+            for (o, d) in f.iter_mut().zip(black_box(&d)) {
+                *o = a.factor(*d);
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, workload, micro);
+criterion_main!(benches);
