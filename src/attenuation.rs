@@ -214,16 +214,24 @@ impl Kind {
     pub(crate) fn factor<T: Lane>(self, d: T) -> T {
         match self {
             Kind::None => T::splat(1.0),
-            Kind::Polynomial { c, max } => {
-                let q = d.mul_add(d.mul_add(T::splat(c[2]), T::splat(c[1])), T::splat(c[0]));
-                (T::splat(1.0) / q).min(T::splat(max))
-            }
-            Kind::Windowed { inv_radius, .. } => {
-                let u = d * T::splat(inv_radius);
-                let u2 = u * u;
-                let w = (T::splat(1.0) - u2 * u2).max(T::splat(0.0));
-                w * w / d.mul_add(d, T::splat(1.0))
-            }
+            Kind::Polynomial { c, max } => polynomial(c, max, d),
+            Kind::Windowed { inv_radius, .. } => windowed(inv_radius, d),
         }
     }
+}
+
+/// `min(1 / (c[0] + c[1] d + c[2] d²), max)`.
+#[inline(always)]
+pub(crate) fn polynomial<T: Lane>(c: [f32; 3], max: f32, d: T) -> T {
+    let q = d.mul_add(d.mul_add(T::splat(c[2]), T::splat(c[1])), T::splat(c[0]));
+    (T::splat(1.0) / q).min(T::splat(max))
+}
+
+/// `max(1 - (d · inv_radius)⁴, 0)² / (d² + 1)`.
+#[inline(always)]
+pub(crate) fn windowed<T: Lane>(inv_radius: f32, d: T) -> T {
+    let u = d * T::splat(inv_radius);
+    let u2 = u * u;
+    let w = (T::splat(1.0) - u2 * u2).max(T::splat(0.0));
+    w * w / d.mul_add(d, T::splat(1.0))
 }

@@ -23,7 +23,7 @@
 //! whichever lane group or tail it falls in.
 
 use crate::error::Error;
-use crate::lanes::{Lane, Widest, X2};
+use crate::lanes::{Fast, Lane, Widest};
 use crate::light::Light;
 use crate::material::Material;
 use crate::normal::NormalMatrix;
@@ -113,19 +113,6 @@ impl<'a> Surfaces<'a> {
         Ok(n)
     }
 
-    /// The same points from index `start` on (empty past the end).
-    #[inline(always)]
-    fn tail(&self, start: usize) -> Surfaces<'a> {
-        let t = |s: &'a [f32]| s.get(start..).unwrap_or(&[]);
-        let t3 = |s: [&'a [f32]; 3]| [t(s[0]), t(s[1]), t(s[2])];
-        Surfaces {
-            position: t3(self.position),
-            normal: t3(self.normal),
-            albedo: self.albedo.map(t3),
-            visibility: self.visibility,
-        }
-    }
-
     /// Points `start..start + len`, with `visibility` replaced by `vis` (the caller slices it).
     #[cfg(feature = "rayon")]
     fn range<'v>(&self, start: usize, len: usize, vis: Option<&'v [&'v [f32]]>) -> Surfaces<'v>
@@ -145,8 +132,25 @@ impl<'a> Surfaces<'a> {
 
 /// Where a kernel's results go.
 trait Sink {
-    /// Writes lane group results at point index `at` (only the lanes that exist).
-    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>);
+    /// Whether every output slice has length `n`.
+    fn len_is(&self, n: usize) -> bool;
+
+    /// Writes lane group results at point index `at` (only the lanes that exist; `FULL`: all
+    /// of them do).
+    fn put<L: Lane, const FULL: bool>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>);
+}
+
+/// Writes `v` at `at` into three slices.
+#[inline(always)]
+fn put3<L: Lane, const FULL: bool>(out: &mut [&mut [f32]; 3], at: usize, v: Vec3x<L>) {
+    let [x, y, z] = out;
+    if FULL {
+        v.x.store_full(x, at);
+        v.y.store_full(y, at);
+        v.z.store_full(z, at);
+    } else {
+        v.store(rgb_at(out, at));
+    }
 }
 
 /// `primary + secondary` into one RGB array.
@@ -165,17 +169,23 @@ fn rgb_at<'s>(out: &'s mut [&mut [f32]; 3], at: usize) -> [&'s mut [f32]; 3] {
 }
 
 impl Sink for Sum<'_> {
+    fn len_is(&self, n: usize) -> bool {
+        self.0.iter().all(|c| c.len() == n)
+    }
     #[inline(always)]
-    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
-        (primary + secondary).store(rgb_at(&mut self.0, at));
+    fn put<L: Lane, const FULL: bool>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+        put3::<L, FULL>(&mut self.0, at, primary + secondary);
     }
 }
 
 impl Sink for Split<'_> {
+    fn len_is(&self, n: usize) -> bool {
+        self.0.iter().chain(&self.1).all(|c| c.len() == n)
+    }
     #[inline(always)]
-    fn put<L: Lane>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
-        primary.store(rgb_at(&mut self.0, at));
-        secondary.store(rgb_at(&mut self.1, at));
+    fn put<L: Lane, const FULL: bool>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+        put3::<L, FULL>(&mut self.0, at, primary);
+        put3::<L, FULL>(&mut self.1, at, secondary);
     }
 }
 
@@ -212,7 +222,10 @@ pub fn shade(
     surfaces: &Surfaces,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    shade_lanes::<Widest>(scene, material, surfaces, out)
+    let n = check(scene, material, surfaces)?;
+    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
+    run::<Fast, _>(scene, material, surfaces, n, &mut Sum(out));
+    Ok(())
 }
 
 /// [`shade`] on the lane type `L`: `f32`, `wide::f32x4`, `wide::f32x8` or `wide::f32x16`.
@@ -227,7 +240,7 @@ pub fn shade_lanes<L: Lane>(
 ) -> Result<(), Error> {
     let n = check(scene, material, surfaces)?;
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run::<X2<L>, _>(scene, material, surfaces, n, &mut Sum(out));
+    run::<L, _>(scene, material, surfaces, n, &mut Sum(out));
     Ok(())
 }
 
@@ -244,7 +257,11 @@ pub fn shade_split(
     primary: [&mut [f32]; 3],
     secondary: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    shade_split_lanes::<Widest>(scene, material, surfaces, primary, secondary)
+    let n = check(scene, material, surfaces)?;
+    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
+    check_out(&secondary, ["secondary[0]", "secondary[1]", "secondary[2]"], n)?;
+    run::<Fast, _>(scene, material, surfaces, n, &mut Split(primary, secondary));
+    Ok(())
 }
 
 /// [`shade_split`] on the lane type `L`.
@@ -271,29 +288,50 @@ pub fn shade_split_lanes<L: Lane>(
 
 /// Lights prepared at once; more lights are taken in chunks of this many.
 const CHUNK: usize = 16;
-/// Lane groups per block: each light runs over a block before the next light does. 8 groups
-/// of `f32x16` keep 1.2 KiB of state per group in L1 (about 10 KiB).
+/// Lane groups per block when the lights come in several chunks.
 const BLOCK: usize = 8;
 
-/// Loads lane group `at` (zero-padded past the end).
+/// Lanes from `src` at `at`: a full group (`FULL`) or the zero-padded tail.
 #[inline(always)]
-fn load<L: Lane>(pre: &Prepared, s: &Surfaces, at: usize) -> At<L> {
-    let t = s.tail(at);
-    begin(pre, Vec3x::load(t.position), Vec3x::load(t.normal))
+fn get<L: Lane, const FULL: bool>(src: &[f32], at: usize) -> L {
+    if FULL {
+        L::load_full(src, at)
+    } else {
+        L::load(src.get(at..).unwrap_or(&[]))
+    }
 }
 
 #[inline(always)]
-fn albedo<L: Lane>(s: &Surfaces, at: usize) -> Vec3x<L> {
-    match s.tail(at).albedo {
-        Some(a) => Vec3x::load(a),
+fn get3<L: Lane, const FULL: bool>(src: [&[f32]; 3], at: usize) -> Vec3x<L> {
+    Vec3x::new(
+        get::<L, FULL>(src[0], at),
+        get::<L, FULL>(src[1], at),
+        get::<L, FULL>(src[2], at),
+    )
+}
+
+/// Loads and starts lane group `at`.
+#[inline(always)]
+fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> At<L> {
+    begin(
+        pre,
+        get3::<L, FULL>(s.position, at),
+        get3::<L, FULL>(s.normal, at),
+    )
+}
+
+#[inline(always)]
+fn albedo<L: Lane, const FULL: bool>(s: &Surfaces, at: usize) -> Vec3x<L> {
+    match s.albedo {
+        Some(a) => get3::<L, FULL>(a, at),
         None => Vec3x::splat(glam::Vec3::ONE),
     }
 }
 
 #[inline(always)]
-fn visibility<L: Lane>(s: &Surfaces, light: usize, at: usize) -> Option<L> {
+fn visibility<L: Lane, const FULL: bool>(s: &Surfaces, light: usize, at: usize) -> Option<L> {
     let v = s.visibility?;
-    Some(L::load(v.get(light)?.get(at..).unwrap_or(&[])))
+    Some(get::<L, FULL>(v.get(light)?, at))
 }
 
 /// Prepares `lights` into `plans` (the rest `OFF`), returning how many.
@@ -306,46 +344,153 @@ fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> 
     k
 }
 
-/// The kernel. Points go in blocks of [`BLOCK`] lane groups; each light runs over the whole
-/// block before the next light (so one light's long `sqrt` → divide → `pow` chains of different
-/// groups overlap, and its kind is decided once per block), then the material finishes each
-/// group. Every point still sums its lights in scene order, exactly as `shade_point` does.
-fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
+/// One light for one lane group, through the kernel specialized for the light's key where
+/// there is one (the common kinds of light; any other goes through the kernel that tests the key
+/// at run time). A branch per light and group, always the same way for the same light.
+#[inline(always)]
+fn light_kernel<L: Lane>(
+    pre: &Prepared,
+    light: &LightPlan,
+    p: &At<L>,
+    vis: Option<L>,
+    sums: &mut Sums<L>,
+) {
+    use crate::shade::key::*;
+    macro_rules! fixed {
+        ($($k:expr),*) => {
+            match light.key {
+                $( x if x == $k => add_light::<L, { FIXED | VIS | BACK | $k }>(pre, light, p, vis, sums), )*
+                _ => add_light::<L, 0>(pre, light, p, vis, sums),
+            }
+        };
+    }
+    fixed!(
+        POINT | ATT_POLY | SPECULAR,
+        POINT | SPECULAR,
+        POINT | ATT_POLY | SPECULAR | PHONG,
+        POINT | ATT_POLY,
+        SPECULAR,
+        SPECULAR | HALF
+    )
+}
+
+/// Every lane group through `plans` with the kernel `K`: the full groups, then the tail.
+#[inline(always)]
+fn all_lights<L: Lane, S: Sink, const K: u32>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    // Every slice has length `n` (validated); saying so here, once, lets the compiler drop the
+    // bounds checks of the full groups' loads.
+    let lens_ok = s.position.iter().chain(&s.normal).all(|c| c.len() == n)
+        && s.albedo.is_none_or(|a| a.iter().all(|c| c.len() == n))
+        && sink.len_is(n);
+    if !lens_ok {
+        return;
+    }
+    let local = Surfaces {
+        position: s.position.map(|c| c.get(..n).unwrap_or(&[])),
+        normal: s.normal.map(|c| c.get(..n).unwrap_or(&[])),
+        albedo: s.albedo.map(|a| a.map(|c| c.get(..n).unwrap_or(&[]))),
+        visibility: s.visibility,
+    };
+    let mut at = 0;
+    while at + L::LANES <= n {
+        group::<L, S, K, true>(pre, plans, &local, at, sink);
+        at += L::LANES;
+    }
+    if at < n {
+        group::<L, S, K, false>(pre, plans, &local, at, sink);
+    }
+}
+
+/// Lane group `at` through `plans` with the kernel `K` (`FULL`: all its lanes exist).
+#[inline(always)]
+fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    sink: &mut S,
+) {
+    let p = load::<L, FULL>(pre, s, at);
+    let mut sums = Sums::zero();
+    for (i, light) in plans.iter().enumerate() {
+        let vis = visibility::<L, FULL>(s, i, at);
+        if K == 0 {
+            light_kernel(pre, light, &p, vis, &mut sums);
+        } else {
+            add_light::<L, K>(pre, light, &p, vis, &mut sums);
+        }
+    }
+    let (primary, secondary) = finish(pre, &p, albedo::<L, FULL>(s, at), &sums);
+    sink.put::<L, FULL>(at, primary, secondary);
+}
+
+/// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),
+/// then the material. Up to [`CHUNK`] lights are prepared once; more are prepared a chunk at a
+/// time for blocks of [`BLOCK`] groups, whose state waits between chunks.
+fn run<L: Lane, S: Sink>(
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
-    // Fewer lights than a chunk: prepare them once for the whole batch.
-    let once = scene.lights.len() <= CHUNK;
-    let k_once = if once {
-        prepare(&pre, scene.lights, &mut plans)
-    } else {
-        0
-    };
-    let mut state = [(load::<L>(&pre, s, n), Sums::<L>::zero()); BLOCK];
+    if scene.lights.len() <= CHUNK {
+        let k = prepare(&pre, scene.lights, &mut plans);
+        let plans = plans.get(..k).unwrap_or(&[]);
+        use crate::shade::key::*;
+        // One kind of light, no visibility, one exponent: a kernel with every test resolved.
+        let uniform = plans
+            .first()
+            .map(|p| p.key)
+            .filter(|&k0| plans.iter().all(|p| p.key == k0))
+            .filter(|_| s.visibility.is_none() && !pre.back_exponent);
+        macro_rules! uniform {
+            ($($k:expr),*) => {
+                match uniform {
+                    $( Some(x) if x == $k => return all_lights::<L, S, { FIXED | $k }>(&pre, plans, s, n, sink), )*
+                    _ => return all_lights::<L, S, 0>(&pre, plans, s, n, sink),
+                }
+            };
+        }
+        uniform!(
+            POINT | ATT_POLY | SPECULAR,
+            POINT | SPECULAR,
+            POINT | ATT_POLY | SPECULAR | PHONG,
+            POINT | ATT_POLY,
+            SPECULAR,
+            SPECULAR | HALF
+        );
+    }
+    let mut state = [(load::<L, false>(&pre, s, n), Sums::<L>::zero()); BLOCK];
     let mut at = 0;
     while at < n {
         let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
         let block = state.get_mut(..groups).unwrap_or(&mut []);
         for (g, st) in block.iter_mut().enumerate() {
-            *st = (load(&pre, s, at + g * L::LANES), Sums::zero());
+            *st = (load::<L, false>(&pre, s, at + g * L::LANES), Sums::zero());
         }
         for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
-            let k = if once {
-                k_once
-            } else {
-                prepare(&pre, chunk, &mut plans)
-            };
-            for (i, light) in plans.iter().take(k).enumerate() {
-                let index = c * CHUNK + i;
-                for (g, (p, sums)) in block.iter_mut().enumerate() {
-                    let vis = visibility(s, index, at + g * L::LANES);
-                    add_light(&pre, light, p, vis, sums);
+            let k = prepare(&pre, chunk, &mut plans);
+            for (g, (p, sums)) in block.iter_mut().enumerate() {
+                let o = at + g * L::LANES;
+                for (i, light) in plans.iter().take(k).enumerate() {
+                    let vis = visibility::<L, false>(s, c * CHUNK + i, o);
+                    light_kernel(&pre, light, p, vis, sums);
                 }
             }
         }
         for (g, (p, sums)) in block.iter().enumerate() {
             let o = at + g * L::LANES;
-            let (primary, secondary) = finish(&pre, p, albedo(s, o), sums);
-            sink.put(o, primary, secondary);
+            let (primary, secondary) = finish(&pre, p, albedo::<L, false>(s, o), sums);
+            sink.put::<L, false>(o, primary, secondary);
         }
         at += groups * L::LANES;
     }
@@ -414,7 +559,7 @@ pub fn par_shade(
                     .collect()
             });
             let part = surfaces.range(start, len, vis.as_deref());
-            run::<Widest, _>(scene, material, &part, len, &mut Sum([r, g, b]));
+            run::<Fast, _>(scene, material, &part, len, &mut Sum([r, g, b]));
         });
     Ok(())
 }

@@ -58,6 +58,13 @@ pub trait Lane:
     /// Writes the lanes to the first `min(LANES, dst.len())` values of `dst`. Never writes past `dst`.
     fn store(self, dst: &mut [f32]);
 
+    /// Lanes from `src[at..at + LANES]`, or all zeros if that is out of range: the load of a
+    /// full lane group, with no partial path.
+    fn load_full(src: &[f32], at: usize) -> Self;
+
+    /// Writes the lanes to `dst[at..at + LANES]`, or nothing if that is out of range.
+    fn store_full(self, dst: &mut [f32], at: usize);
+
     /// Lane `i` (`0.0` if `i >= LANES`).
     fn lane(self, i: usize) -> f32;
 
@@ -112,6 +119,10 @@ pub trait Lane:
     /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
     fn split_exponent(self) -> (Self, Self);
 
+    /// [`Lane::split_exponent`] for normal `x` only (cheaper): a subnormal or zero `x` gives
+    /// `e = -127` and some `t` in `[0, 1)`.
+    fn split_exponent_normal(self) -> (Self, Self);
+
     /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
     /// [`crate::pow`]): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
     fn exp2_from_shifted(self) -> Self;
@@ -134,6 +145,16 @@ impl Lane for f32 {
     #[inline(always)]
     fn store(self, dst: &mut [f32]) {
         if let Some(d) = dst.first_mut() {
+            *d = self;
+        }
+    }
+    #[inline(always)]
+    fn load_full(src: &[f32], at: usize) -> Self {
+        src.get(at).copied().unwrap_or(0.0)
+    }
+    #[inline(always)]
+    fn store_full(self, dst: &mut [f32], at: usize) {
+        if let Some(d) = dst.get_mut(at) {
             *d = self;
         }
     }
@@ -229,6 +250,13 @@ impl Lane for f32 {
         (m - 1.0, e)
     }
     #[inline(always)]
+    fn split_exponent_normal(self) -> (Self, Self) {
+        let i = self.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
+        let e = i >> 23;
+        let m = f32::from_bits(self.to_bits().wrapping_sub((e << 23) as u32));
+        (m - 1.0, e as f32)
+    }
+    #[inline(always)]
     fn exp2_from_shifted(self) -> Self {
         let k = self.to_bits().wrapping_sub(SHIFT_BITS) as i32;
         f32::from_bits(((k + 127) as u32) << 23)
@@ -276,6 +304,19 @@ macro_rules! wide_lane {
                             *d = s;
                         }
                     }
+                }
+            }
+            #[inline(always)]
+            fn load_full(src: &[f32], at: usize) -> Self {
+                match src.get(at..).and_then(<[f32]>::first_chunk::<$n>) {
+                    Some(a) => wide::$t::new(*a),
+                    None => wide::$t::splat(0.0),
+                }
+            }
+            #[inline(always)]
+            fn store_full(self, dst: &mut [f32], at: usize) {
+                if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<$n>) {
+                    *d = self.to_array();
                 }
             }
             #[inline(always)]
@@ -363,6 +404,15 @@ macro_rules! wide_lane {
                 (m - wide::$t::splat(1.0), e)
             }
             #[inline(always)]
+            fn split_exponent_normal(self) -> (Self, Self) {
+                let bits: wide::$i = self.to_bits().cast_signed();
+                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
+                let e: wide::$i = i >> 23_u32;
+                let shifted: wide::$i = e << 23_u32;
+                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
+                (m - wide::$t::splat(1.0), e.round_float())
+            }
+            #[inline(always)]
             fn exp2_from_shifted(self) -> Self {
                 let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
                 let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
@@ -376,9 +426,31 @@ wide_lane!(f32x4, u32x4, i32x4, 4);
 wide_lane!(f32x8, u32x8, i32x8, 8);
 wide_lane!(f32x16, u32x16, i32x16, 16);
 
-/// The lane type [`crate::batch::shade`] uses in this build: chosen by measurement (see
-/// `BENCHMARKS.md`) from the target features the crate is compiled with.
-pub type Widest = wide::f32x8;
+/// The lane width [`crate::batch::shade`] uses in this build, chosen by measurement from the
+/// target features the crate is compiled with (`BENCHMARKS.md`): `f32x16` on x86 (one AVX-512
+/// register, two AVX ones or four SSE ones: on the machines measured, the widest was the
+/// fastest with every instruction set), `f32x4` elsewhere (NEON and WASM SIMD are 128 bits wide;
+/// on targets without SIMD, `wide` spells `f32x4` as four scalars, the smallest code). Without
+/// AVX-512, `batch::shade` runs two such groups interleaved, which measured a few percent faster.
+#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+pub type Widest = wide::f32x16;
+
+/// The lane width [`crate::batch::shade`] uses in this build (see the x86 definition).
+#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+pub type Widest = wide::f32x4;
+
+/// The kernel lane type of [`crate::batch::shade`]: [`Widest`], interleaved in pairs where
+/// that measured faster (x86 without AVX-512).
+#[cfg(all(any(target_arch = "x86", target_arch = "x86_64"), target_feature = "avx512f"))]
+pub(crate) type Fast = Widest;
+
+/// The kernel lane type of [`crate::batch::shade`] (see the AVX-512 definition).
+#[cfg(all(any(target_arch = "x86", target_arch = "x86_64"), not(target_feature = "avx512f")))]
+pub(crate) type Fast = X2<Widest>;
+
+/// The kernel lane type of [`crate::batch::shade`] (see the AVX-512 definition).
+#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+pub(crate) type Fast = Widest;
 
 /// Two lane groups side by side: the batch kernels run `X2<L>` so that every instruction of the
 /// model's long dependency chains (`sqrt` → divide → `pow`) has an independent twin next to it.
@@ -430,6 +502,15 @@ impl<L: Lane> Lane for X2<L> {
         let (a, b) = dst.split_at_mut(L::LANES.min(dst.len()));
         self.0.store(a);
         self.1.store(b);
+    }
+    #[inline(always)]
+    fn load_full(src: &[f32], at: usize) -> Self {
+        X2(L::load_full(src, at), L::load_full(src, at + L::LANES))
+    }
+    #[inline(always)]
+    fn store_full(self, dst: &mut [f32], at: usize) {
+        self.0.store_full(dst, at);
+        self.1.store_full(dst, at + L::LANES);
     }
     #[inline(always)]
     fn lane(self, i: usize) -> f32 {
@@ -494,6 +575,11 @@ impl<L: Lane> Lane for X2<L> {
     #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
         let (a, b) = (self.0.split_exponent(), self.1.split_exponent());
+        (X2(a.0, b.0), X2(a.1, b.1))
+    }
+    #[inline(always)]
+    fn split_exponent_normal(self) -> (Self, Self) {
+        let (a, b) = (self.0.split_exponent_normal(), self.1.split_exponent_normal());
         (X2(a.0, b.0), X2(a.1, b.1))
     }
     #[inline(always)]

@@ -34,6 +34,12 @@ pub struct Exponent {
 }
 
 impl Exponent {
+    /// The exponent 0.
+    pub const ZERO: Exponent = Exponent {
+        value: 0.0,
+        integer: Some(0),
+    };
+
     /// Classifies `n` (any `f32`; the crate validates `n` in `[0, 128]` before it gets here).
     #[inline]
     #[must_use]
@@ -128,34 +134,52 @@ pub fn pow_sq<T: Lane>(y: T, n: &Exponent) -> T {
     }
 }
 
-/// `x^k` by squaring: `x^0 = 1`. Straight-line code over the 8 bits of `k`: every branch is on
-/// `k` alone, so for the uniform exponent of a batch each one always goes the same way (a loop
-/// whose trip count is `k`'s bit length mispredicts its exit).
+/// `x^k` by squaring: `x^0 = 1`. The squarings up to `k`'s lowest set bit are one counted loop
+/// (so powers of two, the usual shininess, are a plain run of products), the bits above it a
+/// second. Every branch tests `k` alone, so for a batch's uniform exponent each goes the same
+/// way every time.
 #[inline(always)]
 fn pow_int<T: Lane>(x: T, k: u8) -> T {
-    let mut acc: Option<T> = None;
-    let mut base = x;
-    for bit in 0..8 {
-        if bit > 0 {
-            if k >> bit == 0 {
-                break;
-            }
-            base = base * base;
-        }
-        if (k >> bit) & 1 == 1 {
-            acc = Some(match acc {
-                Some(a) => a * base,
-                None => base,
-            });
-        }
+    if k == 0 {
+        return T::splat(1.0);
     }
-    acc.unwrap_or(T::splat(1.0))
+    let tz = k.trailing_zeros();
+    let mut base = x;
+    for _ in 0..tz {
+        base = base * base;
+    }
+    let mut acc = base;
+    let mut rest = k >> tz >> 1;
+    while rest != 0 {
+        base = base * base;
+        if rest & 1 == 1 {
+            acc = acc * base;
+        }
+        rest >>= 1;
+    }
+    acc
 }
 
 /// `2^(n·log2 x)`, `0` at `x = 0`.
+///
+/// For `n >= 1` two cases need no code: `x = 0` and subnormal `x` come out of the exponent split
+/// as `log2 x <= -126`, so `n·log2 x` clamps to about `-127` and the result is `0` or below
+/// `2⁻¹²⁵`, within `2⁻¹²⁴` of the true `x^n <= x`. Smaller exponents make tiny bases count
+/// (`(10⁻⁴⁰)^0.01 ≈ 0.4`), so they take the exact split and the explicit zero.
 #[inline(always)]
 fn pow_poly<T: Lane>(x: T, n: f32) -> T {
-    let (t, e) = x.split_exponent();
+    if n >= 1.0 {
+        let (t, e) = x.split_exponent_normal();
+        exp2_log2(t, e, n)
+    } else {
+        let (t, e) = x.split_exponent();
+        T::select(x.eq(T::splat(0.0)), T::splat(0.0), exp2_log2(t, e, n))
+    }
+}
+
+/// `2^(n·log2 x)` for `x = (1 + t)·2^e`.
+#[inline(always)]
+fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     let log2x = t.mul_add(horner(t, &LOG2_P), e);
     // Clamp into [-127, 128] with the operand order that keeps NaN.
     let y = T::splat(-127.0).max(log2x * T::splat(n));
@@ -163,6 +187,5 @@ fn pow_poly<T: Lane>(x: T, n: f32) -> T {
     let shifted = y + T::splat(SHIFT);
     let k = shifted - T::splat(SHIFT);
     let f = y - k;
-    let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
-    T::select(x.eq(T::splat(0.0)), T::splat(0.0), r)
+    horner(f, &EXP2_Q) * shifted.exp2_from_shifted()
 }

@@ -61,7 +61,7 @@ pub(crate) struct Prepared {
     /// Two-sided with a back material that differs from the front one.
     has_back: bool,
     /// ... and whose shininess differs, so back faces need their own `pow`.
-    back_exponent: bool,
+    pub(crate) back_exponent: bool,
     two_sided: bool,
     global: Vec3,
     eye: Eye,
@@ -99,117 +99,159 @@ impl Prepared {
     }
 }
 
-/// Where a light shines from, prepared.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Dir {
-    /// A point light's position.
-    Point(Vec3),
-    /// A directional light's unit `L`, and the constant unit `H` where the viewer is infinite
-    /// too (Blinn-Phong).
-    Directional { l: Vec3, h: Option<Vec3> },
+/// What a light needs from the model, as bits: the light's kernel key. A kernel instantiated
+/// with [`key::FIXED`] and a light's key has every test on these bits resolved at compile time;
+/// with `0` it tests them at run time. Same arithmetic either way.
+pub(crate) mod key {
+    /// A point light (else directional).
+    pub(crate) const POINT: u32 = 1 << 0;
+    /// Polynomial attenuation (point lights).
+    pub(crate) const ATT_POLY: u32 = 1 << 1;
+    /// Windowed attenuation (point lights).
+    pub(crate) const ATT_WINDOW: u32 = 1 << 2;
+    /// A spot cone (point lights: a directional light's cone factor is a constant, folded into
+    /// its colors).
+    pub(crate) const CONE: u32 = 1 << 3;
+    /// ... with a smooth edge.
+    pub(crate) const SMOOTH: u32 = 1 << 4;
+    /// A per-light ambient term.
+    pub(crate) const AMBIENT: u32 = 1 << 5;
+    /// A specular term (light and material specular colors nonzero).
+    pub(crate) const SPECULAR: u32 = 1 << 6;
+    /// Phong's `R·V` (else Blinn-Phong's `N·H`).
+    pub(crate) const PHONG: u32 = 1 << 7;
+    /// A constant `H` (directional light, infinite viewer, Blinn-Phong).
+    pub(crate) const HALF: u32 = 1 << 8;
+    /// Contributes nothing.
+    pub(crate) const OFF: u32 = 1 << 9;
+    /// On a kernel's `K`: visibility may be given (else the kernel ignores it).
+    pub(crate) const VIS: u32 = 1 << 10;
+    /// On a kernel's `K`: back faces may have their own exponent (else the kernel assumes not).
+    pub(crate) const BACK: u32 = 1 << 11;
+    /// On a kernel's `K`: the other bits are fixed.
+    pub(crate) const FIXED: u32 = 1 << 31;
 }
 
-/// A point light's spot cone, prepared.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Cone {
-    /// Unit axis `S`.
-    s: Vec3,
-    cos_cutoff: f32,
-    exponent: Exponent,
-    /// `1 / (cos_inner - cos_cutoff)` for a smooth edge.
-    smooth: Option<f32>,
-}
-
-impl Cone {
-    /// The spot factor for `c = -L·S`: `max(c, 0)^e` inside the cone (`c >= cos_cutoff`, the edge
-    /// inside), 0 outside; times `smoothstep(cos_cutoff, cos_inner, c)` for a smooth edge.
-    #[inline(always)]
-    fn factor<T: Lane>(&self, c: T) -> T {
-        let zero = T::splat(0.0);
-        let f = c.max(zero).pow(&self.exponent);
-        match self.smooth {
-            None => T::select(c.ge(T::splat(self.cos_cutoff)), f, zero),
-            Some(inv_width) => {
-                let t = ((c - T::splat(self.cos_cutoff)) * T::splat(inv_width)).max(zero);
-                let t = t.min(T::splat(1.0));
-                f * (t * t * (T::splat(3.0) - (t + t)))
-            }
-        }
-    }
-}
-
-/// A light ready to shade with.
+/// A light ready to shade with: plain fields, of which the light's [`key`] says which count.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct LightPlan {
-    dir: Dir,
-    attenuation: Kind,
-    cone: Option<Cone>,
+    pub(crate) key: u32,
+    /// A point light's position, or a directional light's unit `L`.
+    at: Vec3,
+    /// The constant unit `H` (with [`key::HALF`]).
+    h: Vec3,
+    /// Polynomial coefficients `c1, c2, c3` and the clamp; or `1/radius` first.
+    att: [f32; 4],
+    /// The spot's unit axis `S`, `cos_cutoff` and `1 / (cos_inner - cos_cutoff)`.
+    cone: (Vec3, f32, f32),
+    cone_exponent: Exponent,
     ambient: Vec3,
     diffuse: Vec3,
     specular: Vec3,
-    has_ambient: bool,
-    has_specular: bool,
-    /// Contributes nothing (a directional light outside its own cone).
-    off: bool,
 }
 
 impl LightPlan {
     /// A light that contributes nothing (fills unused plan slots).
     pub(crate) const OFF: LightPlan = LightPlan {
-        dir: Dir::Point(Vec3::ZERO),
-        attenuation: Kind::None,
-        cone: None,
+        key: key::OFF,
+        at: Vec3::ZERO,
+        h: Vec3::ZERO,
+        att: [1.0, 0.0, 0.0, 1.0],
+        cone: (Vec3::ZERO, 0.0, 0.0),
+        cone_exponent: Exponent::ZERO,
         ambient: Vec3::ZERO,
         diffuse: Vec3::ZERO,
         specular: Vec3::ZERO,
-        has_ambient: false,
-        has_specular: false,
-        off: true,
     };
 
     /// Prepares `light` for `pre`. Does not validate.
     pub(crate) fn new(light: &Light, pre: &Prepared) -> Self {
-        let cone = light.spot.map(|spot| Cone {
-            s: normalize_robust(spot.direction).unwrap_or(Vec3::ZERO),
-            cos_cutoff: spot.cos_cutoff,
-            exponent: Exponent::new(spot.exponent),
-            smooth: match light.spot_edge {
-                SpotEdge::Hard => None,
-                SpotEdge::Smooth { cos_inner } => Some(1.0 / (cos_inner - spot.cos_cutoff)),
-            },
-        });
-        let (mut ambient, mut diffuse, mut specular) =
-            (light.ambient, light.diffuse, light.specular);
-        let (dir, attenuation, cone) = match light.source {
-            Source::Point(p) => (Dir::Point(p), light.attenuation.kind(), cone),
+        let mut p = LightPlan {
+            ambient: light.ambient,
+            diffuse: light.diffuse,
+            specular: light.specular,
+            key: 0,
+            ..LightPlan::OFF
+        };
+        let mut k = 0;
+        if let Some(spot) = light.spot {
+            let inv_width = match light.spot_edge {
+                SpotEdge::Hard => 0.0,
+                SpotEdge::Smooth { cos_inner } => {
+                    k |= key::SMOOTH;
+                    1.0 / (cos_inner - spot.cos_cutoff)
+                }
+            };
+            let s = normalize_robust(spot.direction).unwrap_or(Vec3::ZERO);
+            p.cone = (s, spot.cos_cutoff, inv_width);
+            p.cone_exponent = Exponent::new(spot.exponent);
+            k |= key::CONE;
+        }
+        match light.source {
+            Source::Point(pos) => {
+                k |= key::POINT;
+                p.at = pos;
+                match light.attenuation.kind() {
+                    Kind::None => {}
+                    Kind::Polynomial { c, max } => {
+                        k |= key::ATT_POLY;
+                        p.att = [c[0], c[1], c[2], max];
+                    }
+                    Kind::Windowed { inv_radius, .. } => {
+                        k |= key::ATT_WINDOW;
+                        p.att = [inv_radius, 0.0, 0.0, 0.0];
+                    }
+                }
+            }
             Source::Directional(d) => {
                 let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
-                let h = match pre.eye {
-                    Eye::Infinite(v) if !pre.phong => Some(crate::half_vector(l, v)),
-                    _ => None,
-                };
-                // -L·S is the same everywhere: fold the spot factor into the colors.
-                if let Some(c) = cone {
-                    let f = c.factor(-l.dot(c.s));
-                    ambient *= f;
-                    diffuse *= f;
-                    specular *= f;
+                p.at = l;
+                if let Eye::Infinite(v) = pre.eye {
+                    if !pre.phong {
+                        p.h = crate::half_vector(l, v);
+                        k |= key::HALF;
+                    }
                 }
-                (Dir::Directional { l, h }, Kind::None, None)
+                // -L·S is the same everywhere: fold the spot factor into the colors.
+                if k & key::CONE != 0 {
+                    let f = cone_factor(&p, k, -l.dot(p.cone.0));
+                    p.ambient *= f;
+                    p.diffuse *= f;
+                    p.specular *= f;
+                    k &= !(key::CONE | key::SMOOTH);
+                }
             }
-        };
-        let zero = |v: Vec3| v == Vec3::ZERO;
-        LightPlan {
-            dir,
-            attenuation,
-            cone,
-            ambient,
-            diffuse,
-            specular,
-            has_ambient: !zero(ambient),
-            has_specular: pre.specular_on && !zero(specular),
-            off: zero(ambient) && zero(diffuse) && zero(specular),
         }
+        if p.ambient != Vec3::ZERO {
+            k |= key::AMBIENT;
+        }
+        if pre.specular_on && p.specular != Vec3::ZERO {
+            k |= key::SPECULAR;
+            if pre.phong {
+                k |= key::PHONG;
+            }
+        }
+        if p.ambient == Vec3::ZERO && p.diffuse == Vec3::ZERO && p.specular == Vec3::ZERO {
+            k = key::OFF;
+        }
+        p.key = k;
+        p
+    }
+}
+
+/// The spot factor for `c = -L·S`: `max(c, 0)^e` inside the cone (`c >= cos_cutoff`, the edge
+/// inside), 0 outside; times `smoothstep(cos_cutoff, cos_inner, c)` for a smooth edge.
+#[inline(always)]
+fn cone_factor<T: Lane>(p: &LightPlan, k: u32, c: T) -> T {
+    let zero = T::splat(0.0);
+    let (_, cos_cutoff, inv_width) = p.cone;
+    let f = c.max(zero).pow(&p.cone_exponent);
+    if k & key::SMOOTH == 0 {
+        T::select(c.ge(T::splat(cos_cutoff)), f, zero)
+    } else {
+        let t = ((c - T::splat(cos_cutoff)) * T::splat(inv_width)).max(zero);
+        let t = t.min(T::splat(1.0));
+        f * (t * t * (T::splat(3.0) - (t + t)))
     }
 }
 
@@ -278,62 +320,86 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 
 /// Adds one light's contribution to `sums`. `vis` is the light's visibility for these lanes
 /// (`None`: fully visible); it scales the diffuse and specular terms, not the ambient one.
+///
+/// `K` is `0` (test the light's key at run time) or [`key::FIXED`] plus the light's key (tests
+/// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
 #[inline(always)]
-pub(crate) fn add_light<T: Lane>(
+pub(crate) fn add_light<T: Lane, const K: u32>(
     pre: &Prepared,
     light: &LightPlan,
     at: &At<T>,
     vis: Option<T>,
     sums: &mut Sums<T>,
 ) {
-    if light.off {
+    let k = if K & key::FIXED != 0 { K } else { light.key };
+    if k & key::OFF != 0 {
         return;
     }
     let zero = T::splat(0.0);
-    let spec = light.has_specular;
-    let (lit, ndl, w, y) = match light.dir {
-        Dir::Point(pos) => {
-            let d = Vec3x::splat(pos) - at.p;
-            let dist = d.length_squared().sqrt();
-            let nd = at.n.dot(d);
-            let tiny = T::splat(f32::MIN_POSITIVE);
-            // A light at the point (d = 0) gets a finite 1/|d|, so L = 0: no diffuse, no
-            // specular, no NaN.
-            let inv = T::splat(1.0) / dist.max(tiny);
-            let ndl = nd * inv;
-            let mut w = light.attenuation.factor(dist);
-            if let Some(cone) = &light.cone {
-                w = w * cone.factor(-d.dot(Vec3x::splat(cone.s)) * inv);
-            }
-            let y = if !spec {
-                zero
-            } else if pre.phong {
-                squared(phong_cos(at, d.scale(inv), ndl))
-            } else {
-                // H ∝ L + V ∝ d + |d| V, and N·(d + |d| V) = N·d + |d| N·V: the squared
-                // cosine (N·H)² without a square root.
-                let hu = at.v.scale_add(dist, d);
-                blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared())
-            };
-            // The gate is decided on N·d, before the division: the sign of N·L.
-            (nd.gt(zero), ndl, w, y)
+    let spec = k & key::SPECULAR != 0;
+    let phong = k & key::PHONG != 0;
+    let (lit, ndl, w, y) = if k & key::POINT != 0 {
+        let d = Vec3x::splat(light.at) - at.p;
+        let dist = d.length_squared().sqrt();
+        let nd = at.n.dot(d);
+        // A light at the point (d = 0) gets a finite 1/|d|, so L = 0: no diffuse, no specular,
+        // no NaN.
+        let inv = T::splat(1.0) / dist.max(T::splat(f32::MIN_POSITIVE));
+        let ndl = nd * inv;
+        let [c1, c2, c3, max] = light.att;
+        let mut w = if k & key::ATT_POLY != 0 {
+            crate::attenuation::polynomial([c1, c2, c3], max, dist)
+        } else if k & key::ATT_WINDOW != 0 {
+            crate::attenuation::windowed(c1, dist)
+        } else {
+            T::splat(1.0)
+        };
+        if k & key::CONE != 0 {
+            w = w * cone_factor(light, k, -d.dot(Vec3x::splat(light.cone.0)) * inv);
         }
-        Dir::Directional { l, h } => {
-            let l = Vec3x::splat(l);
-            let ndl = at.n.dot(l);
-            let y = if !spec {
-                zero
-            } else if pre.phong {
-                squared(phong_cos(at, l, ndl))
-            } else if let Some(h) = h {
-                squared(at.n.dot(Vec3x::splat(h)))
-            } else {
-                blinn_sq(ndl + at.ndv, (l + at.v).length_squared())
-            };
-            (ndl.gt(zero), ndl, T::splat(1.0), y)
-        }
+        let y = if !spec {
+            zero
+        } else if phong {
+            squared(phong_cos(at, d.scale(inv), ndl))
+        } else {
+            // H ∝ L + V ∝ d + |d| V, and N·(d + |d| V) = N·d + |d| N·V: the squared cosine
+            // (N·H)² without a square root.
+            let hu = at.v.scale_add(dist, d);
+            blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared())
+        };
+        // The gate is decided on N·d, before the division: the sign of N·L.
+        (nd.gt(zero), ndl, w, y)
+    } else {
+        let l = Vec3x::splat(light.at);
+        let ndl = at.n.dot(l);
+        let y = if !spec {
+            zero
+        } else if phong {
+            squared(phong_cos(at, l, ndl))
+        } else if k & key::HALF != 0 {
+            squared(at.n.dot(Vec3x::splat(light.h)))
+        } else {
+            blinn_sq(ndl + at.ndv, (l + at.v).length_squared())
+        };
+        (ndl.gt(zero), ndl, T::splat(1.0), y)
     };
-    accumulate(pre, light, at, lit, ndl, w, y, vis, sums);
+    if k & key::AMBIENT != 0 {
+        sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
+    }
+    let wv = match vis {
+        Some(v) if K & key::FIXED == 0 || K & key::VIS != 0 => w * v,
+        _ => w,
+    };
+    let diffuse = T::select(lit, ndl, zero);
+    sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
+    if spec {
+        let mut s = y.pow_sq(&pre.front.exponent);
+        if (K & key::FIXED == 0 || K & key::BACK != 0) && pre.back_exponent {
+            s = T::select(at.back, y.pow_sq(&pre.back.exponent), s);
+        }
+        let s = T::select(lit, s, zero);
+        sums.specular = Vec3x::splat(light.specular).scale_add(wv * s, sums.specular);
+    }
 }
 
 /// `max(x, 0)²`.
@@ -354,41 +420,6 @@ fn blinn_sq<T: Lane>(nu: T, u2: T) -> T {
 #[inline(always)]
 fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
     (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
-}
-
-/// Adds the light's terms given the gate `N·L > 0`, `N·L`, the weight `f_att · spot` and the
-/// squared specular cosine `y` (`max(N·H, 0)²` or `max(R·V, 0)²`).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn accumulate<T: Lane>(
-    pre: &Prepared,
-    light: &LightPlan,
-    at: &At<T>,
-    lit: T::Mask,
-    ndl: T,
-    w: T,
-    y: T,
-    vis: Option<T>,
-    sums: &mut Sums<T>,
-) {
-    let zero = T::splat(0.0);
-    if light.has_ambient {
-        sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
-    }
-    let wv = match vis {
-        Some(v) => w * v,
-        None => w,
-    };
-    let diffuse = T::select(lit, ndl, zero);
-    sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
-    if light.has_specular {
-        let mut s = y.pow_sq(&pre.front.exponent);
-        if pre.back_exponent {
-            s = T::select(at.back, y.pow_sq(&pre.back.exponent), s);
-        }
-        let s = T::select(lit, s, zero);
-        sums.specular = Vec3x::splat(light.specular).scale_add(wv * s, sums.specular);
-    }
 }
 
 /// The material applied to the sums: `(primary, secondary)` with
@@ -471,7 +502,7 @@ pub fn shade_point_split(
     let at = begin::<f32>(&pre, position.into(), normal.into());
     let mut sums = Sums::zero();
     for light in scene.lights {
-        add_light(&pre, &LightPlan::new(light, &pre), &at, None, &mut sums);
+        add_light::<f32, 0>(&pre, &LightPlan::new(light, &pre), &at, None, &mut sums);
     }
     let (p, s) = finish(&pre, &at, albedo.into(), &sums);
     (p.into(), s.into())

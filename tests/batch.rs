@@ -13,7 +13,16 @@ use proptest::prelude::*;
 /// The documented bound between the SIMD lanes and `shade_point`: `2⁻¹⁶ · S` per channel.
 const BOUND: f64 = 1.0 / 65536.0;
 
-/// Runs `shade_split_lanes::<L>` and returns `(primary, secondary, total)` per point.
+thread_local! {
+    /// Run the entry points that pick their own lanes (`batch::shade`, `batch::shade_split`).
+    static AUTO: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Marker for "the lanes `batch::shade` picks" (its kernel may interleave two lane groups).
+type Auto = phong::lanes::Widest;
+
+/// Runs `shade_split_lanes::<L>` and `shade_lanes::<L>` (or, for `L = Auto`, `shade_split`
+/// and `shade`) and returns `(primary, secondary, total)` per point.
 fn run<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<Vec<[Vec3; 3]>, Error> {
     let n = b.len();
     let vis = b.visibility_slices();
@@ -27,9 +36,14 @@ fn run<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<Vec<[Vec3; 3]>, Error
     {
         let [p0, p1, p2] = &mut p;
         let [q0, q1, q2] = &mut q;
-        batch::shade_split_lanes::<L>(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
         let [t0, t1, t2] = &mut t;
-        batch::shade_lanes::<L>(&scene, &s.material, &surf, [t0, t1, t2])?;
+        if AUTO.with(|a| a.get()) {
+            batch::shade_split(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
+            batch::shade(&scene, &s.material, &surf, [t0, t1, t2])?;
+        } else {
+            batch::shade_split_lanes::<L>(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
+            batch::shade_lanes::<L>(&scene, &s.material, &surf, [t0, t1, t2])?;
+        }
     }
     let at = |a: &[Vec<f32>; 3], i: usize| Vec3::new(a[0][i], a[1][i], a[2][i]);
     Ok((0..n).map(|i| [at(&p, i), at(&q, i), at(&t, i)]).collect())
@@ -90,9 +104,11 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
 }
 
 macro_rules! per_lane {
-    ($name:ident, $lane:ty) => {
+    ($name:ident, $lane:ty) => { per_lane!($name, $lane, false); };
+    ($name:ident, $lane:ty, $auto:expr) => {
         mod $name {
             use super::*;
+            fn set() { AUTO.with(|a| a.set($auto)); }
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(300))]
                 #[test]
@@ -100,6 +116,7 @@ macro_rules! per_lane {
                     let k = s.lights.len();
                     (Just(s), surfaces(0..=67, k))
                 })) {
+                    set();
                     check_against_scalar::<$lane>(&s, &b)?;
                 }
 
@@ -109,6 +126,7 @@ macro_rules! per_lane {
                     let k = s.lights.len();
                     (Just(s), surfaces(0..=67, k))
                 })) {
+                    set();
                     check_against_scalar::<$lane>(&s, &b)?;
                 }
 
@@ -121,6 +139,7 @@ macro_rules! per_lane {
                     let n = b.len();
                     (Just(s), Just(b), 0..n, 0usize..8)
                 })) {
+                    set();
                     let clean = run::<$lane>(&s, &b).unwrap();
                     let mut bad = b.clone();
                     match what {
@@ -151,6 +170,7 @@ per_lane!(lanes_f32, f32);
 per_lane!(lanes_f32x4, f32x4);
 per_lane!(lanes_f32x8, f32x8);
 per_lane!(lanes_f32x16, f32x16);
+per_lane!(lanes_auto, Auto, true);
 
 /// Every output slice is left as it was.
 fn untouched(out: &[Vec<f32>; 3]) -> bool {
