@@ -28,7 +28,10 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::normal::NormalMatrix;
 use crate::scene::Scene;
-use crate::shade::{At, LightPlan, Prepared, Sums, add_light, begin, finish};
+use crate::shade::{
+    At, Highlight, LightPlan, Prepared, Sums, add_highlight, add_light, add_light_deferred, begin,
+    finish,
+};
 use crate::vec3::Vec3x;
 
 /// Surface points as structure-of-arrays slices, all of the same length `len = position[0].len()`.
@@ -173,7 +176,12 @@ impl Sink for Sum<'_> {
         self.0.iter().all(|c| c.len() == n)
     }
     #[inline(always)]
-    fn put<L: Lane, const FULL: bool>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+    fn put<L: Lane, const FULL: bool>(
+        &mut self,
+        at: usize,
+        primary: Vec3x<L>,
+        secondary: Vec3x<L>,
+    ) {
         put3::<L, FULL>(&mut self.0, at, primary + secondary);
     }
 }
@@ -183,7 +191,12 @@ impl Sink for Split<'_> {
         self.0.iter().chain(&self.1).all(|c| c.len() == n)
     }
     #[inline(always)]
-    fn put<L: Lane, const FULL: bool>(&mut self, at: usize, primary: Vec3x<L>, secondary: Vec3x<L>) {
+    fn put<L: Lane, const FULL: bool>(
+        &mut self,
+        at: usize,
+        primary: Vec3x<L>,
+        secondary: Vec3x<L>,
+    ) {
         put3::<L, FULL>(&mut self.0, at, primary);
         put3::<L, FULL>(&mut self.1, at, secondary);
     }
@@ -259,7 +272,11 @@ pub fn shade_split(
 ) -> Result<(), Error> {
     let n = check(scene, material, surfaces)?;
     check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
-    check_out(&secondary, ["secondary[0]", "secondary[1]", "secondary[2]"], n)?;
+    check_out(
+        &secondary,
+        ["secondary[0]", "secondary[1]", "secondary[2]"],
+        n,
+    )?;
     run::<Fast, _>(scene, material, surfaces, n, &mut Split(primary, secondary));
     Ok(())
 }
@@ -418,12 +435,25 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
 ) {
     let p = load::<L, FULL>(pre, s, at);
     let mut sums = Sums::zero();
-    for (i, light) in plans.iter().enumerate() {
-        let vis = visibility::<L, FULL>(s, i, at);
-        if K == 0 {
+    if K == 0 {
+        for (i, light) in plans.iter().enumerate() {
+            let vis = visibility::<L, FULL>(s, i, at);
             light_kernel(pre, light, &p, vis, &mut sums);
-        } else {
-            add_light::<L, K>(pre, light, &p, vis, &mut sums);
+        }
+    } else {
+        // Software-pipelined: each light's geometry is issued before the previous light's
+        // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
+        let mut pending: Option<Highlight<L>> = None;
+        for (i, light) in plans.iter().enumerate() {
+            let vis = visibility::<L, FULL>(s, i, at);
+            let next = add_light_deferred::<L, K>(light, &p, vis, &mut sums);
+            if let Some(h) = pending {
+                add_highlight::<L, K>(pre, &p, h, &mut sums);
+            }
+            pending = next;
+        }
+        if let Some(h) = pending {
+            add_highlight::<L, K>(pre, &p, h, &mut sums);
         }
     }
     let (primary, secondary) = finish(pre, &p, albedo::<L, FULL>(s, at), &sums);
@@ -433,13 +463,7 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
 /// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),
 /// then the material. Up to [`CHUNK`] lights are prepared once; more are prepared a chunk at a
 /// time for blocks of [`BLOCK`] groups, whose state waits between chunks.
-fn run<L: Lane, S: Sink>(
-    scene: &Scene,
-    material: &Material,
-    s: &Surfaces,
-    n: usize,
-    sink: &mut S,
-) {
+fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
     if scene.lights.len() <= CHUNK {

@@ -318,22 +318,24 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
     At { p, n, v, ndv, back }
 }
 
-/// Adds one light's contribution to `sums`. `vis` is the light's visibility for these lanes
+/// Adds one light's ambient and diffuse terms to `sums` and returns its specular term, up to
+/// the `pow` ([`Highlight`]), if it has one. `vis` is the light's visibility for these lanes
 /// (`None`: fully visible); it scales the diffuse and specular terms, not the ambient one.
+/// Highlights must be added in light order (the sums are then the same, bit for bit, as with
+/// [`add_light`]).
 ///
 /// `K` is `0` (test the light's key at run time) or [`key::FIXED`] plus the light's key (tests
 /// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
 #[inline(always)]
-pub(crate) fn add_light<T: Lane, const K: u32>(
-    pre: &Prepared,
+pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     light: &LightPlan,
     at: &At<T>,
     vis: Option<T>,
     sums: &mut Sums<T>,
-) {
+) -> Option<Highlight<T>> {
     let k = if K & key::FIXED != 0 { K } else { light.key };
     if k & key::OFF != 0 {
-        return;
+        return None;
     }
     let zero = T::splat(0.0);
     let spec = k & key::SPECULAR != 0;
@@ -393,12 +395,55 @@ pub(crate) fn add_light<T: Lane, const K: u32>(
     let diffuse = T::select(lit, ndl, zero);
     sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
     if spec {
-        let mut s = y.pow_sq(&pre.front.exponent);
-        if (K & key::FIXED == 0 || K & key::BACK != 0) && pre.back_exponent {
-            s = T::select(at.back, y.pow_sq(&pre.back.exponent), s);
-        }
-        let s = T::select(lit, s, zero);
-        sums.specular = Vec3x::splat(light.specular).scale_add(wv * s, sums.specular);
+        Some(Highlight {
+            y,
+            weight: T::select(lit, wv, zero),
+            color: light.specular,
+        })
+    } else {
+        None
+    }
+}
+
+/// A light's specular term, computed up to the `pow`: `weight · color · y^(n/2)` is still to be
+/// added (by [`add_highlight`]). Splitting it off lets a kernel start the next light's geometry
+/// before this light's `pow`, whose chain of products is the end of a long dependency chain.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Highlight<T: Lane> {
+    /// The squared specular cosine.
+    y: T,
+    /// `f_att · spot · visibility`, or 0 where the gate `N·L > 0` is closed.
+    weight: T,
+    /// The light's specular color.
+    color: Vec3,
+}
+
+/// Adds a [`Highlight`] to `sums`: `weight · color · y^(n/2)` (front or back exponent).
+#[inline(always)]
+pub(crate) fn add_highlight<T: Lane, const K: u32>(
+    pre: &Prepared,
+    at: &At<T>,
+    h: Highlight<T>,
+    sums: &mut Sums<T>,
+) {
+    let mut s = h.y.pow_sq(&pre.front.exponent);
+    if (K & key::FIXED == 0 || K & key::BACK != 0) && pre.back_exponent {
+        s = T::select(at.back, h.y.pow_sq(&pre.back.exponent), s);
+    }
+    sums.specular = Vec3x::splat(h.color).scale_add(h.weight * s, sums.specular);
+}
+
+/// Adds one light's contribution to `sums`: [`add_light_deferred`], then its highlight.
+#[inline(always)]
+pub(crate) fn add_light<T: Lane, const K: u32>(
+    pre: &Prepared,
+    light: &LightPlan,
+    at: &At<T>,
+    vis: Option<T>,
+    sums: &mut Sums<T>,
+) {
+    if let Some(h) = add_light_deferred::<T, K>(light, at, vis, sums) {
+        add_highlight::<T, K>(pre, at, h, sums);
     }
 }
 
