@@ -144,7 +144,8 @@ trait Sink {
 }
 
 /// Writes `v` at `at` into three slices.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn put3<L: Lane, const FULL: bool>(out: &mut [&mut [f32]; 3], at: usize, v: Vec3x<L>) {
     let [x, y, z] = out;
     if FULL {
@@ -318,7 +319,8 @@ fn get<L: Lane, const FULL: bool>(src: &[f32], at: usize) -> L {
     }
 }
 
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn get3<L: Lane, const FULL: bool>(src: [&[f32]; 3], at: usize) -> Vec3x<L> {
     Vec3x::new(
         get::<L, FULL>(src[0], at),
@@ -328,7 +330,8 @@ fn get3<L: Lane, const FULL: bool>(src: [&[f32]; 3], at: usize) -> Vec3x<L> {
 }
 
 /// Loads and starts lane group `at`.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> At<L> {
     begin(
         pre,
@@ -337,7 +340,8 @@ fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> A
     )
 }
 
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn albedo<L: Lane, const FULL: bool>(s: &Surfaces, at: usize) -> Vec3x<L> {
     match s.albedo {
         Some(a) => get3::<L, FULL>(a, at),
@@ -345,7 +349,8 @@ fn albedo<L: Lane, const FULL: bool>(s: &Surfaces, at: usize) -> Vec3x<L> {
     }
 }
 
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn visibility<L: Lane, const FULL: bool>(s: &Surfaces, light: usize, at: usize) -> Option<L> {
     let v = s.visibility?;
     Some(get::<L, FULL>(v.get(light)?, at))
@@ -364,7 +369,8 @@ fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> 
 /// One light for one lane group, through the kernel specialized for the light's key where
 /// there is one (the common kinds of light; any other goes through the kernel that tests the key
 /// at run time). A branch per light and group, always the same way for the same light.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn light_kernel<L: Lane>(
     pre: &Prepared,
     light: &LightPlan,
@@ -391,8 +397,9 @@ fn light_kernel<L: Lane>(
     )
 }
 
-/// Every lane group through `plans` with the kernel `K`: the full groups, then the tail.
-#[inline(always)]
+/// Every lane group through `plans` with the kernel `K`: the full groups, then the tail. Not
+/// inlined: each kernel is a function of its own (and, unoptimized, a stack frame of its own).
+#[inline(never)]
 fn all_lights<L: Lane, S: Sink, const K: u32>(
     pre: &Prepared,
     plans: &[LightPlan],
@@ -425,7 +432,8 @@ fn all_lights<L: Lane, S: Sink, const K: u32>(
 }
 
 /// Lane group `at` through `plans` with the kernel `K` (`FULL`: all its lanes exist).
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
     pre: &Prepared,
     plans: &[LightPlan],

@@ -59,7 +59,9 @@ impl NormalMatrix {
         );
         let det = d.x_axis.dot(cof.x_axis);
         let hadamard = d.x_axis.length() * d.y_axis.length() * d.z_axis.length();
-        if !(det.abs() > hadamard * SINGULAR) {
+        // NaN-safe: a NaN determinant is no more a valid one than a zero one.
+        let regular = det.abs() > hadamard * SINGULAR;
+        if !regular {
             return Err(Error::SingularMatrix);
         }
         let signed = if det < 0.0 { -cof } else { cof };

@@ -112,7 +112,8 @@ fn horner<T: Lane>(x: T, c: &[f32]) -> T {
 ///
 /// Generic over every lane type, `f32` included, so the polynomial can be checked one lane at a
 /// time; the SIMD lane types' [`Lane::pow`] is this function.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
     match n.integer {
@@ -124,7 +125,8 @@ pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
 /// `y^(n/2)` for `y >= 0`, i.e. `x^n` given `y = x²`: for integer `n`, `y^(n/2)` by squaring
 /// when `n` is even and `y^((n-1)/2) · √y` when it is odd; otherwise `2^((n/2)·log2 y)`. The
 /// SIMD lanes' [`Lane::pow_sq`].
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
 pub fn pow_sq<T: Lane>(y: T, n: &Exponent) -> T {
     match n.integer {
@@ -138,7 +140,8 @@ pub fn pow_sq<T: Lane>(y: T, n: &Exponent) -> T {
 /// (so powers of two, the usual shininess, are a plain run of products), the bits above it a
 /// second. Every branch tests `k` alone, so for a batch's uniform exponent each goes the same
 /// way every time.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn pow_int<T: Lane>(x: T, k: u8) -> T {
     if k == 0 {
         return T::splat(1.0);
@@ -166,7 +169,8 @@ fn pow_int<T: Lane>(x: T, k: u8) -> T {
 /// as `log2 x <= -126`, so `n·log2 x` clamps to about `-127` and the result is `0` or below
 /// `2⁻¹²⁵`, within `2⁻¹²⁴` of the true `x^n <= x`. Smaller exponents make tiny bases count
 /// (`(10⁻⁴⁰)^0.01 ≈ 0.4`), so they take the exact split and the explicit zero.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn pow_poly<T: Lane>(x: T, n: f32) -> T {
     if n >= 1.0 {
         let (t, e) = x.split_exponent_normal();
@@ -178,7 +182,8 @@ fn pow_poly<T: Lane>(x: T, n: f32) -> T {
 }
 
 /// `2^(n·log2 x)` for `x = (1 + t)·2^e`.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     let log2x = t.mul_add(horner(t, &LOG2_P), e);
     // Clamp into [-127, 128] with the operand order that keeps NaN.

@@ -206,11 +206,9 @@ impl LightPlan {
             Source::Directional(d) => {
                 let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
                 p.at = l;
-                if let Eye::Infinite(v) = pre.eye {
-                    if !pre.phong {
-                        p.h = crate::half_vector(l, v);
-                        k |= key::HALF;
-                    }
+                if let (Eye::Infinite(v), false) = (pre.eye, pre.phong) {
+                    p.h = crate::half_vector(l, v);
+                    k |= key::HALF;
                 }
                 // -L·S is the same everywhere: fold the spot factor into the colors.
                 if k & key::CONE != 0 {
@@ -241,7 +239,8 @@ impl LightPlan {
 
 /// The spot factor for `c = -L·S`: `max(c, 0)^e` inside the cone (`c >= cos_cutoff`, the edge
 /// inside), 0 outside; times `smoothstep(cos_cutoff, cos_inner, c)` for a smooth edge.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn cone_factor<T: Lane>(p: &LightPlan, k: u32, c: T) -> T {
     let zero = T::splat(0.0);
     let (_, cos_cutoff, inv_width) = p.cone;
@@ -293,7 +292,8 @@ impl<T: Lane> Sums<T> {
 }
 
 /// Starts a lane group at positions `p` with normals `n` (used as given, not normalized).
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> {
     let zero = T::splat(0.0);
     let (v, facing) = match pre.eye {
@@ -326,7 +326,8 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 ///
 /// `K` is `0` (test the light's key at run time) or [`key::FIXED`] plus the light's key (tests
 /// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     light: &LightPlan,
     at: &At<T>,
@@ -419,7 +420,8 @@ pub(crate) struct Highlight<T: Lane> {
 }
 
 /// Adds a [`Highlight`] to `sums`: `weight · color · y^(n/2)` (front or back exponent).
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn add_highlight<T: Lane, const K: u32>(
     pre: &Prepared,
     at: &At<T>,
@@ -434,7 +436,8 @@ pub(crate) fn add_highlight<T: Lane, const K: u32>(
 }
 
 /// Adds one light's contribution to `sums`: [`add_light_deferred`], then its highlight.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn add_light<T: Lane, const K: u32>(
     pre: &Prepared,
     light: &LightPlan,
@@ -462,7 +465,8 @@ fn blinn_sq<T: Lane>(nu: T, u2: T) -> T {
 }
 
 /// Phong's `R·V = 2 (N·L)(N·V) - L·V`, without forming `R`.
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
     (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
 }
@@ -470,7 +474,8 @@ fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
 /// The material applied to the sums: `(primary, secondary)` with
 /// `primary = emissive + (I_a + A) ∘ ambient ∘ albedo + D ∘ diffuse ∘ albedo` and
 /// `secondary = S ∘ specular` (GL's separate specular color).
-#[inline(always)]
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn finish<T: Lane>(
     pre: &Prepared,
     at: &At<T>,

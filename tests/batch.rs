@@ -1,6 +1,8 @@
 //! The batch kernels against `shade_point`, for every lane type: the documented bound, lane
 //! independence, and errors before anything is written.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use glam::Vec3;

@@ -1,7 +1,7 @@
 //! The lecture's worked examples and the geometric facts it states (pages 15-23).
 
 use approx::assert_relative_eq;
-use glam::{Affine3A, DVec3, Mat3, Mat4, Quat, Vec3};
+use glam::{Affine3A, Mat3, Mat4, Quat, Vec3};
 use phong::strategies::unit_vector;
 use phong::{Attenuation, Error, NormalMatrix, half_vector, reflect};
 use proptest::prelude::*;
@@ -176,9 +176,7 @@ fn normal_matrix_handles_mirrors_affine_and_mat4() {
     assert_eq!(from_affine, from_mat3);
     assert_eq!(from_mat4, from_mat3);
     let n = Vec3::new(0.3, -0.4, 0.5).normalize();
-    let exact =
-        (DVec3::from(Mat3::from(a.matrix3).as_dmat3().inverse().transpose() * n.as_dvec3()))
-            .normalize();
+    let exact = (Mat3::from(a.matrix3).as_dmat3().inverse().transpose() * n.as_dvec3()).normalize();
     assert!((from_affine.transform(n).as_dvec3() - exact).length() < 1e-6);
     assert_eq!(from_affine.transform(Vec3::ZERO), Vec3::ZERO);
 }

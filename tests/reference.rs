@@ -6,6 +6,8 @@
 //! evaluated exactly with every cosine moved by at most `2⁻¹⁹` (scaled by the lengths involved),
 //! `S` the sum of the magnitudes of the terms.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::{excess, reference};

@@ -22,6 +22,7 @@
 //! both sides of every discontinuity that close. A correct `f32` result lies in the interval
 //! widened by a few ulps of the magnitude `S` (the sum of the magnitudes of the terms).
 
+#![allow(clippy::needless_range_loop)]
 #![allow(dead_code)]
 
 use glam::{DVec3, Vec3};
