@@ -206,6 +206,136 @@ fn workload(c: &mut Criterion) {
     group(c, "shade/1M/n=32", 1_048_576, 32.0, false);
 }
 
+/// What each option past plain Blinn-Phong costs, on the same 16k points and 4 lights.
+fn options(c: &mut Criterion) {
+    let count = 16_384;
+    let pts = Points::new(count);
+    let base = lights();
+    let m = material(32.0);
+    let surf = pts.surfaces();
+    let ones = vec![1.0f32; count];
+    let vis: Vec<&[f32]> = (0..base.len()).map(|_| ones.as_slice()).collect();
+    let mut out = out_buffers(count);
+    let mut second = out_buffers(count);
+    let mut g = c.benchmark_group("options/16k");
+    g.throughput(Throughput::Elements((count * base.len()) as u64));
+    let spot = phong::Spot::from_degrees(-Vec3::Y, 60.0, 8.0).unwrap();
+    let variants: Vec<(&str, Vec<Light>, Box<dyn Fn(Scene) -> Scene>)> = vec![
+        ("Blinn-Phong (plain)", base.clone(), Box::new(|s| s)),
+        (
+            "Phong",
+            base.clone(),
+            Box::new(|s| Scene {
+                specular: phong::Specular::Phong,
+                ..s
+            }),
+        ),
+        (
+            "normalized Blinn-Phong",
+            base.clone(),
+            Box::new(|s| Scene {
+                specular: phong::Specular::NormalizedBlinnPhong,
+                ..s
+            }),
+        ),
+        (
+            "spot (GL)",
+            base.iter().map(|l| l.with_spot(spot)).collect(),
+            Box::new(|s| s),
+        ),
+        (
+            "spot, smooth edge",
+            base.iter()
+                .map(|l| l.with_spot(spot).with_smooth_edge(0.8))
+                .collect(),
+            Box::new(|s| s),
+        ),
+        (
+            "windowed falloff",
+            base.iter()
+                .map(|l| Light {
+                    attenuation: Attenuation::windowed(8.0).unwrap(),
+                    ..*l
+                })
+                .collect(),
+            Box::new(|s| s),
+        ),
+        (
+            "unclamped (GL) attenuation",
+            base.iter()
+                .map(|l| Light {
+                    attenuation: Attenuation::unclamped(1.0, 0.09, 0.032).unwrap(),
+                    ..*l
+                })
+                .collect(),
+            Box::new(|s| s),
+        ),
+        (
+            "per-light ambient",
+            base.iter()
+                .map(|l| l.with_ambient(Vec3::splat(0.05)))
+                .collect(),
+            Box::new(|s| s),
+        ),
+        (
+            "two-sided, back material",
+            base.clone(),
+            Box::new(|s| Scene {
+                two_sided: true,
+                back: Some(material(8.0)),
+                ..s
+            }),
+        ),
+        (
+            "directional lights, infinite viewer",
+            base.iter()
+                .map(|l| match l.source {
+                    phong::Source::Point(p) => Light::directional(p, l.diffuse),
+                    _ => *l,
+                })
+                .collect(),
+            Box::new(|s| Scene {
+                viewer: Viewer::Infinite(Vec3::Z),
+                ..s
+            }),
+        ),
+    ];
+    for (name, lights, f) in &variants {
+        let scene = f(Scene {
+            ambient: Vec3::splat(0.2),
+            ..Scene::new(lights, Viewer::Local(EYE))
+        });
+        g.bench_function(*name, |b| {
+            b.iter(|| {
+                let [r, gg, bb] = &mut out;
+                batch::shade(&scene, &m, black_box(&surf), [r, gg, bb]).unwrap()
+            })
+        });
+    }
+    let scene = Scene {
+        ambient: Vec3::splat(0.2),
+        ..Scene::new(&base, Viewer::Local(EYE))
+    };
+    let with_vis = Surfaces {
+        visibility: Some(&vis),
+        ..surf
+    };
+    g.bench_function("visibility", |b| {
+        b.iter(|| {
+            let [r, gg, bb] = &mut out;
+            batch::shade(&scene, &m, black_box(&with_vis), [r, gg, bb]).unwrap()
+        })
+    });
+    g.bench_function("separate specular (shade_split)", |b| {
+        b.iter(|| {
+            let [r, gg, bb] = &mut out;
+            let [r2, g2, b2] = &mut second;
+            batch::shade_split(&scene, &m, black_box(&surf), [r, gg, bb], [r2, g2, b2]).unwrap()
+        })
+    });
+    g.finish();
+}
+
 fn micro(c: &mut Criterion) {
     let count = 16_384;
     let pts = Points::new(count);
@@ -244,5 +374,5 @@ fn micro(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, workload, micro);
+criterion_group!(benches, workload, options, micro);
 criterion_main!(benches);

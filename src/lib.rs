@@ -1,4 +1,185 @@
-//! Shading math: the local illumination model, scalar and SIMD.
+//! Shading math: the local illumination model of the classic lecture (MIT 6.837, lecture 5),
+//! scalar and SIMD, `no_std`, exact enough to serve as a test oracle.
+//!
+//! Emissive, ambient, Lambert diffuse, Phong and Blinn-Phong specular, the reflection vector
+//! `R`, the half-vector `H`, distance attenuation, colored lights, normals under the inverse
+//! transpose, in OpenGL's general form (per-term material and light colors, spot cones,
+//! two-sided lighting, a separate specular color), plus a few models past the lecture and GL.
+//! One formula, written once over a lane type, serves [`shade_point`] (one point, `f32`) and
+//! [`batch::shade`] (structure-of-arrays slices over `wide`'s SIMD lanes).
+//!
+#![doc = concat!("![The chart of lit spheres: rows vary k_s from 0 to 1, columns the shininess n from 1 to 128](data:image/png;base64,", include_str!("../docs/spheres-small.b64"), ")")]
+//!
+//! *Rows: `k_s` = 0, 0.25, 0.5, 0.75, 1. Columns: shininess `n` = 1, 4, 10, 30, 80, 128. One
+//! warm point light and a cool ambient; `cargo run --release --example spheres`.*
+//!
+//! # The equation
+//!
+//! For a point `p` with normal `N`, per color channel (`∘` is the per-channel product):
+//!
+//! ```text
+//! I = I_e + I_a ∘ M_a ∘ C_d
+//!   + Σ_lights f_att(d) · spot · [ I_a,l ∘ M_a ∘ C_d                      ambient    (page 5)
+//!                                + I_d,l ∘ M_d ∘ C_d · max(N·L, 0)         Lambert    (pages 9-10)
+//!                                + gate · I_s,l ∘ M_s · max(N·H, 0)^n ]    Blinn-Phong (pages 13-17)
+//! ```
+//!
+//! with `gate = (N·L > 0)` (no highlight on a face turned from the light), `H = (L + V)/|L + V|`
+//! (or Phong's `max(R·V, 0)^n` with `R = 2 N (N·L) - L`, pages 12-16), `f_att` the light's
+//! [`Attenuation`] (page 18: `min(1/(c1 + c2 d + c3 d²), 1)`), `spot` its cone factor, `M_*`
+//! the [`Material`]'s colors and `C_d` the per-point albedo. The lecture's page-19 aggregate
+//! `I_λ = I_aλ k_a C_dλ + f_att I_lλ [k_d C_dλ (N·L) + k_s (N·H)^n]` is the special case
+//! [`Material::from_coefficients`] + [`Light::point`]. Output is linear and unclamped.
+//!
+//! # Conventions
+//!
+//! - **Every direction points away from the surface**: `L` toward the light, `V` toward the
+//!   viewer, `N` the outward unit normal. A [`Source::Directional`] vector points *toward* the
+//!   light, as OpenGL's `GL_POSITION` with `w = 0` does.
+//! - [`reflect`]`(l, n)` is the lecture's `R = 2 N (N·L) - L`. **glam's** [`glam::Vec3::reflect`]
+//!   takes the incident direction instead: `reflect(l, n) == (-l).reflect(n)`.
+//! - Normals are used as given (pass unit normals; OpenGL does not normalize them either).
+//!   [`NormalMatrix`] transforms and renormalizes them.
+//! - Degenerate geometry has defined answers: `L + V = 0` gives `H = 0` (no highlight); a light
+//!   at the surface point has no direction (`L = 0`, so only its ambient term, at `f_att(0)`);
+//!   an eye at the point gives `V = 0`; a singular matrix is an [`Error`], never a NaN normal.
+//!
+//! # Quick start
+//!
+//! ```
+//! use phong::glam::Vec3;
+//! use phong::{Attenuation, Light, Material, Scene, Viewer};
+//!
+//! let lights = [Light::point(Vec3::new(2.0, 2.0, 2.0), Vec3::ONE, Attenuation::new(1.0, 0.09, 0.032)?)];
+//! let scene = Scene { ambient: Vec3::splat(0.2), ..Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0))) };
+//! let material = Material::from_coefficients(Vec3::new(0.8, 0.2, 0.1), 0.1, 0.7, 0.5, 32.0);
+//! scene.validate()?;
+//! material.validate()?;
+//!
+//! // One point...
+//! let c = phong::shade_point(&scene, &material, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+//!
+//! // ... or many, as structure-of-arrays slices, on SIMD lanes.
+//! let (px, py, pz) = ([0.0, 0.5], [0.0, 0.0], [0.0, 0.0]);
+//! let (nx, ny, nz) = ([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]);
+//! let mut out = [[0.0f32; 2]; 3];
+//! let surfaces = phong::batch::Surfaces::new([&px, &py, &pz], [&nx, &ny, &nz]);
+//! let [r, g, b] = &mut out;
+//! phong::batch::shade(&scene, &material, &surfaces, [r, g, b])?;
+//! assert!((out[0][0] - c.x).abs() <= 1e-5 * c.x.max(1.0));
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! # Accuracy
+//!
+//! - [`shade_point`] is the reference: correctly rounded `sqrt` and division, `libm::powf`. Each
+//!   channel lies within `2⁻¹⁹ · S` of the model evaluated exactly with every cosine (`N·L`,
+//!   `N·H` or `R·V`, `-L·S`, `N·V`) and distance moved by at most `2⁻¹⁹` (relative), `S` the sum
+//!   of the magnitudes of the terms added. The cosine part matters only where the model is
+//!   ill-conditioned: `x^n` amplifies a cosine's error `n` times (at `n = 128` a plain
+//!   evaluation is off by up to about 300 ulps of `S`, the best any `f32` evaluation can do).
+//!   `tests/reference.rs` checks this against an `f64` transcription over the whole domain.
+//! - The SIMD lanes compute **bit-identical geometry** (every operation but `pow` is IEEE and
+//!   the same in every lane type: see [`lanes`]), so they make the same decisions at every
+//!   discontinuity (the gate, the cone edge, the facing test) and differ from [`shade_point`]
+//!   only by [`pow`]'s polynomial: at most `2⁻¹⁶ · S` per channel, anywhere in the valid domain
+//!   (15 times inside the `1e-4 · max(1, |c|)` that OpenGL parity asks). `f32` lanes are
+//!   bit-identical to [`shade_point`].
+//! - `ACCURACY.md` has the measured errors of every term and lane type
+//!   (`cargo run --release --example accuracy`).
+//!
+//! # Choosing a lane type
+//!
+//! [`batch::shade`] picks [`lanes::Widest`] for the build: `f32x16` on x86 (measured fastest
+//! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` elsewhere. Compile with
+//! `-C target-cpu=native` (or the target features of your deployment) to get AVX2 or AVX-512:
+//! the crate has no run-time dispatch. [`batch::shade_lanes`] takes the lane type explicitly:
+//! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
+//! 128-bit SIMD (SSE, NEON, WASM `simd128`), `f32x8` for AVX2, `f32x16` for AVX-512. Every lane
+//! type gives results within the bound above; the choice is speed and code size only.
+//!
+//! # Features and `no_std`
+//!
+//! The crate is `#![no_std]` and never allocates; nothing in it panics (checked at link time for
+//! `thumbv7em-none-eabihf` by `ci/nopanic`), and it has no `unsafe`.
+//!
+//! | feature | default | what it adds | needs |
+//! | --- | --- | --- | --- |
+//! | `std` | no | float functions from `std` instead of `libm` | `std` |
+//! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
+//! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
+//! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`], [`Material`], [`Light`] | |
+//!
+//! # Bad input
+//!
+//! Parameters (scene, material, lights, coefficients, matrices, slice lengths) are checked, and a
+//! bad one is an [`Error`] before anything is written. Per-point data (positions, normals,
+//! albedo, visibility) is not checked, which would cost a pass over the input; lanes are
+//! independent, so a bad point spoils only its own output, and every other output is
+//! bit-identical to a run without it.
+//!
+//! | input | function | result |
+//! | --- | --- | --- |
+//! | NaN or ±∞ in a scene, light or material parameter | `validate`, `batch::*` | [`Error::NotFinite`] naming it |
+//! | ... the same, unvalidated | [`shade_point`] | unspecified values, no panic |
+//! | NaN or ±∞ in a position, normal, albedo, visibility | `batch::*`, [`shade_point`] | that point's output only (NaN or meaningless) |
+//! | zero normal | `batch::*`, [`shade_point`] | emission and ambient only (`N·L = 0`: no diffuse, gate closed) |
+//! | zero light or viewer direction, zero spot axis | `validate`, `batch::*`, [`Spot::from_degrees`] | [`Error::ZeroVector`] |
+//! | `l + v = 0` | [`half_vector`], the shading | `Vec3::ZERO`: no highlight |
+//! | light at the surface point | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
+//! | eye at the surface point | the shading | `V = 0` |
+//! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice; nothing written |
+//! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
+//! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |
+//! | all-zero coefficients | the same | [`Error::ZeroAttenuation`] |
+//! | range or radius not finite and positive | [`Attenuation::for_range`], [`Attenuation::windowed`] | [`Error::OutOfRange`], [`Error::NotFinite`] |
+//! | shininess or spot exponent outside `[0, 128]` | `validate`, `batch::*` | [`Error::OutOfRange`] |
+//! | spot cutoff outside `[0°, 90°]` (`cos_cutoff` outside `[0, 1]`) | [`Spot::from_degrees`], `validate` | [`Error::OutOfRange`] (GL's 180° is `spot: None`) |
+//! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate` | [`Error::EmptySpotEdge`] |
+//! | singular matrix (`|det| <= 2⁻²⁰ Π|columns|`) | [`NormalMatrix::from_mat3`] etc. | [`Error::SingularMatrix`] |
+//! | non-finite matrix, or cofactors that overflow | the same | [`Error::NonFiniteMatrix`] |
+//! | zero normal | [`NormalMatrix::transform`], [`batch::transform_normals`] | `Vec3::ZERO` |
+//! | negative or non-finite distance | [`Attenuation::factor`] | unspecified value, no panic |
+//!
+//! For valid parameters and finite per-point data whose magnitudes (coordinates, colors, albedo)
+//! stay at most `2²⁰`, with normals no longer than 1 and unclamped attenuation only with
+//! `c1 >= 2⁻²⁰`, every output is finite (and non-negative when every color is).
+//!
+//! # Porting OpenGL 1.x/2.x lighting
+//!
+//! OpenGL 2.1's fixed-function lighting (§2.14.1) is reproduced term for term. GL lights in eye
+//! space; so does this crate if you give it eye-space inputs (or any one space, consistently).
+//! GL transforms a light's position and spot direction by the modelview matrix current **at the
+//! `glLight` call**: do the same when you build the [`Light`]
+//! (`modelview.transform_point3(p)` for `w = 1`, `modelview.transform_vector3(d)` for `w = 0`
+//! and for the spot direction), and transform normals with [`NormalMatrix::from_mat4`]`(modelview)`.
+//!
+//! | OpenGL | default | here |
+//! | --- | --- | --- |
+//! | `glLightModel(GL_LIGHT_MODEL_AMBIENT)` | `(0.2, 0.2, 0.2)` | [`Scene::ambient`] |
+//! | `glLightModel(GL_LIGHT_MODEL_LOCAL_VIEWER)` | `GL_FALSE` | [`Scene::viewer`]: `Viewer::Infinite(Vec3::Z)` (false), `Viewer::Local(Vec3::ZERO)` (true) |
+//! | `glLightModel(GL_LIGHT_MODEL_TWO_SIDE)` | `GL_FALSE` | [`Scene::two_sided`] (facing decided by `N·V`, not by winding) |
+//! | `glLightModel(GL_LIGHT_MODEL_COLOR_CONTROL)` | `GL_SINGLE_COLOR` | [`shade_point`], [`batch::shade`]; `GL_SEPARATE_SPECULAR_COLOR`: [`shade_point_split`], [`batch::shade_split`] |
+//! | `glLight(GL_AMBIENT)` | `(0, 0, 0)` | [`Light::ambient`] |
+//! | `glLight(GL_DIFFUSE)` | `(1, 1, 1)` light 0, else `0` | [`Light::diffuse`] |
+//! | `glLight(GL_SPECULAR)` | `(1, 1, 1)` light 0, else `0` | [`Light::specular`] |
+//! | `glLight(GL_POSITION)` | `(0, 0, 1, 0)` | [`Light::source`]: `w ≠ 0`: `Source::Point(xyz / w)`; `w = 0`: `Source::Directional(xyz)` |
+//! | `glLight(GL_SPOT_DIRECTION)` | `(0, 0, -1)` | [`Spot::direction`] |
+//! | `glLight(GL_SPOT_EXPONENT)` | `0` | [`Spot::exponent`] |
+//! | `glLight(GL_SPOT_CUTOFF)` | `180` | `180`: `spot: None`; `0`-`90`: [`Spot::from_degrees`] |
+//! | `glLight(GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION)` | `1, 0, 0` | [`Attenuation::unclamped`]`(k0, k1, k2)` (positional lights only, as in GL) |
+//! | `glMaterial(GL_AMBIENT)` | `(0.2, 0.2, 0.2)` | [`Material::ambient`] |
+//! | `glMaterial(GL_DIFFUSE)` | `(0.8, 0.8, 0.8)` | [`Material::diffuse`] |
+//! | `glMaterial(GL_AMBIENT_AND_DIFFUSE)` | | both |
+//! | `glMaterial(GL_SPECULAR)` | `(0, 0, 0)` | [`Material::specular`] |
+//! | `glMaterial(GL_EMISSION)` | `(0, 0, 0)` | [`Material::emissive`] |
+//! | `glMaterial(GL_SHININESS)` | `0` | [`Material::shininess`] |
+//! | `glMaterial(GL_FRONT / GL_BACK, ...)` | | the `material` argument / [`Scene::back`] |
+//! | `glColorMaterial(GL_AMBIENT_AND_DIFFUSE)` | | material ambient = diffuse = `1`, vertex color as the per-point albedo |
+//! | `glEnable(GL_NORMALIZE)` | off | [`NormalMatrix::transform`] normalizes; without it, pass `M⁻ᵀ n` as you have it |
+//!
+//! [`Material::GL_DEFAULT`] is GL's default material. Not modelled: alpha (GL takes it from the
+//! diffuse material), and GL's clamping of the lit color to `[0, 1]` (clamp the output yourself).
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]

@@ -1,0 +1,505 @@
+//! OpenGL 2.1 fixed-function parity (§2.14.1) and the models past the lecture.
+//!
+//! The property tests compare `shade_point` and `batch::shade` with the `f64` transcription of
+//! the GL equation in `tests/common/mod.rs` over GL's whole parameter space: positional and
+//! directional lights, spot cones (inside, outside, smooth), per-light ambient, signed colors,
+//! shininess 0-128, up to 8 lights, both viewers, two-sided lighting with a back material.
+//! Tolerance: the documented bounds (`2⁻¹⁹ S` for `shade_point`, plus `2⁻¹⁶ S` for the SIMD
+//! lanes), and, as the issue states it, `1e-4 · max(1, |c|)`, which those imply wherever
+//! `S <= max(1, |c|)`.
+//!
+//! The example tests pin down GL's conventions one at a time.
+
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+
+use approx::assert_relative_eq;
+use glam::Vec3;
+use phong::batch::{self, Surfaces};
+use phong::strategies::{SceneSpec, scene_with, signed_color, surface_point, surfaces};
+use phong::{
+    Attenuation, Error, Light, Material, Param, Scene, Source, Specular, Spot, SpotEdge, Viewer,
+};
+use proptest::prelude::*;
+
+/// The strategies' scenes restricted to what OpenGL 2.1 has: hard spot edges, polynomial
+/// attenuation, Blinn-Phong; GL's viewers (eye at the origin, or `(0, 0, 1)`).
+fn gl_scene() -> impl Strategy<Value = SceneSpec> {
+    (scene_with(1..=8, signed_color()), any::<bool>()).prop_map(|(mut s, local)| {
+        s.specular = Specular::BlinnPhong;
+        s.viewer = if local {
+            Viewer::Local(Vec3::ZERO)
+        } else {
+            Viewer::Infinite(Vec3::Z)
+        };
+        for l in &mut s.lights {
+            l.spot_edge = SpotEdge::Hard;
+            if l.attenuation.radius().is_some() {
+                l.attenuation = Attenuation::unclamped(1.0, 0.05, 0.01).unwrap();
+            }
+            // GL's scenes live in eye space, in front of the viewer.
+            if let Source::Point(p) = &mut l.source {
+                p.z -= 5.0;
+            }
+        }
+        s
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn shade_point_matches_the_gl_equation(s in gl_scene(), (p, n, albedo) in surface_point()) {
+        let p = p - Vec3::Z * 5.0;
+        let scene = s.scene();
+        let (prim, sec) = phong::shade_point_split(&scene, &s.material, p, n, albedo);
+        let r = common::reference(&scene, &s.material, p, n, albedo, None, 32.0);
+        for c in 0..3 {
+            prop_assert!(common::excess(prim[c], r.primary[c], r.magnitude[c]) <= 32.0);
+            prop_assert!(common::excess(sec[c], r.secondary[c], r.magnitude[c]) <= 32.0);
+            let total = f64::from(prim[c] + sec[c]);
+            let (lo, hi) = (r.total()[c].lo, r.total()[c].hi);
+            let tol = 1e-4 * total.abs().max(1.0);
+            prop_assert!(total >= lo - tol && total <= hi + tol);
+        }
+    }
+
+    #[test]
+    fn batch_matches_the_gl_equation((s, b) in gl_scene().prop_flat_map(|s| {
+        let k = s.lights.len();
+        (Just(s), surfaces(1..=40, k))
+    })) {
+        let scene = s.scene();
+        let n = b.len();
+        let mut b = b;
+        for z in &mut b.position[2] {
+            *z -= 5.0;
+        }
+        let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let [o0, o1, o2] = &mut out;
+        batch::shade(&scene, &s.material, &b.surfaces(None), [o0, o1, o2]).unwrap();
+        for i in 0..n {
+            let (p, nn, albedo) = b.point(i);
+            let r = common::reference(&scene, &s.material, p, nn, albedo, None, 32.0);
+            for c in 0..3 {
+                let tol = 32.0 + 256.0; // 2⁻¹⁹ S + 2⁻¹⁶ S, in units of 2⁻²⁴ S
+                prop_assert!(common::excess(out[c][i], r.total()[c], r.magnitude[c]) <= tol);
+                let got = f64::from(out[c][i]);
+                let t = 1e-4 * got.abs().max(1.0);
+                prop_assert!(got >= r.total()[c].lo - t && got <= r.total()[c].hi + t);
+            }
+        }
+    }
+}
+
+fn point_light(at: Vec3) -> Light {
+    Light::point(at, Vec3::ONE, Attenuation::NONE)
+}
+
+fn white_specular(n: f32) -> Material {
+    Material {
+        emissive: Vec3::ZERO,
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ZERO,
+        specular: Vec3::ONE,
+        shininess: n,
+    }
+}
+
+#[test]
+fn spot_cone_inside_outside_and_the_edge() {
+    // A 90° cone pointing down -z from the origin: its edge is the plane z = 0.
+    let spot = Spot::from_degrees(-Vec3::Z, 90.0, 0.0).unwrap();
+    assert_eq!(spot.cos_cutoff, 0.0);
+    let light = point_light(Vec3::ZERO).with_spot(spot);
+    let lights = [light];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 5.0, 0.0)));
+    let m = Material {
+        diffuse: Vec3::ONE,
+        ..white_specular(0.0)
+    };
+    let shade = |p: Vec3, n: Vec3| phong::shade_point(&scene, &m, p, n, Vec3::ONE);
+    // Inside: below the plane.
+    assert!(
+        shade(
+            Vec3::new(1.0, 0.0, -1.0),
+            Vec3::new(-1.0, 0.0, 1.0).normalize()
+        )
+        .x > 0.5
+    );
+    // Outside: above it.
+    assert_eq!(
+        shade(
+            Vec3::new(1.0, 0.0, 1.0),
+            Vec3::new(-1.0, 0.0, -1.0).normalize()
+        ),
+        Vec3::ZERO
+    );
+    // Exactly on the edge (-L·S = 0 = cos_cutoff): inside, as GL's `>=` says; with exponent 0
+    // the spot factor is 0^0 = 1, so the point is fully lit.
+    let edge = shade(Vec3::X, -Vec3::X);
+    assert_eq!(edge, Vec3::splat(2.0), "diffuse 1 + flat specular 1");
+    // An ulp outside the edge: dark.
+    let outside = shade(Vec3::new(1.0, 0.0, f32::EPSILON), -Vec3::X);
+    assert_eq!(outside, Vec3::ZERO);
+    // Batch and scalar agree on the edge.
+    let xs = [1.0f32, 1.0];
+    let zs = [0.0f32, f32::EPSILON];
+    let zero = [0.0f32; 2];
+    let nx = [-1.0f32; 2];
+    let mut out = [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]];
+    let [o0, o1, o2] = &mut out;
+    let s = Surfaces::new([&xs, &zero, &zs], [&nx, &zero, &zero]);
+    batch::shade(&scene, &m, &s, [o0, o1, o2]).unwrap();
+    assert_eq!([out[0][0], out[0][1]], [2.0, 0.0]);
+}
+
+#[test]
+fn spot_exponent_and_directional_spots() {
+    // GL: spot = max(-L·S, 0)^exponent inside the cone.
+    let s = Spot::from_degrees(-Vec3::Z, 60.0, 8.0).unwrap();
+    let lights = [point_light(Vec3::Z * 2.0).with_spot(s)];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    let m = Material {
+        diffuse: Vec3::ONE,
+        ..white_specular(1.0)
+    };
+    let m = Material {
+        specular: Vec3::ZERO,
+        ..m
+    };
+    let p = Vec3::new(1.0, 0.0, 0.0);
+    let n = Vec3::Z;
+    let d = (Vec3::Z * 2.0 - p).as_dvec3();
+    let cos = (-d.normalize()).dot(-glam::DVec3::Z); // -L·S
+    let want = cos.powi(8) * d.normalize().z; // spot · N·L
+    let got = phong::shade_point(&scene, &m, p, n, Vec3::ONE);
+    assert_relative_eq!(f64::from(got.x), want, max_relative = 1e-6);
+    // Cones apply to directional lights too (GL), with -L = -direction.
+    let dl = Light::directional(Vec3::Z, Vec3::ONE)
+        .with_spot(Spot::from_degrees(Vec3::X, 30.0, 0.0).unwrap());
+    let lights = [dl];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    assert_eq!(
+        phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE),
+        Vec3::ZERO
+    );
+    let dl = Light::directional(Vec3::Z, Vec3::ONE)
+        .with_spot(Spot::from_degrees(-Vec3::Z, 30.0, 0.0).unwrap());
+    let lights = [dl];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    assert_eq!(
+        phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE),
+        Vec3::ONE
+    );
+}
+
+#[test]
+fn per_light_ambient_is_attenuated_and_spotted() {
+    let att = Attenuation::unclamped(0.5, 0.0, 0.25).unwrap();
+    let light = Light {
+        ambient: Vec3::new(0.2, 0.4, 0.8),
+        diffuse: Vec3::ZERO,
+        specular: Vec3::ZERO,
+        ..Light::point(Vec3::new(0.0, 0.0, 2.0), Vec3::ZERO, att)
+    };
+    let lights = [light];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::ZERO));
+    let m = Material {
+        ambient: Vec3::new(0.5, 0.5, 1.0),
+        ..white_specular(0.0)
+    };
+    // d = 2: 1 / (0.5 + 0.25 * 4) = 2/3, above 1/... and not clamped (GL).
+    let got = phong::shade_point(&scene, &m, Vec3::ZERO, -Vec3::Z, Vec3::new(1.0, 0.5, 1.0));
+    let f = 1.0 / 1.5;
+    assert_relative_eq!(
+        got,
+        Vec3::new(0.2 * 0.5, 0.4 * 0.5 * 0.5, 0.8) * f,
+        max_relative = 1e-6
+    );
+    // Unclamped: a close light brightens beyond its color.
+    let near = Attenuation::unclamped(0.25, 0.0, 0.0).unwrap();
+    assert_eq!(near.factor(0.0), 4.0);
+    assert_eq!(Attenuation::new(0.25, 0.0, 0.0).unwrap().factor(0.0), 1.0);
+}
+
+#[test]
+fn directional_lights_are_never_attenuated() {
+    let mut l = Light::directional(Vec3::Z, Vec3::ONE);
+    l.attenuation = Attenuation::new(10.0, 10.0, 10.0).unwrap();
+    let lights = [l];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    let m = Material {
+        diffuse: Vec3::ONE,
+        ..white_specular(0.0)
+    };
+    let m = Material {
+        specular: Vec3::ZERO,
+        ..m
+    };
+    assert_eq!(
+        phong::shade_point(&scene, &m, Vec3::splat(100.0), Vec3::Z, Vec3::ONE),
+        Vec3::ONE
+    );
+}
+
+#[test]
+fn shininess_zero_and_128() {
+    let lights = [point_light(Vec3::new(1.0, 0.0, 1.0))];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::new(-1.0, 0.0, 1.0)));
+    // n = 0: a flat specular of 1 wherever N·L > 0 (0^0 = 1), none where N·L <= 0.
+    let m = white_specular(0.0);
+    assert_eq!(
+        phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE),
+        Vec3::ONE
+    );
+    assert_eq!(
+        phong::shade_point(&scene, &m, Vec3::ZERO, -Vec3::Z, Vec3::ONE),
+        Vec3::ZERO
+    );
+    // n = 128 at the mirror direction (H = N): exactly 1.
+    let m = white_specular(128.0);
+    let got = phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert_relative_eq!(got, Vec3::ONE, max_relative = 4e-6);
+    // ... and off it, cos^128.
+    let n = Vec3::new(0.1, 0.0, 1.0).normalize();
+    let got = phong::shade_point(&scene, &m, Vec3::ZERO, n, Vec3::ONE);
+    assert_relative_eq!(
+        f64::from(got.x),
+        f64::from(n.z).powi(128),
+        max_relative = 1e-4
+    );
+}
+
+#[test]
+fn two_sided_lighting_flips_the_normal_and_takes_the_back_material() {
+    let lights = [point_light(Vec3::new(0.0, 0.0, -2.0))];
+    let front = Material {
+        diffuse: Vec3::new(1.0, 0.0, 0.0),
+        ..Material::GL_DEFAULT
+    };
+    let back = Material {
+        diffuse: Vec3::new(0.0, 1.0, 0.0),
+        ambient: Vec3::ZERO,
+        ..Material::GL_DEFAULT
+    };
+    let mut scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, -5.0)));
+    // The viewer and the light are behind the surface (N = +z): one-sided, it is dark.
+    let one = phong::shade_point(&scene, &front, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert_eq!(one, Vec3::ZERO);
+    scene.two_sided = true;
+    let two = phong::shade_point(&scene, &front, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert_eq!(two, Vec3::new(1.0, 0.0, 0.0), "lit with -N, front material");
+    scene.back = Some(back);
+    let two = phong::shade_point(&scene, &front, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert_eq!(two, Vec3::new(0.0, 1.0, 0.0), "lit with -N, back material");
+    // Front-facing points keep the front material.
+    let lights = [point_light(Vec3::new(0.0, 0.0, 2.0))];
+    let scene = Scene {
+        two_sided: true,
+        back: Some(back),
+        ..Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)))
+    };
+    let got = phong::shade_point(&scene, &front, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert_eq!(got, Vec3::new(1.0, 0.0, 0.0));
+}
+
+#[test]
+fn separate_specular_color() {
+    let lights = [point_light(Vec3::new(1.0, 1.0, 2.0))];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 3.0)));
+    let m = Material::from_coefficients(Vec3::new(0.9, 0.3, 0.1), 0.2, 0.6, 0.7, 20.0);
+    let (p, s) = phong::shade_point_split(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert!(
+        s.x > 0.0 && (s.x - s.y).abs() < 1e-7,
+        "white highlight: {s}"
+    );
+    assert_eq!(
+        p + s,
+        phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE)
+    );
+    let no_spec = Material {
+        specular: Vec3::ZERO,
+        ..m
+    };
+    assert_eq!(
+        phong::shade_point(&scene, &no_spec, Vec3::ZERO, Vec3::Z, Vec3::ONE),
+        p
+    );
+}
+
+#[test]
+fn normalized_blinn_phong_scales_the_highlight() {
+    let lights = [point_light(Vec3::new(1.0, 0.0, 1.0))];
+    let mut scene = Scene::new(&lights, Viewer::Local(Vec3::new(-0.5, 0.2, 1.0)));
+    for n in [0.0f32, 1.0, 10.0, 32.5, 128.0] {
+        let m = white_specular(n);
+        scene.specular = Specular::BlinnPhong;
+        let plain = phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+        scene.specular = Specular::NormalizedBlinnPhong;
+        let norm = phong::shade_point(&scene, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+        let k = (n + 8.0) / (8.0 * std::f32::consts::PI);
+        assert_relative_eq!(norm, plain * k, max_relative = 1e-6);
+    }
+}
+
+#[test]
+fn attenuation_for_range_reproduces_the_table() {
+    let rows = [
+        (7.0, 0.7, 1.8),
+        (13.0, 0.35, 0.44),
+        (20.0, 0.22, 0.20),
+        (32.0, 0.14, 0.07),
+        (50.0, 0.09, 0.032),
+        (65.0, 0.07, 0.017),
+        (100.0, 0.045, 0.0075),
+        (160.0, 0.027, 0.0028),
+        (200.0, 0.022, 0.0019),
+        (325.0, 0.014, 0.0007),
+        (600.0, 0.007, 0.0002),
+        (3250.0, 0.0014, 0.000007),
+    ];
+    for (r, l, q) in rows {
+        assert_eq!(
+            Attenuation::for_range(r).unwrap().coefficients(),
+            Some([1.0, l, q])
+        );
+    }
+    // Between rows: between the rows' coefficients, falling with range; outside: power laws.
+    let mut last = [1.0, f32::INFINITY, f32::INFINITY];
+    for i in 0..400 {
+        let r = 1.0 + i as f32 * 12.0;
+        let c = Attenuation::for_range(r).unwrap().coefficients().unwrap();
+        assert!(
+            c[1] < last[1] && c[2] < last[2],
+            "range {r}: {c:?} after {last:?}"
+        );
+        assert!(c.iter().all(|x| x.is_finite() && *x > 0.0));
+        last = c;
+    }
+    let mid = Attenuation::for_range(40.0)
+        .unwrap()
+        .coefficients()
+        .unwrap();
+    assert!(mid[1] < 0.14 && mid[1] > 0.09 && mid[2] < 0.07 && mid[2] > 0.032);
+    // At its range, a light is down to a few percent.
+    for r in [7.0f32, 50.0, 600.0] {
+        let f = Attenuation::for_range(r).unwrap().factor(r);
+        assert!((0.005..0.05).contains(&f), "range {r}: {f}");
+    }
+    for bad in [0.0, -1.0, f32::NAN, f32::INFINITY] {
+        assert!(Attenuation::for_range(bad).is_err());
+    }
+    assert!(Attenuation::for_range(1e-30).unwrap().factor(1.0) < 1e-20);
+}
+
+#[test]
+fn windowed_falloff() {
+    let a = Attenuation::windowed(10.0).unwrap();
+    assert_eq!(a.factor(0.0), 1.0);
+    assert_eq!(a.factor(10.0), 0.0);
+    assert_eq!(a.factor(1e6), 0.0);
+    let mut last = 1.0;
+    for i in 1..200 {
+        let d = i as f32 * 0.05;
+        let f = a.factor(d);
+        let (dd, r) = (f64::from(d), 10.0f64);
+        let exact = (1.0 - (dd / r).powi(4)).clamp(0.0, 1.0).powi(2) / (dd * dd + 1.0);
+        assert_relative_eq!(f64::from(f), exact, max_relative = 1e-5);
+        assert!(f <= last);
+        last = f;
+    }
+    for bad in [0.0, -1.0, f32::NAN, f32::INFINITY] {
+        assert!(Attenuation::windowed(bad).is_err());
+    }
+}
+
+#[test]
+fn smooth_spot_edge() {
+    let spot = Spot::from_degrees(-Vec3::Z, 40.0, 0.0).unwrap();
+    let inner = 20f32.to_radians().cos();
+    let light = point_light(Vec3::Z).with_spot(spot).with_smooth_edge(inner);
+    let lights = [light];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    let m = Material {
+        diffuse: Vec3::ONE,
+        ..white_specular(0.0)
+    };
+    let m = Material {
+        specular: Vec3::ZERO,
+        ..m
+    };
+    // Points on the plane z = 0 at angle θ from the axis, normals facing the light.
+    let at = |deg: f32| {
+        let p = Vec3::new(deg.to_radians().tan(), 0.0, 0.0);
+        let n = (Vec3::Z - p).normalize();
+        phong::shade_point(&scene, &m, p, n, Vec3::ONE).x
+    };
+    assert_relative_eq!(at(0.0), 1.0);
+    assert_relative_eq!(at(15.0), 1.0, max_relative = 1e-6);
+    assert_eq!(at(40.5), 0.0);
+    assert_eq!(at(60.0), 0.0);
+    let mut last = 1.0;
+    for i in 0..=40 {
+        let v = at(20.0 + i as f32 * 0.5);
+        assert!(v <= last + 1e-6 && (0.0..=1.0).contains(&v));
+        last = v;
+    }
+    let mid = at(30.0);
+    let c = f64::from(30f32.to_radians().cos());
+    let (c0, c1) = (f64::from(spot.cos_cutoff), f64::from(inner));
+    let t = (c - c0) / (c1 - c0);
+    assert_relative_eq!(f64::from(mid), t * t * (3.0 - 2.0 * t), max_relative = 1e-5);
+}
+
+#[test]
+fn new_parameters_are_validated() {
+    let p = |name| Param::new(name);
+    assert_eq!(
+        Spot::from_degrees(Vec3::Z, 91.0, 1.0),
+        Err(Error::OutOfRange {
+            param: p("spot.cutoff_degrees"),
+            value: 91.0,
+            min: 0.0,
+            max: 90.0
+        })
+    );
+    assert!(matches!(
+        Spot::from_degrees(Vec3::Z, 180.0, 1.0),
+        Err(Error::OutOfRange { .. })
+    ));
+    assert_eq!(
+        Spot::from_degrees(Vec3::ZERO, 10.0, 1.0),
+        Err(Error::ZeroVector(p("spot.direction")))
+    );
+    assert!(matches!(
+        Spot::from_degrees(Vec3::Z, 10.0, 129.0),
+        Err(Error::OutOfRange { .. })
+    ));
+    let l = point_light(Vec3::ZERO)
+        .with_spot(Spot::from_degrees(Vec3::Z, 30.0, 0.0).unwrap())
+        .with_smooth_edge(0.5);
+    assert_eq!(l.validate(), Err(Error::EmptySpotEdge { light: None }));
+    let lights = [point_light(Vec3::ZERO), l];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::Z));
+    assert_eq!(
+        scene.validate(),
+        Err(Error::EmptySpotEdge { light: Some(1) })
+    );
+    let e = scene.validate().unwrap_err().to_string();
+    assert!(e.contains("lights[1]"), "{e}");
+    let back = Material {
+        shininess: -1.0,
+        ..Material::GL_DEFAULT
+    };
+    let scene = Scene {
+        back: Some(back),
+        ..Scene::new(&lights[..1], Viewer::Infinite(Vec3::Z))
+    };
+    assert!(
+        matches!(scene.validate(), Err(Error::OutOfRange { param, .. }) if param.name == "scene.back.shininess")
+    );
+    assert!(Attenuation::unclamped(0.0, 0.0, 0.0) == Err(Error::ZeroAttenuation));
+}
