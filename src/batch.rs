@@ -1,5 +1,28 @@
 //! Shading many points at once: structure-of-arrays slices in, SIMD lanes inside.
 //!
+//! ```
+//! use phong::glam::Vec3;
+//! use phong::batch::{self, Surfaces};
+//! use phong::{Attenuation, Light, Material, Scene, Viewer};
+//!
+//! let lights = [Light::point(Vec3::new(1.0, 2.0, 3.0), Vec3::ONE, Attenuation::NONE)];
+//! let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 4.0)));
+//! let m = Material::from_coefficients(Vec3::new(0.9, 0.5, 0.2), 0.1, 0.7, 0.4, 16.0);
+//! // 37 points on a line, facing +z: any length works (full lane groups, then the tail).
+//! let x: Vec<f32> = (0..37).map(|i| i as f32 * 0.05).collect();
+//! let (zero, one) = (vec![0.0; 37], vec![1.0; 37]);
+//! let surfaces = Surfaces::new([&x, &zero, &zero], [&zero, &zero, &one]);
+//! let (mut r, mut g, mut b) = (vec![0.0; 37], vec![0.0; 37], vec![0.0; 37]);
+//! batch::shade(&scene, &m, &surfaces, [&mut r, &mut g, &mut b])?;
+//! let p = phong::shade_point(&scene, &m, Vec3::new(x[36], 0.0, 0.0), Vec3::Z, Vec3::ONE);
+//! assert!((r[36] - p.x).abs() <= p.x.max(1.0) / 65536.0);
+//! // Bad input is an error, and nothing is written.
+//! let short = vec![0.0; 36];
+//! let bad = Surfaces::new([&x, &zero, &short], [&zero, &zero, &one]);
+//! assert!(batch::shade(&scene, &m, &bad, [&mut r, &mut g, &mut b]).is_err());
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
 //! The kernels move slices into lanes, run the same code as [`crate::shade_point`] on each lane
 //! group, and write the lanes back; the last, partial group is padded with zeros and only its
 //! real lanes are written. Parameters (scene, material, slice lengths) are checked first, and an

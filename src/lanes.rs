@@ -4,6 +4,19 @@
 //! generic over [`Lane`], so the scalar path ([`crate::shade_point`]) and every SIMD width run the
 //! same arithmetic in the same order.
 //!
+//! ```
+//! use phong::wide::f32x8;
+//! use phong::{Lane, Vec3x};
+//!
+//! // Eight reflection vectors at once, bit-identical to eight scalar calls.
+//! let l = Vec3x::<f32x8>::load([&[0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7], &[1.0; 8], &[0.0; 8]]);
+//! let n = Vec3x::<f32x8>::splat(phong::glam::Vec3::Y);
+//! let r = Vec3x::reflect(l, n);
+//! for i in 0..f32x8::LANES {
+//!     assert_eq!(r.lane(i), phong::reflect(l.lane(i), n.lane(i)));
+//! }
+//! ```
+//!
 //! # Agreement between lane types
 //!
 //! Every operation here except [`Lane::pow`] is IEEE-754 arithmetic with round-to-nearest

@@ -21,6 +21,21 @@
 //! passes one where it matters (a NaN cosine is always gated off), and the result there is
 //! unspecified (squaring keeps NaN; the polynomial path may return a finite value).
 //! `ACCURACY.md` has the measured errors against an `f64` reference.
+//!
+//! ```
+//! use phong::wide::f32x4;
+//! use phong::{Exponent, Lane};
+//!
+//! let x = f32x4::new([0.0, 0.5, 0.9, 1.0]);
+//! for n in [0.0, 1.0, 32.0, 32.5, 128.0] {
+//!     let e = Exponent::new(n);
+//!     let y = phong::pow::pow(x, &e);
+//!     for i in 0..4 {
+//!         let want = f64::from(x.lane(i)).powf(f64::from(n));
+//!         assert!((f64::from(y.lane(i)) - want).abs() <= 2.5e-6, "{}^{n}", x.lane(i));
+//!     }
+//! }
+//! ```
 
 use crate::lanes::Lane;
 
