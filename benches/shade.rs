@@ -206,6 +206,9 @@ fn workload(c: &mut Criterion) {
     group(c, "shade/1M/n=32", 1_048_576, 32.0, false);
 }
 
+/// A change to the reference scene.
+type SceneEdit = Box<dyn Fn(Scene) -> Scene>;
+
 /// What each option past plain Blinn-Phong costs, on the same 16k points and 4 lights.
 fn options(c: &mut Criterion) {
     let count = 16_384;
@@ -220,7 +223,7 @@ fn options(c: &mut Criterion) {
     let mut g = c.benchmark_group("options/16k");
     g.throughput(Throughput::Elements((count * base.len()) as u64));
     let spot = phong::Spot::from_degrees(-Vec3::Y, 60.0, 8.0).unwrap();
-    let variants: Vec<(&str, Vec<Light>, Box<dyn Fn(Scene) -> Scene>)> = vec![
+    let variants: Vec<(&str, Vec<Light>, SceneEdit)> = vec![
         ("Blinn-Phong (plain)", base.clone(), Box::new(|s| s)),
         (
             "Phong",
