@@ -1,0 +1,475 @@
+//! Measures the crate's floating-point error against a plain `f64` reference, per lane type and
+//! per term, and checks the documented bounds.
+//!
+//! `cargo run --release --example accuracy` prints a markdown report; with `--write` it also
+//! replaces the block between `<!-- accuracy:begin -->` and `<!-- accuracy:end -->` in
+//! `ACCURACY.md` at the repository root (creating the file if it does not exist).
+//!
+//! Every input is generated deterministically (xorshift64*, fixed seeds), so two runs on the same
+//! build print the same numbers. The reference is computed in `f64` from the same `f32` inputs
+//! the crate sees, so the figures are the crate's own error, not the error of rounding the inputs.
+//!
+//! Error measures, for a computed `g` and a reference `r` (per value, or per component):
+//! - `rel`: `|g - r| / |r|`, over values with `|r| >= 2⁻¹²⁶` (results below `f32`'s normal range
+//!   are flushed to zero by the SIMD `pow`, by contract);
+//! - `ulps`: `|g - r| / ulp(r)`, `ulp(r)` the spacing of `f32` at `|r|`, over the same values;
+//! - `abs/M`: `|g - r| / max(1, M)`, `M` the magnitude of the quantity: `|r|` for scalars and for
+//!   the shade (per channel), `1` for unit vectors;
+//! - `u·S` (shade only): `|g - r| / (2⁻²⁴ · S)`, `S` the sum of the magnitudes of the terms added
+//!   for that channel: the unit the crate's shading bounds are stated in.
+
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+use glam::{DMat3, DQuat, DVec3, Mat3, Vec3};
+use phong::batch::{self, Surfaces};
+use phong::wide::{f32x4, f32x8, f32x16};
+use phong::{
+    Attenuation, Exponent, Lane, Light, Material, NormalMatrix, Scene, Source, Specular, Spot,
+    SpotEdge, Vec3x, Viewer,
+};
+
+/// `f32`'s unit roundoff `2⁻²⁴`.
+const U: f64 = 1.0 / 16_777_216.0;
+/// Samples per `pow` exponent (a multiple of 16, the widest lane count).
+const POW_X: usize = 4096;
+/// Fractional exponents tried.
+const POW_FRACTIONS: usize = 256;
+/// Vectors per vector term.
+const VECTORS: usize = 1 << 18;
+/// Random scenes, and points per scene.
+const SCENES: usize = 3000;
+const POINTS: usize = 256;
+/// The cosine slack of the documented `shade_point` bound: `2⁻¹⁹`.
+const SLACK: f64 = 1.0 / 524_288.0;
+
+// ---------------------------------------------------------------------------------------------
+// Deterministic inputs.
+
+/// xorshift64*: small, fast, deterministic.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    /// Uniform in `[0, 1)`.
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in `[a, b]` (as `f32`).
+    fn range(&mut self, a: f32, b: f32) -> f32 {
+        (f64::from(a) + (f64::from(b) - f64::from(a)) * self.unit()) as f32
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+    fn coin(&mut self) -> bool {
+        self.next() & 1 == 1
+    }
+    /// Uniform on the sphere, normalized in `f32`.
+    fn unit_vector(&mut self) -> Vec3 {
+        let z = self.range(-1.0, 1.0);
+        let phi = self.range(0.0, std::f32::consts::TAU);
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z).normalize()
+    }
+    fn in_box(&mut self, half: f32) -> Vec3 {
+        Vec3::new(
+            self.range(-half, half),
+            self.range(-half, half),
+            self.range(-half, half),
+        )
+    }
+    fn color(&mut self) -> Vec3 {
+        Vec3::new(
+            self.range(0.0, 1.0),
+            self.range(0.0, 1.0),
+            self.range(0.0, 1.0),
+        )
+    }
+    /// `x` in `[0, 1]`: a third uniform, a third log-uniform down to `2⁻³⁰`, a third near 1.
+    fn cosine(&mut self) -> f32 {
+        match self.below(3) {
+            0 => self.range(0.0, 1.0),
+            1 => (-30.0 * self.unit()).exp2() as f32,
+            _ => 1.0 - (-24.0 * self.unit()).exp2() as f32,
+        }
+    }
+    /// Exponents in `[0, 128]` as the crate's strategies draw them: integers and fractions, and
+    /// the ends.
+    fn exponent(&mut self) -> f32 {
+        match self.below(6) {
+            0 | 1 => self.below(129) as f32,
+            2 | 3 => self.range(0.0, 128.0),
+            4 => 0.0,
+            _ => 128.0,
+        }
+    }
+}
+
+fn material(r: &mut Rng) -> Material {
+    if r.coin() {
+        let c = r.color();
+        let (ka, kd, ks) = (r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0));
+        Material::from_coefficients(c, ka, kd, ks, r.exponent())
+    } else {
+        Material {
+            emissive: r.color() * 0.2,
+            ambient: r.color(),
+            diffuse: r.color(),
+            specular: r.color(),
+            shininess: r.exponent(),
+        }
+    }
+}
+
+fn attenuation(r: &mut Rng) -> Attenuation {
+    let c = |r: &mut Rng| (r.range(0.05, 2.0), r.range(0.0, 1.0), r.range(0.0, 1.0));
+    let a = match r.below(5) {
+        0 => Ok(Attenuation::NONE),
+        1 => {
+            let (a, b, q) = c(r);
+            Attenuation::new(a, b, q)
+        }
+        2 => {
+            let (a, b, q) = c(r);
+            Attenuation::unclamped(a, b, q)
+        }
+        3 => Attenuation::for_range(r.range(1.0, 4000.0)),
+        _ => Attenuation::windowed(r.range(0.5, 20.0)),
+    };
+    a.unwrap_or(Attenuation::NONE)
+}
+
+/// Lights of every kind: point lights in `[-4, 4]³`, directional ones; per-light ambient or
+/// not; a spot cone (cutoff 0-90°) or not, hard or smooth.
+fn light(r: &mut Rng) -> Light {
+    let source = if r.coin() {
+        Source::Point(r.in_box(4.0))
+    } else {
+        Source::Directional(r.unit_vector() * 3.0)
+    };
+    let ambient = if r.coin() { Vec3::ZERO } else { r.color() };
+    let mut l = Light {
+        source,
+        ambient,
+        diffuse: r.color(),
+        specular: r.color(),
+        attenuation: attenuation(r),
+        spot: None,
+        spot_edge: SpotEdge::Hard,
+    };
+    if r.coin() {
+        let (axis, cut, e) = (r.unit_vector(), r.range(0.0, 90.0), r.exponent());
+        if let Ok(s) = Spot::from_degrees(axis, cut, e) {
+            l.spot = Some(s);
+            let t = r.range(0.0, 1.0);
+            let inner = (s.cos_cutoff + t.max(0.01) * (1.0 - s.cos_cutoff)).min(1.0);
+            if r.coin() && inner > s.cos_cutoff {
+                l.spot_edge = SpotEdge::Smooth { cos_inner: inner };
+            }
+        }
+    }
+    l
+}
+
+/// A scene's owned parts.
+struct Setup {
+    lights: Vec<Light>,
+    ambient: Vec3,
+    viewer: Viewer,
+    specular: Specular,
+    two_sided: bool,
+    back: Option<Material>,
+    material: Material,
+}
+
+impl Setup {
+    fn random(r: &mut Rng) -> Setup {
+        let n = 1 + r.below(8) as usize;
+        Setup {
+            lights: (0..n).map(|_| light(r)).collect(),
+            ambient: r.color() * 0.3,
+            viewer: if r.coin() {
+                Viewer::Local(r.in_box(6.0))
+            } else {
+                Viewer::Infinite(r.unit_vector())
+            },
+            specular: [
+                Specular::BlinnPhong,
+                Specular::Phong,
+                Specular::NormalizedBlinnPhong,
+            ][r.below(3) as usize],
+            two_sided: r.coin(),
+            back: r.coin().then(|| material(r)),
+            material: material(r),
+        }
+    }
+    fn scene(&self) -> Scene<'_> {
+        Scene {
+            lights: &self.lights,
+            ambient: self.ambient,
+            viewer: self.viewer,
+            specular: self.specular,
+            two_sided: self.two_sided,
+            back: self.back,
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Error statistics.
+
+/// The spacing of `f32` at `|r|` (`r` normal).
+fn ulp(r: f64) -> f64 {
+    let e = ((r.abs().to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    2f64.powi(e.max(-126) - 23)
+}
+
+/// The worst errors seen for one term and lane type.
+#[derive(Clone, Copy, Default)]
+struct Stat {
+    n: u64,
+    rel: f64,
+    ulps: f64,
+    abs: f64,
+    us: Option<f64>,
+}
+
+impl Stat {
+    /// One value `g` against the reference `r`, of magnitude `m` (for `abs/M`) and, for the
+    /// shade, sum of term magnitudes `s` (for `u·S`).
+    fn add(&mut self, g: f32, r: f64, m: f64, s: Option<f64>) {
+        let err = (f64::from(g) - r).abs();
+        let err = if err.is_nan() { f64::INFINITY } else { err };
+        self.n += 1;
+        if r.abs() >= f64::from(f32::MIN_POSITIVE) {
+            self.rel = self.rel.max(err / r.abs());
+            self.ulps = self.ulps.max(err / ulp(r));
+        }
+        self.abs = self.abs.max(err / m.max(1.0));
+        if let Some(s) = s {
+            let e = if err == 0.0 { 0.0 } else { err / (U * s) };
+            self.us = Some(self.us.unwrap_or(0.0).max(e));
+        }
+    }
+    fn add3(&mut self, g: Vec3, r: DVec3, m: f64) {
+        for c in 0..3 {
+            self.add(g[c], r[c], m, None);
+        }
+    }
+}
+
+fn lane_name<L: Lane>() -> &'static str {
+    match L::LANES {
+        1 => "f32",
+        4 => "f32x4",
+        8 => "f32x8",
+        _ => "f32x16",
+    }
+}
+
+/// Rows of the report: `(term, lanes, stat)`.
+type Rows = Vec<(String, &'static str, Stat)>;
+
+// ---------------------------------------------------------------------------------------------
+// Terms.
+
+/// `Lane::pow` and `Lane::pow_sq`, integer and fractional exponents, over `xs` in `[0, 1]`.
+/// Also returns the worst `rel / ((2n - 1)·2⁻²⁴)` of the integer path (`n >= 1`) and the worst
+/// absolute error of the fractional path, for the bounds.
+fn pow_terms<L: Lane>(xs: &[f32], fractions: &[f32], rows: &mut Rows, b: &mut Bounds) {
+    let name = lane_name::<L>();
+    let (mut pi, mut pf, mut si, mut sf) = Default::default();
+    let mut worst_int = 0.0f64;
+    let mut worst_poly = 0.0f64;
+    let ints = (0..=128).map(|n| n as f32);
+    for n in ints.chain(fractions.iter().copied()) {
+        let e = Exponent::new(n);
+        let integer = e.integer().is_some();
+        let (p, s): (&mut Stat, &mut Stat) = if integer {
+            (&mut pi, &mut si)
+        } else {
+            (&mut pf, &mut sf)
+        };
+        let mut int_rel = 0.0f64;
+        for chunk in xs.chunks_exact(L::LANES) {
+            let x = L::load(chunk);
+            let y = x * x;
+            let (gp, gs) = (Lane::pow(x, &e), Lane::pow_sq(y, &e));
+            for (i, &xi) in chunk.iter().enumerate() {
+                let r = f64::from(xi).powf(f64::from(n));
+                p.add(gp.lane(i), r, r.abs(), None);
+                let yi = y.lane(i);
+                let rs = f64::from(yi).powf(f64::from(n) / 2.0);
+                s.add(gs.lane(i), rs, rs.abs(), None);
+                let err = (f64::from(gp.lane(i)) - r).abs();
+                if integer && r >= f64::from(f32::MIN_POSITIVE) {
+                    int_rel = int_rel.max(err / r);
+                }
+                if !integer {
+                    worst_poly = worst_poly.max(err);
+                }
+            }
+        }
+        if integer && n >= 1.0 {
+            worst_int = worst_int.max(int_rel / ((2.0 * f64::from(n) - 1.0) * U));
+        }
+    }
+    rows.push(("`pow`, integer n".into(), name, pi));
+    rows.push(("`pow`, fractional n".into(), name, pf));
+    rows.push(("`pow_sq`, integer n".into(), name, si));
+    rows.push(("`pow_sq`, fractional n".into(), name, sf));
+    b.pow_int.push((name, worst_int));
+    b.pow_poly.push((name, worst_poly));
+}
+
+/// Lanes `at..at + L::LANES` of `v`.
+fn gather<L: Lane>(v: &[Vec3], at: usize) -> Vec3x<L> {
+    let mut a = [[0.0f32; 16]; 3];
+    for (i, p) in v.iter().skip(at).take(L::LANES).enumerate() {
+        a[0][i] = p.x;
+        a[1][i] = p.y;
+        a[2][i] = p.z;
+    }
+    Vec3x::load([&a[0], &a[1], &a[2]])
+}
+
+/// `f` applied lane group by lane group to `a` (and `b`), collected back into `Vec3`s.
+fn map_lanes<L: Lane>(
+    a: &[Vec3],
+    b: &[Vec3],
+    f: impl Fn(Vec3x<L>, Vec3x<L>) -> Vec3x<L>,
+) -> Vec<Vec3> {
+    let mut out = Vec::with_capacity(a.len());
+    for at in (0..a.len()).step_by(L::LANES) {
+        let r = f(gather(a, at), gather(b, at));
+        out.extend((0..L::LANES).map(|i| r.lane(i)).take(a.len() - at));
+    }
+    out
+}
+
+fn dvec(v: Vec3) -> DVec3 {
+    v.as_dvec3()
+}
+
+/// The vector terms: both normalizations, the half-vector and the normal matrix.
+struct VectorInputs {
+    /// Directions times `2^k`, `k` in `[-20, 20]` and, for `normalize_robust`, `[-120, 120]`.
+    moderate: Vec<Vec3>,
+    extreme: Vec<Vec3>,
+    /// Unit `L` and `V`.
+    l: Vec<Vec3>,
+    v: Vec<Vec3>,
+    /// Matrices (condition number at most 100) and unit normals.
+    matrices: Vec<NormalMatrix>,
+    exact: Vec<DMat3>,
+    normals: Vec<Vec3>,
+}
+
+fn vector_inputs(r: &mut Rng) -> VectorInputs {
+    let scaled = |r: &mut Rng, k: f64| r.unit_vector() * ((2.0 * r.unit() - 1.0) * k).exp2() as f32;
+    let moderate = (0..VECTORS).map(|_| scaled(r, 20.0)).collect();
+    let extreme = (0..VECTORS).map(|_| scaled(r, 120.0)).collect();
+    let l = (0..VECTORS).map(|_| r.unit_vector()).collect();
+    // Half of the viewers near the light's opposite, where L + V nearly cancels: -L tilted by
+    // an angle down to 2⁻²⁰ rad.
+    let v = l
+        .iter()
+        .enumerate()
+        .map(|(i, l): (usize, &Vec3)| {
+            if i % 2 == 0 {
+                r.unit_vector()
+            } else {
+                let t = (-20.0 * r.unit()).exp2() as f32;
+                (-*l + r.unit_vector() * t).normalize()
+            }
+        })
+        .collect();
+    let quat = |r: &mut Rng| {
+        let q = DQuat::from_xyzw(
+            r.unit() - 0.5,
+            r.unit() - 0.5,
+            r.unit() - 0.5,
+            r.unit() - 0.5,
+        );
+        DMat3::from_quat(q.normalize())
+    };
+    let mut matrices = Vec::new();
+    let mut exact = Vec::new();
+    while matrices.len() < 64 {
+        let s = DVec3::new(
+            (r.unit() * 6.64 - 3.32).exp2(),
+            (r.unit() * 6.64 - 3.32).exp2(),
+            (r.unit() * 6.64 - 3.32).exp2() * if r.coin() { -1.0 } else { 1.0 },
+        );
+        let m = (quat(r) * DMat3::from_diagonal(s) * quat(r)).as_mat3();
+        if let Ok(nm) = NormalMatrix::from_mat3(m) {
+            matrices.push(nm);
+            exact.push(m.as_dmat3().inverse().transpose());
+        }
+    }
+    let normals = (0..VECTORS).map(|_| r.unit_vector()).collect();
+    VectorInputs {
+        moderate,
+        extreme,
+        l,
+        v,
+        matrices,
+        exact,
+        normals,
+    }
+}
+
+fn vector_terms<L: Lane>(inp: &VectorInputs, rows: &mut Rows) {
+    let name = lane_name::<L>();
+    let mut st = Stat::default();
+    let got = map_lanes::<L>(&inp.moderate, &inp.moderate, |a, _| a.normalize_or_zero());
+    for (g, v) in got.iter().zip(&inp.moderate) {
+        st.add3(*g, dvec(*v).normalize(), 1.0);
+    }
+    rows.push(("`normalize_or_zero`, \\|v\\| in 2^±20".into(), name, st));
+
+    for (label, vs) in [("2^±20", &inp.moderate), ("2^±120", &inp.extreme)] {
+        let mut st = Stat::default();
+        let got = map_lanes::<L>(vs, vs, |a, _| a.normalize_robust());
+        for (g, v) in got.iter().zip(vs) {
+            st.add3(*g, dvec(*v).normalize(), 1.0);
+        }
+        rows.push((format!("`normalize_robust`, \\|v\\| in {label}"), name, st));
+    }
+
+    let mut st = Stat::default();
+    let got = if L::LANES == 1 {
+        inp.l
+            .iter()
+            .zip(&inp.v)
+            .map(|(l, v)| phong::half_vector(*l, *v))
+            .collect()
+    } else {
+        map_lanes::<L>(&inp.l, &inp.v, Vec3x::half_vector)
+    };
+    for ((g, l), v) in got.iter().zip(&inp.l).zip(&inp.v) {
+        st.add3(*g, (dvec(*l) + dvec(*v)).normalize_or_zero(), 1.0);
+    }
+    rows.push(("`half_vector`".into(), name, st));
+
+    let mut st = Stat::default();
+    let per = inp.normals.len() / inp.matrices.len();
+    for (k, (m, exact)) in inp.matrices.iter().zip(&inp.exact).enumerate() {
+        let ns = &inp.normals[k * per..(k + 1) * per];
+        let got = if L::LANES == 1 {
+            ns.iter().map(|n| m.transform(*n)).collect()
+        } else {
+            map_lanes::<L>(ns, ns, |n, _| m.transform_lanes(n))
+        };
+        for (g, n) in got.iter().zip(ns) {
+            st.add3(*g, (*exact * dvec(*n)).normalize(), 1.0);
+        }
+    }
+    rows.push(("`NormalMatrix::transform`".into(), name, st));
+}

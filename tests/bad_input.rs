@@ -1,0 +1,427 @@
+//! The bad-input table of the README and the crate docs, one test per row.
+
+use glam::{Mat3, Vec3};
+use phong::batch::{self, Surfaces};
+use phong::{
+    Attenuation, Error, Light, Material, NormalMatrix, Param, Scene, Source, Spot, Viewer,
+};
+
+const BAD: [f32; 3] = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY];
+
+fn light() -> Light {
+    Light::point(
+        Vec3::new(1.0, 2.0, 3.0),
+        Vec3::ONE,
+        Attenuation::new(1.0, 0.1, 0.01).unwrap(),
+    )
+}
+
+fn scene(lights: &[Light]) -> Scene<'_> {
+    Scene {
+        ambient: Vec3::splat(0.1),
+        ..Scene::new(lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)))
+    }
+}
+
+fn material() -> Material {
+    Material::from_coefficients(Vec3::new(0.8, 0.4, 0.2), 0.2, 0.7, 0.5, 16.0)
+}
+
+/// Shades 5 points with `batch::shade` into sentinel-filled buffers: the result and whether the
+/// buffers were left alone.
+fn shade_5(scene: &Scene, m: &Material) -> (Result<(), Error>, bool) {
+    let x = [0.0f32, 0.1, 0.2, 0.3, 0.4];
+    let z = [0.0f32; 5];
+    let n = [1.0f32; 5];
+    let s = Surfaces::new([&x, &z, &z], [&z, &z, &n]);
+    let mut out = [[42.0f32; 5]; 3];
+    let [r, g, b] = &mut out;
+    let res = batch::shade(scene, m, &s, [r, g, b]);
+    (res, out.iter().flatten().all(|&v| v == 42.0))
+}
+
+#[test]
+fn non_finite_parameters_are_named_errors_and_nothing_is_written() {
+    for bad in BAD {
+        let mut l = light();
+        l.diffuse.y = bad;
+        let lights = [light(), l];
+        let (r, untouched) = shade_5(&scene(&lights), &material());
+        assert_eq!(r, Err(Error::NotFinite(Param::new("diffuse").of_light(1))));
+        assert!(untouched);
+        assert_eq!(
+            r.unwrap_err().to_string(),
+            "lights[1].diffuse is not finite"
+        );
+
+        let lights = [light()];
+        let m = Material {
+            emissive: Vec3::new(bad, 0.0, 0.0),
+            ..material()
+        };
+        let (r, untouched) = shade_5(&scene(&lights), &m);
+        assert_eq!(r, Err(Error::NotFinite(Param::new("material.emissive"))));
+        assert!(untouched);
+
+        let s = Scene {
+            ambient: Vec3::splat(bad),
+            ..scene(&lights)
+        };
+        assert_eq!(
+            s.validate(),
+            Err(Error::NotFinite(Param::new("scene.ambient")))
+        );
+        let s = Scene {
+            viewer: Viewer::Local(Vec3::new(0.0, bad, 0.0)),
+            ..scene(&lights)
+        };
+        assert!(matches!(s.validate(), Err(Error::NotFinite(_))));
+        let l = Light {
+            source: Source::Point(Vec3::splat(bad)),
+            ..light()
+        };
+        assert_eq!(
+            l.validate(),
+            Err(Error::NotFinite(Param::new("source.position")))
+        );
+    }
+}
+
+#[test]
+fn shade_point_does_not_validate_and_does_not_panic() {
+    for bad in BAD {
+        let mut l = light();
+        l.specular.x = bad;
+        let lights = [l];
+        let m = Material {
+            shininess: bad,
+            ..material()
+        };
+        let _ = phong::shade_point(&scene(&lights), &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+        let _ = phong::shade_point_split(&scene(&lights), &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    }
+}
+
+#[test]
+fn bad_per_point_data_spoils_only_that_point() {
+    // (Exhaustively, over lane types and positions, in tests/batch.rs; here, the table's row.)
+    let lights = [light()];
+    let s = scene(&lights);
+    let x = [0.0f32, f32::NAN, 0.2, f32::INFINITY, 0.4];
+    let z = [0.0f32; 5];
+    let n = [1.0f32, 1.0, f32::NAN, 1.0, 1.0];
+    let surf = Surfaces::new([&x, &z, &z], [&z, &z, &n]);
+    let mut out = [[0.0f32; 5]; 3];
+    let [r, g, b] = &mut out;
+    batch::shade(&s, &material(), &surf, [r, g, b]).unwrap();
+    for i in [0usize, 4] {
+        let p = phong::shade_point(
+            &s,
+            &material(),
+            Vec3::new(x[i], 0.0, 0.0),
+            Vec3::Z,
+            Vec3::ONE,
+        );
+        assert!((out[0][i] - p.x).abs() <= p.x / 65536.0, "point {i}");
+    }
+    // The bad points' own outputs are unspecified (the gates treat a NaN cosine as closed, so
+    // they can come out finite); that they cannot reach the others is the point.
+}
+
+#[test]
+fn zero_normal_gets_emission_and_ambient_only() {
+    let lights = [light().with_ambient(Vec3::splat(0.3))];
+    let m = Material {
+        emissive: Vec3::new(0.01, 0.02, 0.03),
+        ..material()
+    };
+    let s = scene(&lights);
+    let c = phong::shade_point(&s, &m, Vec3::ZERO, Vec3::ZERO, Vec3::ONE);
+    let att = lights[0]
+        .attenuation
+        .factor(Vec3::new(1.0, 2.0, 3.0).length());
+    let want = m.emissive + (s.ambient + lights[0].ambient * att) * m.ambient;
+    assert!((c - want).abs().max_element() < 1e-6, "{c} vs {want}");
+}
+
+#[test]
+fn zero_directions_are_errors() {
+    let l = Light::directional(Vec3::ZERO, Vec3::ONE);
+    assert_eq!(
+        l.validate(),
+        Err(Error::ZeroVector(Param::new("source.direction")))
+    );
+    let lights = [light()];
+    let s = Scene {
+        viewer: Viewer::Infinite(Vec3::ZERO),
+        ..scene(&lights)
+    };
+    assert_eq!(
+        s.validate(),
+        Err(Error::ZeroVector(Param::new("scene.viewer")))
+    );
+    assert!(matches!(
+        shade_5(&s, &material()),
+        (Err(Error::ZeroVector(_)), true)
+    ));
+    assert_eq!(
+        Spot::from_degrees(Vec3::ZERO, 30.0, 1.0),
+        Err(Error::ZeroVector(Param::new("spot.direction")))
+    );
+    // Tiny but nonzero directions are fine: they are rescaled before they are normalized.
+    assert!(
+        Light::directional(Vec3::splat(1e-38), Vec3::ONE)
+            .validate()
+            .is_ok()
+    );
+}
+
+#[test]
+fn opposite_light_and_view_give_no_half_vector() {
+    assert_eq!(phong::half_vector(Vec3::X, -Vec3::X), Vec3::ZERO);
+    // In the shading: the light straight behind the point as the viewer sees it, the lit
+    // side facing away from the viewer. No highlight, and no NaN.
+    let lights = [Light::point(
+        Vec3::new(0.0, 0.0, -3.0),
+        Vec3::ONE,
+        Attenuation::NONE,
+    )];
+    let s = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 3.0)));
+    let m = Material {
+        diffuse: Vec3::ZERO,
+        ambient: Vec3::ZERO,
+        ..material()
+    };
+    let c = phong::shade_point(&s, &m, Vec3::ZERO, -Vec3::Z, Vec3::ONE);
+    assert_eq!(c, Vec3::ZERO);
+    let (r, _) = shade_5(&s, &m);
+    assert!(r.is_ok());
+}
+
+#[test]
+fn light_or_eye_at_the_surface_point() {
+    let lights = [Light::point(
+        Vec3::ZERO,
+        Vec3::ONE,
+        Attenuation::new(0.5, 1.0, 1.0).unwrap(),
+    )
+    .with_ambient(Vec3::splat(0.25))];
+    let s = scene(&lights);
+    let m = material();
+    let c = phong::shade_point(&s, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    // L = 0: no diffuse, no specular; the light's ambient at f_att(0) = min(1/0.5, 1) = 1.
+    let want = (s.ambient + Vec3::splat(0.25)) * m.ambient;
+    assert!((c - want).abs().max_element() < 1e-7, "{c} vs {want}");
+    // GL's unclamped factor with c1 = 0 at d = 0: capped at f32::MAX, so a zero color still
+    // contributes 0, not NaN.
+    let lights = [Light::point(
+        Vec3::ZERO,
+        Vec3::ONE,
+        Attenuation::unclamped(0.0, 0.0, 1.0).unwrap(),
+    )];
+    let c = phong::shade_point(&scene(&lights), &m, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert!(c.is_finite(), "{c}");
+    // The eye at the point: V = 0 (H = L), finite.
+    let lights = [light()];
+    let s = Scene::new(&lights, Viewer::Local(Vec3::ZERO));
+    assert!(phong::shade_point(&s, &m, Vec3::ZERO, Vec3::Z, Vec3::ONE).is_finite());
+}
+
+#[test]
+fn mismatched_lengths_and_visibility_counts() {
+    // (Every slice, both entry points, in tests/batch.rs.)
+    let lights = [light()];
+    let s = scene(&lights);
+    let a = [0.0f32; 4];
+    let b = [0.0f32; 3];
+    let surf = Surfaces::new([&a, &a, &b], [&a, &a, &a]);
+    let mut out = [[42.0f32; 4]; 3];
+    let [r, g, bb] = &mut out;
+    assert_eq!(
+        batch::shade(&s, &material(), &surf, [r, g, bb]),
+        Err(Error::LengthMismatch {
+            slice: "position[2]",
+            expected: 4,
+            found: 3
+        })
+    );
+    let v: [&[f32]; 2] = [&a, &a];
+    let surf = Surfaces {
+        visibility: Some(&v),
+        ..Surfaces::new([&a, &a, &a], [&a, &a, &a])
+    };
+    let [r, g, bb] = &mut out;
+    assert_eq!(
+        batch::shade(&s, &material(), &surf, [r, g, bb]),
+        Err(Error::VisibilityCount {
+            expected: 1,
+            found: 2
+        })
+    );
+    assert!(out.iter().flatten().all(|&x| x == 42.0));
+}
+
+#[test]
+fn attenuation_coefficients() {
+    assert_eq!(
+        Attenuation::new(-1.0, 0.0, 0.0),
+        Err(Error::Negative(Param::new("attenuation.c1")))
+    );
+    assert_eq!(
+        Attenuation::unclamped(1.0, -0.5, 0.0),
+        Err(Error::Negative(Param::new("attenuation.c2")))
+    );
+    for bad in BAD {
+        assert_eq!(
+            Attenuation::new(1.0, 0.0, bad),
+            Err(Error::NotFinite(Param::new("attenuation.c3")))
+        );
+    }
+    assert_eq!(Attenuation::new(0.0, 0.0, 0.0), Err(Error::ZeroAttenuation));
+    assert_eq!(
+        Attenuation::unclamped(0.0, 0.0, 0.0),
+        Err(Error::ZeroAttenuation)
+    );
+    assert!(Attenuation::new(0.0, 0.0, 1.0).is_ok());
+    for bad in [0.0, -1.0] {
+        assert!(matches!(
+            Attenuation::for_range(bad),
+            Err(Error::OutOfRange { .. })
+        ));
+        assert!(matches!(
+            Attenuation::windowed(bad),
+            Err(Error::OutOfRange { .. })
+        ));
+    }
+    for bad in BAD {
+        assert!(matches!(
+            Attenuation::for_range(bad),
+            Err(Error::NotFinite(_)) | Err(Error::OutOfRange { .. })
+        ));
+    }
+}
+
+#[test]
+fn shininess_and_spot_ranges() {
+    let lights = [light()];
+    for n in [-0.5f32, 128.5, 1e9] {
+        let m = Material {
+            shininess: n,
+            ..material()
+        };
+        let (r, untouched) = shade_5(&scene(&lights), &m);
+        assert_eq!(
+            r,
+            Err(Error::OutOfRange {
+                param: Param::new("material.shininess"),
+                value: n,
+                min: 0.0,
+                max: 128.0
+            })
+        );
+        assert!(untouched);
+    }
+    for (cutoff, ok) in [
+        (-1.0, false),
+        (0.0, true),
+        (90.0, true),
+        (90.5, false),
+        (180.0, false),
+    ] {
+        assert_eq!(
+            Spot::from_degrees(-Vec3::Z, cutoff, 1.0).is_ok(),
+            ok,
+            "cutoff {cutoff}"
+        );
+    }
+    let spot = Spot {
+        direction: Vec3::Z,
+        cos_cutoff: 1.5,
+        exponent: 1.0,
+    };
+    assert!(matches!(spot.validate(), Err(Error::OutOfRange { .. })));
+    let lights = [light().with_spot(Spot {
+        exponent: 200.0,
+        ..Spot::from_degrees(Vec3::Z, 10.0, 0.0).unwrap()
+    })];
+    assert!(matches!(
+        shade_5(&scene(&lights), &material()),
+        (Err(Error::OutOfRange { .. }), true)
+    ));
+    let lights = [light()
+        .with_spot(Spot::from_degrees(Vec3::Z, 30.0, 0.0).unwrap())
+        .with_smooth_edge(0.1)];
+    assert_eq!(
+        shade_5(&scene(&lights), &material()).0,
+        Err(Error::EmptySpotEdge { light: Some(0) })
+    );
+}
+
+#[test]
+fn singular_and_non_finite_matrices() {
+    assert_eq!(
+        NormalMatrix::from_mat3(Mat3::ZERO),
+        Err(Error::SingularMatrix)
+    );
+    assert_eq!(
+        NormalMatrix::from_mat3(Mat3::from_cols(Vec3::X, Vec3::Y, Vec3::X + Vec3::Y)),
+        Err(Error::SingularMatrix)
+    );
+    for bad in BAD {
+        assert_eq!(
+            NormalMatrix::from_mat3(Mat3::from_diagonal(Vec3::new(1.0, bad, 1.0))),
+            Err(Error::NonFiniteMatrix)
+        );
+    }
+    let m = NormalMatrix::from_mat3(Mat3::from_diagonal(Vec3::new(2.0, 3.0, 4.0))).unwrap();
+    assert_eq!(m.transform(Vec3::ZERO), Vec3::ZERO);
+    let (mut x, mut y, mut z) = ([0.0f32, 1.0], [0.0f32, 0.0], [0.0f32, 0.0]);
+    batch::transform_normals(&m, [&mut x, &mut y, &mut z]).unwrap();
+    assert_eq!((x, y, z), ([0.0, 1.0], [0.0, 0.0], [0.0, 0.0]));
+}
+
+#[test]
+fn attenuation_factor_of_bad_distances_does_not_panic() {
+    let a = Attenuation::new(1.0, 0.1, 0.01).unwrap();
+    for d in [-1.0, f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        let _ = a.factor(d);
+        let _ = Attenuation::windowed(2.0).unwrap().factor(d);
+    }
+}
+
+#[test]
+fn errors_display_and_are_core_errors() {
+    fn is_error<E: core::error::Error>(_: &E) {}
+    let all = [
+        Error::NotFinite(Param::new("x")),
+        Error::Negative(Param::new("x").of_light(3)),
+        Error::OutOfRange {
+            param: Param::new("x"),
+            value: 2.0,
+            min: 0.0,
+            max: 1.0,
+        },
+        Error::ZeroVector(Param::new("x")),
+        Error::ZeroAttenuation,
+        Error::EmptySpotEdge { light: None },
+        Error::SingularMatrix,
+        Error::NonFiniteMatrix,
+        Error::LengthMismatch {
+            slice: "normal[0]",
+            expected: 2,
+            found: 1,
+        },
+        Error::VisibilityCount {
+            expected: 2,
+            found: 1,
+        },
+    ];
+    for e in all {
+        is_error(&e);
+        assert!(!e.to_string().is_empty());
+    }
+    assert_eq!(
+        Error::Negative(Param::new("x").of_light(3)).to_string(),
+        "lights[3].x is negative"
+    );
+}
