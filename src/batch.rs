@@ -33,8 +33,10 @@
 //! the one difference is `pow`, which the SIMD types evaluate with [`crate::pow`]'s polynomial
 //! instead of `libm::powf`. So each output channel differs from [`crate::shade_point`] by at most
 //! the `pow` error times the specular (and spot) weights it multiplies:
-//! `|batch - shade_point| <= 2⁻¹⁶ · max(1, S)` per channel, `S` the sum of the magnitudes of the
-//! terms (for non-negative colors, `S` is the color itself). That is 15 times tighter than the
+//! `|batch - shade_point| <= 2⁻¹⁶ · S` per channel, `S` the sum of the magnitudes of the terms
+//! (for non-negative colors, `S` is the color itself), for normals no longer than 1 (longer
+//! ones raise cosines above 1, where `pow`'s error grows with `n · log2 x`). That is at least 15
+//! times tighter than the
 //! `1e-4 · max(1, |color|)` OpenGL parity asks for; `tests/batch.rs` enforces it for every lane
 //! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
 //! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.

@@ -513,13 +513,18 @@ pub(crate) fn finish<T: Lane>(
 /// factor. `normal` is used as given (pass a unit normal; OpenGL does not normalize either).
 ///
 /// # Accuracy
-/// The scalar reference: `libm::powf`, correctly rounded `sqrt` and division. Against the same
-/// formula in `f64` (from the same `f32` inputs), each channel is within
-/// `2⁻²⁰ · (1 + n) · S` where `S` is the sum of the magnitudes of the terms added and `n` the
-/// largest exponent (shininess or spot) in play; this is the measured bound of
-/// `tests/reference.rs` with a margin, and its derivation is in `ACCURACY.md`. Near the model's
-/// discontinuities (`N·L = 0`, the cone edge, `N·V = 0` under two-sided lighting, `L + V = 0`)
-/// the answer may be either side's.
+/// The scalar reference: `libm::powf` (or `std`'s), correctly rounded `sqrt` and division.
+/// Each channel lies within `2⁻¹⁹ · S` of the model evaluated exactly (in real arithmetic,
+/// from the same `f32` inputs) with every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`)
+/// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`) and every distance
+/// by at most `2⁻¹⁹` relative; `S` is the sum of the magnitudes of the terms added. That is: a
+/// few ulps of `S`, plus whatever the model itself does with a cosine a few ulps off, which
+/// only matters where it is ill-conditioned (`x^n` near `x = 1` for large `n`, near `x = 0`
+/// for `n < 1`; `H` near `L + V = 0`; a window's edge). Near the model's discontinuities (the
+/// gate `N·L = 0`, a hard cone edge, `N·V = 0` under two-sided lighting) the answer may be
+/// either side's. `tests/reference.rs` checks exactly this statement against an `f64`
+/// transcription, with the observed worst case about 11 ulps of `S` past the interval (of the
+/// 32 allowed); `ACCURACY.md` has the measured errors.
 ///
 /// Parameters are not validated here (that is [`Scene::validate`] and [`Material::validate`]);
 /// invalid ones give unspecified values, never a panic.
