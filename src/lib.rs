@@ -187,6 +187,8 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+#[cfg(feature = "approx")]
+mod approx_impls;
 mod attenuation;
 pub mod batch;
 mod error;
