@@ -21,7 +21,7 @@
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-use glam::{DMat3, DQuat, DVec3, Mat3, Vec3};
+use glam::{DMat3, DQuat, DVec3, Vec3};
 use phong::batch::{self, Surfaces};
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{
@@ -40,8 +40,11 @@ const VECTORS: usize = 1 << 18;
 /// Random scenes, and points per scene.
 const SCENES: usize = 3000;
 const POINTS: usize = 256;
-/// The cosine slack of the documented `shade_point` bound: `2⁻¹⁹`.
-const SLACK: f64 = 1.0 / 524_288.0;
+/// The cosine slacks tried against the documented `shade_point` bound, as powers of two: the
+/// documented `2⁻¹⁹` first, then tighter ones, to see how much of it is needed.
+const SLACKS: [i32; 5] = [-19, -20, -21, -22, -23];
+/// ... times this for Phong's `R·V` (the docs' statement: 1).
+const PHONG_SLACK: f64 = 1.0;
 
 // ---------------------------------------------------------------------------------------------
 // Deterministic inputs.
@@ -238,12 +241,13 @@ struct Stat {
     ulps: f64,
     abs: f64,
     us: Option<f64>,
+    usn: Option<f64>,
 }
 
 impl Stat {
     /// One value `g` against the reference `r`, of magnitude `m` (for `abs/M`) and, for the
-    /// shade, sum of term magnitudes `s` (for `u·S`).
-    fn add(&mut self, g: f32, r: f64, m: f64, s: Option<f64>) {
+    /// shade, `(S, n)`: the sum of term magnitudes and the largest exponent in play.
+    fn add(&mut self, g: f32, r: f64, m: f64, shade: Option<(f64, f64)>) {
         let err = (f64::from(g) - r).abs();
         let err = if err.is_nan() { f64::INFINITY } else { err };
         self.n += 1;
@@ -252,9 +256,10 @@ impl Stat {
             self.ulps = self.ulps.max(err / ulp(r));
         }
         self.abs = self.abs.max(err / m.max(1.0));
-        if let Some(s) = s {
+        if let Some((s, n)) = shade {
             let e = if err == 0.0 { 0.0 } else { err / (U * s) };
             self.us = Some(self.us.unwrap_or(0.0).max(e));
+            self.usn = Some(self.usn.unwrap_or(0.0).max(e / (1.0 + n)));
         }
     }
     fn add3(&mut self, g: Vec3, r: DVec3, m: f64) {
@@ -375,7 +380,7 @@ fn vector_inputs(r: &mut Rng) -> VectorInputs {
     let scaled = |r: &mut Rng, k: f64| r.unit_vector() * ((2.0 * r.unit() - 1.0) * k).exp2() as f32;
     let moderate = (0..VECTORS).map(|_| scaled(r, 20.0)).collect();
     let extreme = (0..VECTORS).map(|_| scaled(r, 120.0)).collect();
-    let l = (0..VECTORS).map(|_| r.unit_vector()).collect();
+    let l: Vec<Vec3> = (0..VECTORS).map(|_| r.unit_vector()).collect();
     // Half of the viewers near the light's opposite, where L + V nearly cancels: -L tilted by
     // an angle down to 2⁻²⁰ rad.
     let v = l
@@ -472,4 +477,568 @@ fn vector_terms<L: Lane>(inp: &VectorInputs, rows: &mut Rows) {
         }
     }
     rows.push(("`NormalMatrix::transform`".into(), name, st));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shading model in f64.
+
+/// A closed interval: the model's range over cosines moved by at most the slack (a point when
+/// the slack is zero).
+#[derive(Clone, Copy, Debug)]
+struct Iv {
+    lo: f64,
+    hi: f64,
+}
+
+impl Iv {
+    fn at(x: f64) -> Iv {
+        Iv { lo: x, hi: x }
+    }
+    fn new(a: f64, b: f64) -> Iv {
+        Iv {
+            lo: a.min(b),
+            hi: a.max(b),
+        }
+    }
+    fn add(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+    fn mul(self, o: Iv) -> Iv {
+        let p = [
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ];
+        Iv {
+            lo: p.into_iter().fold(f64::INFINITY, f64::min),
+            hi: p.into_iter().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+    fn scale(self, c: f64) -> Iv {
+        Iv::new(self.lo * c, self.hi * c)
+    }
+    fn union(self, o: Iv) -> Iv {
+        Iv {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+    fn mag(self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
+    }
+    /// How far `g` lies outside.
+    fn outside(self, g: f64) -> f64 {
+        (self.lo - g).max(g - self.hi).max(0.0)
+    }
+}
+
+/// The model at one point.
+#[derive(Clone, Copy, Debug)]
+struct Shaded {
+    /// Per channel: the value (an interval if the slack is nonzero).
+    value: [Iv; 3],
+    /// Per channel: `S`, the sum of the magnitudes of the terms.
+    magnitude: [f64; 3],
+    /// The largest exponent in play (shininess, spot exponents).
+    exponent: f64,
+    /// None of the model's ill-conditioned places is near (see [`shade_terms`]).
+    well_conditioned: bool,
+}
+
+/// `max(x, 0)^e` with IEEE's `0^0 = 1`.
+fn powp(x: f64, e: f64) -> f64 {
+    x.max(0.0).powf(e)
+}
+
+fn smoothstep(e0: f64, e1: f64, x: f64) -> f64 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// `f_att(d)`, from the parameters the attenuation was built with.
+fn falloff(a: &Attenuation, d: f64) -> f64 {
+    if let Some([c1, c2, c3]) = a.coefficients() {
+        let f = 1.0 / (f64::from(c1) + f64::from(c2) * d + f64::from(c3) * d * d);
+        if a.is_clamped() { f.min(1.0) } else { f }
+    } else if let Some(r) = a.radius() {
+        let u = d / f64::from(r);
+        let w = (1.0 - u.powi(4)).max(0.0);
+        w * w / (d * d + 1.0)
+    } else {
+        1.0
+    }
+}
+
+/// The model (OpenGL 2.1 §2.14.1 with the crate's extensions: albedo, Phong's `R·V`, the
+/// energy normalization, windowed falloff, smooth spot edges, two-sided lighting) at one point,
+/// transcribed plainly, with every cosine moved by at most `slack` (the point value for 0).
+fn model(st: &Setup, p: Vec3, n: Vec3, albedo: Vec3, slack: f64) -> Shaded {
+    let (p, n0) = (dvec(p), dvec(n));
+    let v = match st.viewer {
+        Viewer::Local(e) => (dvec(e) - p).normalize_or_zero(),
+        Viewer::Infinite(v) => dvec(v).normalize(),
+    };
+    let facing = n0.dot(v);
+    let sides: &[bool] = match (st.two_sided, facing) {
+        (false, _) => &[false],
+        (true, f) if slack > 0.0 && f.abs() <= slack => &[false, true],
+        (true, f) => &[f < 0.0],
+    };
+    let mut out: Option<Shaded> = None;
+    for &back in sides {
+        let mut s = one_side(
+            st,
+            p,
+            if back { -n0 } else { n0 },
+            v,
+            dvec(albedo),
+            back,
+            slack,
+        );
+        s.well_conditioned &= !st.two_sided || facing.abs() > 1e-3;
+        out = Some(match out {
+            None => s,
+            Some(o) => Shaded {
+                value: [0, 1, 2].map(|c| o.value[c].union(s.value[c])),
+                magnitude: [0, 1, 2].map(|c| o.magnitude[c].max(s.magnitude[c])),
+                exponent: o.exponent.max(s.exponent),
+                well_conditioned: false,
+            },
+        });
+    }
+    out.expect("one side at least")
+}
+
+fn one_side(st: &Setup, p: DVec3, n: DVec3, v: DVec3, albedo: DVec3, back: bool, s: f64) -> Shaded {
+    let m = if back {
+        st.back.unwrap_or(st.material)
+    } else {
+        st.material
+    };
+    let shin = f64::from(m.shininess);
+    let norm = match st.specular {
+        Specular::NormalizedBlinnPhong => (shin + 8.0) / (8.0 * PI),
+        Specular::BlinnPhong | Specular::Phong => 1.0,
+    };
+    let (ma, md, ms) = (
+        dvec(m.ambient) * albedo,
+        dvec(m.diffuse) * albedo,
+        dvec(m.specular) * norm,
+    );
+    let base = dvec(m.emissive) + dvec(st.ambient) * ma;
+    let mut value = [0, 1, 2].map(|c| Iv::at(base[c]));
+    let mut mag = (dvec(m.emissive).abs() + (dvec(st.ambient) * ma).abs()).to_array();
+    let mut exponent = shin;
+    let mut well = shin >= 1.0;
+    let nlen = n.length().max(1.0);
+
+    for light in &st.lights {
+        let (l, att) = match light.source {
+            Source::Point(q) => {
+                let d = dvec(q) - p;
+                let dist = d.length();
+                let att = &light.attenuation;
+                let w = Iv::new(
+                    falloff(att, dist * (1.0 - s)),
+                    falloff(att, dist * (1.0 + s)),
+                );
+                (d.normalize_or_zero(), w)
+            }
+            Source::Directional(dir) => (dvec(dir).normalize(), Iv::at(1.0)),
+        };
+        let spot = match light.spot {
+            None => Iv::at(1.0),
+            Some(sp) => {
+                let c = -l.dot(dvec(sp.direction).normalize());
+                let (cut, e) = (f64::from(sp.cos_cutoff), f64::from(sp.exponent));
+                exponent = exponent.max(e);
+                well &= e == 0.0 || e >= 1.0 || c > 1e-3;
+                match light.spot_edge {
+                    SpotEdge::Hard => {
+                        well &= (c - cut).abs() > 1e-3;
+                        let inside = Iv::new(powp(c - s, e), powp(c + s, e));
+                        if s > 0.0 && (c - cut).abs() <= s {
+                            inside.union(Iv::at(0.0))
+                        } else if c >= cut {
+                            inside
+                        } else {
+                            Iv::at(0.0)
+                        }
+                    }
+                    SpotEdge::Smooth { cos_inner } => {
+                        let inner = f64::from(cos_inner);
+                        let f = |x: f64| powp(x, e) * smoothstep(cut, inner, x);
+                        Iv::new(f(c - s), f(c + s))
+                    }
+                }
+            }
+        };
+        let w = spot.mul(att);
+
+        let ndl = n.dot(l);
+        let sn = s * nlen;
+        well &= ndl.abs() > 1e-3;
+        let diffuse = Iv::new((ndl - sn).max(0.0), (ndl + sn).max(0.0));
+        let x = match st.specular {
+            Specular::Phong => {
+                let r = 2.0 * n * ndl - l;
+                let x = r.dot(v);
+                Iv::new(x - PHONG_SLACK * sn, x + PHONG_SLACK * sn)
+            }
+            Specular::BlinnPhong | Specular::NormalizedBlinnPhong => {
+                let h = l + v;
+                let len = h.length();
+                well &= len > 1e-2;
+                if s > 0.0 && len <= 16.0 * s {
+                    Iv::new(0.0, nlen)
+                } else if len == 0.0 {
+                    Iv::at(0.0)
+                } else {
+                    let x = n.dot(h / len);
+                    let sx = sn * (1.0 + 4.0 / len);
+                    Iv::new(x - sx, x + sx)
+                }
+            }
+        };
+        let mut spec = Iv::new(powp(x.lo, shin), powp(x.hi, shin));
+        if s > 0.0 && ndl.abs() <= sn {
+            spec = spec.union(Iv::at(0.0));
+        } else if ndl <= 0.0 {
+            spec = Iv::at(0.0);
+        }
+        let (la, ld, ls) = (
+            dvec(light.ambient),
+            dvec(light.diffuse),
+            dvec(light.specular),
+        );
+        for c in 0..3 {
+            let amb = w.scale(la[c] * ma[c]);
+            let dif = w.mul(diffuse).scale(ld[c] * md[c]);
+            let spc = w.mul(spec).scale(ls[c] * ms[c]);
+            value[c] = value[c].add(amb).add(dif).add(spc);
+            mag[c] += amb.mag() + dif.mag() + spc.mag();
+        }
+    }
+    Shaded {
+        value,
+        magnitude: mag,
+        exponent,
+        well_conditioned: well,
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole shade.
+
+/// The documented bounds and the worst measured ratio to each.
+#[derive(Default)]
+struct Bounds {
+    /// Integer `pow`: worst `rel / ((2n - 1)·2⁻²⁴)`.
+    pow_int: Vec<(&'static str, f64)>,
+    /// Fractional `pow`, `x <= 1`: worst absolute error.
+    pow_poly: Vec<(&'static str, f64)>,
+    /// `shade_point` outside the model with cosines moved by `2^SLACKS[i]`, in `2⁻²⁴·S`.
+    scalar_interval: [f64; SLACKS.len()],
+    /// SIMD lanes vs `shade_point`, in `2⁻¹⁶·S`.
+    lanes_vs_scalar: Vec<(&'static str, f64)>,
+    /// `shade_lanes::<f32>` values that differ from `shade_point` in any bit.
+    f32_lanes_mismatches: u64,
+    /// Points, and how many were well-conditioned.
+    points: u64,
+    well: u64,
+}
+
+/// One scene's points through every path, against the model.
+struct ShadeStats {
+    all: [Stat; 4],
+    well: [Stat; 4],
+}
+
+fn shade_lanes_into<L: Lane>(scene: &Scene, m: &Material, s: &Surfaces, out: &mut [Vec<f32>; 3]) {
+    let [r, g, b] = out;
+    batch::shade_lanes::<L>(scene, m, s, [r, g, b]).expect("valid scene");
+}
+
+/// Every path over random scenes: `shade_point` (the `f32` row) and `shade_lanes` for the SIMD
+/// types, against the point model. The well-conditioned subset: every light has
+/// `|N·L| > 1e-3` and (Blinn-Phong models) `|L + V| > 1e-2`; shininess `>= 1`; a hard spot
+/// edge is more than `1e-3` away in cosine, a spot exponent is 0, `>= 1` or its cosine
+/// `> 1e-3`; under two-sided lighting `|N·V| > 1e-3`.
+fn shade_terms(r: &mut Rng, rows: &mut Rows, b: &mut Bounds) {
+    let mut st = ShadeStats {
+        all: [Stat::default(); 4],
+        well: [Stat::default(); 4],
+    };
+    let names = ["f32", "f32x4", "f32x8", "f32x16"];
+    let mut lanes_ratio = [0.0f64; 4];
+    for _ in 0..SCENES {
+        let setup = Setup::random(r);
+        let scene = setup.scene();
+        let m = setup.material;
+        let pts: Vec<(Vec3, Vec3, Vec3)> = (0..POINTS)
+            .map(|_| (r.in_box(1.0), r.unit_vector(), r.color()))
+            .collect();
+        let soa = |f: &dyn Fn(&(Vec3, Vec3, Vec3)) -> Vec3| -> [Vec<f32>; 3] {
+            [0, 1, 2].map(|c| pts.iter().map(|t| f(t)[c]).collect())
+        };
+        let (pos, nrm, alb) = (soa(&|t| t.0), soa(&|t| t.1), soa(&|t| t.2));
+        let surfaces = Surfaces {
+            albedo: Some([&alb[0], &alb[1], &alb[2]]),
+            ..Surfaces::new([&pos[0], &pos[1], &pos[2]], [&nrm[0], &nrm[1], &nrm[2]])
+        };
+        let mut outs: [[Vec<f32>; 3]; 4] = Default::default();
+        for o in &mut outs {
+            *o = [0, 1, 2].map(|_| vec![0.0; POINTS]);
+        }
+        shade_lanes_into::<f32>(&scene, &m, &surfaces, &mut outs[0]);
+        shade_lanes_into::<f32x4>(&scene, &m, &surfaces, &mut outs[1]);
+        shade_lanes_into::<f32x8>(&scene, &m, &surfaces, &mut outs[2]);
+        shade_lanes_into::<f32x16>(&scene, &m, &surfaces, &mut outs[3]);
+        for (i, &(p, n, a)) in pts.iter().enumerate() {
+            let scalar = phong::shade_point(&scene, &m, p, n, a);
+            let point = model(&setup, p, n, a, 0.0);
+            let moved = SLACKS.map(|k| model(&setup, p, n, a, 2f64.powi(k)));
+            b.points += 1;
+            b.well += u64::from(point.well_conditioned);
+            for c in 0..3 {
+                let (r, s) = (point.value[c].lo, point.magnitude[c]);
+                let mut got = [scalar[c]; 4];
+                for k in 1..4 {
+                    got[k] = outs[k][c][i];
+                }
+                if outs[0][c][i].to_bits() != scalar[c].to_bits() {
+                    b.f32_lanes_mismatches += 1;
+                }
+                for k in 0..4 {
+                    let shade = Some((s, point.exponent));
+                    st.all[k].add(got[k], r, r.abs(), shade);
+                    if point.well_conditioned {
+                        st.well[k].add(got[k], r, r.abs(), shade);
+                    }
+                    let d = (f64::from(got[k]) - f64::from(scalar[c])).abs();
+                    if d > 0.0 {
+                        lanes_ratio[k] = lanes_ratio[k].max(d / (s / 65536.0));
+                    }
+                }
+                for (worst, m) in b.scalar_interval.iter_mut().zip(&moved) {
+                    let outside = m.value[c].outside(f64::from(scalar[c]));
+                    if outside > 0.0 {
+                        *worst = worst.max(outside / (U * s));
+                    }
+                }
+            }
+        }
+    }
+    for k in 0..4 {
+        let label = if k == 0 {
+            "`shade_point`"
+        } else {
+            "`batch::shade_lanes`"
+        };
+        rows.push((format!("{label}, all points"), names[k], st.all[k]));
+        rows.push((format!("{label}, well-conditioned"), names[k], st.well[k]));
+        if k > 0 {
+            b.lanes_vs_scalar.push((names[k], lanes_ratio[k]));
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The report.
+
+fn sci(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if x.is_infinite() {
+        "∞".into()
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+fn fixed(x: f64) -> String {
+    if x.is_infinite() {
+        "∞".into()
+    } else if x >= 1e5 {
+        format!("{x:.2e}")
+    } else {
+        format!("{x:.1}")
+    }
+}
+
+fn verdict(ratio: f64) -> &'static str {
+    if ratio <= 1.0 {
+        "holds"
+    } else {
+        "**exceeded**"
+    }
+}
+
+fn report(rows: &Rows, b: &Bounds) -> String {
+    let mut s = String::new();
+    let w = &mut s;
+    let _ = writeln!(
+        w,
+        "Generated by `cargo run --release --example accuracy -- --write` ({} build, {} points \
+         in {} scenes for the shade).\n",
+        std::env::consts::ARCH,
+        b.points,
+        SCENES
+    );
+    let _ = writeln!(w, "### Errors against the `f64` reference\n");
+    let _ = writeln!(
+        w,
+        "| term | lanes | values | max rel | max ulps | max abs/M | max u·S | max u·S/(1+n) |"
+    );
+    let _ = writeln!(w, "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |");
+    for (term, lanes, st) in rows {
+        let _ = writeln!(
+            w,
+            "| {term} | {lanes} | {} | {} | {} | {} | {} | {} |",
+            st.n,
+            sci(st.rel),
+            fixed(st.ulps),
+            sci(st.abs),
+            st.us.map_or("–".into(), fixed),
+            st.usn.map_or("–".into(), fixed)
+        );
+    }
+    let _ = writeln!(
+        w,
+        "\nWell-conditioned points: {} of {} ({:.1} %).\n",
+        b.well,
+        b.points,
+        100.0 * b.well as f64 / b.points.max(1) as f64
+    );
+    let _ = writeln!(w, "### The documented bounds\n");
+    let _ = writeln!(
+        w,
+        "| documented bound | lanes | worst measured / bound | verdict |"
+    );
+    let _ = writeln!(w, "| --- | --- | ---: | --- |");
+    for (lanes, r) in &b.pow_int {
+        let _ = writeln!(
+            w,
+            "| `pow`, integer n: rel ≤ (2n − 1)·2⁻²⁴ | {lanes} | {} | {} |",
+            fixed(*r),
+            verdict(*r)
+        );
+    }
+    for (lanes, a) in &b.pow_poly {
+        let r = a / 5e-7;
+        let _ = writeln!(
+            w,
+            "| `pow`, fractional n, x ≤ 1: abs < 5e-7 | {lanes} | {} (abs {}) | {} |",
+            fixed(r),
+            sci(*a),
+            verdict(r)
+        );
+    }
+    let r = b.scalar_interval[0] / 32.0;
+    let _ = writeln!(
+        w,
+        "| `shade_point` within 2⁻¹⁹·S of the model with every cosine moved by ≤ 2⁻¹⁹ | f32 | \
+         {} ({} u·S outside) | {} |",
+        fixed(r),
+        fixed(b.scalar_interval[0]),
+        verdict(r)
+    );
+    for (lanes, r) in &b.lanes_vs_scalar {
+        let _ = writeln!(
+            w,
+            "| `batch` within 2⁻¹⁶·S of `shade_point` | {lanes} | {} | {} |",
+            fixed(*r),
+            verdict(*r)
+        );
+    }
+    let _ = writeln!(
+        w,
+        "| `shade_lanes::<f32>` bit-identical to `shade_point` | f32 | {} differing values | {} |",
+        b.f32_lanes_mismatches,
+        if b.f32_lanes_mismatches == 0 {
+            "holds"
+        } else {
+            "**exceeded**"
+        }
+    );
+    let _ = writeln!(
+        w,
+        "\nHow much of the cosine slack is needed: the worst distance of `shade_point` outside the \
+         model with every cosine moved by at most 2^k (the bound allows 32 u·S):\n"
+    );
+    let _ = writeln!(w, "| slack | worst u·S outside |");
+    let _ = writeln!(w, "| --- | ---: |");
+    for (k, x) in SLACKS.iter().zip(&b.scalar_interval) {
+        let _ = writeln!(w, "| 2^{k} | {} |", fixed(*x));
+    }
+    s
+}
+
+const BEGIN: &str = "<!-- accuracy:begin -->";
+const END: &str = "<!-- accuracy:end -->";
+
+const INTRO: &str = "# Accuracy\n\n\
+Measured error of every term of the crate against an `f64` reference, per lane type, by \
+`examples/accuracy.rs`. Rerun with `cargo run --release --example accuracy -- --write`, which \
+replaces the block between the markers below.\n\n";
+
+/// Writes `block` between the markers of `ACCURACY.md`, creating the file if need be.
+fn write(block: &str) -> std::io::Result<std::path::PathBuf> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ACCURACY.md");
+    let old = std::fs::read_to_string(&path).unwrap_or_else(|_| INTRO.to_string());
+    let fenced = format!("{BEGIN}\n{block}{END}");
+    let new = match (old.find(BEGIN), old.find(END)) {
+        (Some(a), Some(z)) if a < z => format!("{}{fenced}{}", &old[..a], &old[z + END.len()..]),
+        _ => format!("{}\n{fenced}\n", old.trim_end()),
+    };
+    std::fs::write(&path, new)?;
+    Ok(path)
+}
+
+fn main() -> std::io::Result<()> {
+    let mut rows = Rows::new();
+    let mut bounds = Bounds::default();
+
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let xs: Vec<f32> = (0..POW_X)
+        .map(|_| r.cosine())
+        .chain([0.0, 1.0].into_iter().cycle().take(16))
+        .collect();
+    let fractions: Vec<f32> = (0..POW_FRACTIONS)
+        .map(|_| r.range(0.0, 128.0))
+        .filter(|n| n.fract() != 0.0)
+        .collect();
+    pow_terms::<f32>(&xs, &fractions, &mut rows, &mut bounds);
+    pow_terms::<f32x4>(&xs, &fractions, &mut rows, &mut bounds);
+    pow_terms::<f32x8>(&xs, &fractions, &mut rows, &mut bounds);
+    pow_terms::<f32x16>(&xs, &fractions, &mut rows, &mut bounds);
+
+    let inputs = vector_inputs(&mut Rng(0x2545_f491_4f6c_dd1d));
+    vector_terms::<f32>(&inputs, &mut rows);
+    vector_terms::<f32x4>(&inputs, &mut rows);
+    vector_terms::<f32x8>(&inputs, &mut rows);
+    vector_terms::<f32x16>(&inputs, &mut rows);
+
+    shade_terms(&mut Rng(0xd1b5_4a32_d192_ed03), &mut rows, &mut bounds);
+
+    // Group the rows by term, lane types in order within each.
+    let mut order: Vec<String> = Vec::new();
+    for (t, _, _) in &rows {
+        if !order.contains(t) {
+            order.push(t.clone());
+        }
+    }
+    rows.sort_by_key(|(t, _, _)| order.iter().position(|o| o == t));
+
+    let block = report(&rows, &bounds);
+    print!("{block}");
+    if std::env::args().any(|a| a == "--write") {
+        let path = write(&block)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
 }
