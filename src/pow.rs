@@ -12,8 +12,9 @@
 //!   `1.5·2^23` rounding trick, `|f| <= ½`) and evaluates `2^f = Q(f)`, `Q` of degree 5, then scales
 //!   by `2^k` in the exponent bits. `P` and `Q` are minimax in relative error, fitted by
 //!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. For `x <= 1` the absolute error of
-//!   `x^n` is then at most about `(5.2/e + 3.6 + 2)` ulp of 1, i.e. below `5e-7`; for `x > 1` the
-//!   relative error grows like `|n·log2 x|·5.2 ulp`.
+//!   `x^n` is then at most about `(5.2/e + 3.6 + 2)` ulp of 1, i.e. below `5e-7`; the *relative*
+//!   error grows like `|n·log2 x|·5.2 ulp`, so it is largest for tiny results (`x < 1`, measured
+//!   up to `1.4e-5` relative where the result is far below the absolute bound) and for `x > 1`.
 //!
 //! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`), `0` where
 //! the result is below `2^-126` (no subnormal results) and `+∞` where it overflows; subnormal `x`

@@ -520,7 +520,8 @@ pub(crate) fn finish<T: Lane>(
 /// by at most `2⁻¹⁹` relative; `S` is the sum of the magnitudes of the terms added. That is: a
 /// few ulps of `S`, plus whatever the model itself does with a cosine a few ulps off, which
 /// only matters where it is ill-conditioned (`x^n` near `x = 1` for large `n`, near `x = 0`
-/// for `n < 1`; `H` near `L + V = 0`; a window's edge). Near the model's discontinuities (the
+/// for `n < 1`; `H` near `L + V = 0`; a window's edge; a narrow smooth spot edge, whose
+/// smoothstep has slope `1.5 / (cos_inner - cos_cutoff)`). Near the model's discontinuities (the
 /// gate `N·L = 0`, a hard cone edge, `N·V = 0` under two-sided lighting) the answer may be
 /// either side's. `tests/reference.rs` checks exactly this statement against an `f64`
 /// transcription, with the observed worst case about 11 ulps of `S` past the interval (of the
