@@ -1,0 +1,515 @@
+//! Link-time proof that no public function of `phong` can reach a panic, on
+//! `thumbv7em-none-eabihf` (release, LTO).
+//!
+//! `_start` calls every public function and kernel of the crate with inputs the optimizer cannot
+//! see (`core::hint::black_box`: values, slice lengths and the lane types' contents are opaque),
+//! and feeds every result back into `black_box`, so nothing is optimized away. The
+//! `#[panic_handler]` calls `phong_nopanic_a_panic_is_reachable`, which is declared here and
+//! defined nowhere: if any panic (an index out of bounds, an `unwrap`, an overflow check, an
+//! `unreachable!`) survives optimization anywhere in the code `_start` reaches, the handler is
+//! reachable, the symbol is referenced, and the link fails with
+//! `undefined symbol: phong_nopanic_a_panic_is_reachable`.
+//!
+//! Build: `cargo build --release --target thumbv7em-none-eabihf` in `ci/nopanic` (or
+//! `bash ci/nopanic.sh` from the repository root, which also prints the kernels' code size).
+//! Add `--features canary` to check that the check works: it adds one deliberate panic (an
+//! index behind `black_box`), and the link must then fail. `--features display` adds `Error`'s
+//! `Display`, which links core's float formatting and its panics (see [`errors`]).
+
+#![no_std]
+#![no_main]
+#![cfg_attr(feature = "size", allow(dead_code, unused_imports))]
+
+use core::fmt::Write;
+use core::hint::black_box;
+
+use phong::batch::{self, Surfaces};
+use phong::glam::{Affine3A, Mat3, Mat4, Vec3};
+use phong::pow::{self, Exponent};
+use phong::wide::{f32x4, f32x8, f32x16};
+use phong::{
+    Attenuation, Error, Lane, Light, Material, NormalMatrix, Param, Scene, Source, Specular, Spot,
+    SpotEdge, Vec3x, Viewer,
+};
+
+unsafe extern "C" {
+    /// Defined nowhere: a reference to it fails the link.
+    fn phong_nopanic_a_panic_is_reachable() -> !;
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    // SAFETY: never runs; the call is what makes a reachable panic a link error.
+    unsafe { phong_nopanic_a_panic_is_reachable() }
+}
+
+/// The entry point (rust-lld's default entry symbol; no runtime crate, no linker script).
+#[unsafe(no_mangle)]
+pub extern "C" fn _start() -> ! {
+    #[cfg(feature = "size")]
+    size_probe();
+    #[cfg(not(feature = "size"))]
+    all();
+    #[allow(clippy::empty_loop)]
+    loop {}
+}
+
+/// Every public function and kernel.
+#[cfg(not(feature = "size"))]
+fn all() {
+    scalar_api();
+    parameters();
+    attenuation();
+    normals();
+    lanes::<f32>();
+    lanes::<f32x4>();
+    lanes::<f32x8>();
+    lanes::<f32x16>();
+    batches();
+    errors();
+    #[cfg(feature = "canary")]
+    canary();
+}
+
+/// Only `shade_point` and `batch::shade`, through function pointers, so each is a symbol of its
+/// own whose size `ci/nopanic.sh` reports (feature `size`).
+#[cfg(feature = "size")]
+fn size_probe() {
+    type Point = fn(&Scene, &Material, Vec3, Vec3, Vec3) -> Vec3;
+    type Batch = fn(&Scene, &Material, &Surfaces, [&mut [f32]; 3]) -> Result<(), Error>;
+    let point: Point = black_box(phong::shade_point);
+    let shade: Batch = black_box(batch::shade);
+    let lights = lights();
+    let scene = scene(&lights);
+    let m = material();
+    sink(point(
+        &scene,
+        &m,
+        v(0.1, 0.2, 0.3),
+        v(0.0, 0.0, 1.0),
+        v(1.0, 1.0, 1.0),
+    ));
+    let data = black_box([[0.25f32; 41]; 6]);
+    let n = black_box(41usize).min(41);
+    let s = |k: usize| -> &[f32] { black_box(&data[k % 6][..n]) };
+    let surf = Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)]);
+    let mut o = [[0.0f32; 41]; 3];
+    let [x, y, z] = &mut o;
+    sink(shade(
+        &scene,
+        &m,
+        &surf,
+        [&mut x[..], &mut y[..], &mut z[..]],
+    ));
+    sink(o);
+}
+
+/// An opaque `f32`.
+#[inline(always)]
+fn f(x: f32) -> f32 {
+    black_box(x)
+}
+
+/// An opaque `Vec3`.
+#[inline(always)]
+fn v(x: f32, y: f32, z: f32) -> Vec3 {
+    black_box(Vec3::new(x, y, z))
+}
+
+/// Keeps a result alive.
+#[inline(always)]
+fn sink<T>(x: T) {
+    black_box(x);
+}
+
+fn lights() -> [Light; 4] {
+    let att = Attenuation::new(f(1.0), f(0.1), f(0.01)).unwrap_or(Attenuation::NONE);
+    let spot = Spot::from_degrees(v(0.0, -1.0, 0.0), f(30.0), f(8.0)).unwrap_or(Spot {
+        direction: Vec3::NEG_Y,
+        cos_cutoff: 0.5,
+        exponent: 1.0,
+    });
+    black_box([
+        Light::point(v(1.0, 2.0, 3.0), v(1.0, 1.0, 1.0), att),
+        Light::directional(v(0.0, 1.0, 1.0), v(0.5, 0.5, 0.5)).with_ambient(v(0.1, 0.1, 0.1)),
+        Light::point(v(0.0, 4.0, 0.0), v(1.0, 0.9, 0.8), Attenuation::NONE)
+            .with_spot(spot)
+            .with_smooth_edge(f(0.95)),
+        Light {
+            source: Source::Point(v(-2.0, 1.0, 0.0)),
+            ambient: v(0.0, 0.0, 0.0),
+            diffuse: v(0.3, 0.3, 0.3),
+            specular: v(0.3, 0.3, 0.3),
+            attenuation: Attenuation::windowed(f(10.0)).unwrap_or(Attenuation::NONE),
+            spot: Some(spot),
+            spot_edge: SpotEdge::Hard,
+        },
+    ])
+}
+
+fn material() -> Material {
+    black_box(Material::from_coefficients(
+        v(0.8, 0.2, 0.1),
+        f(0.1),
+        f(0.7),
+        f(0.5),
+        f(32.0),
+    ))
+}
+
+fn scene<'a>(lights: &'a [Light]) -> Scene<'a> {
+    let viewer = if black_box(true) {
+        Viewer::Local(v(0.0, 0.0, 5.0))
+    } else {
+        Viewer::Infinite(v(0.0, 0.0, 1.0))
+    };
+    let specular = match black_box(0u8) {
+        0 => Specular::BlinnPhong,
+        1 => Specular::Phong,
+        _ => Specular::NormalizedBlinnPhong,
+    };
+    black_box(Scene {
+        ambient: v(0.05, 0.05, 0.05),
+        specular,
+        two_sided: black_box(true),
+        back: Some(Material::GL_DEFAULT),
+        ..Scene::new(lights, viewer)
+    })
+}
+
+fn scalar_api() {
+    let lights = lights();
+    let scene = scene(&lights);
+    let m = material();
+    sink(phong::shade_point(
+        &scene,
+        &m,
+        v(0.1, 0.2, 0.3),
+        v(0.0, 0.0, 1.0),
+        v(1.0, 1.0, 1.0),
+    ));
+    sink(phong::shade_point_split(
+        &scene,
+        &m,
+        v(0.1, 0.2, 0.3),
+        v(0.0, 0.0, 1.0),
+        v(1.0, 1.0, 1.0),
+    ));
+    let (l, n) = (v(1.0, 1.0, 0.0), v(0.0, 1.0, 0.0));
+    sink(phong::reflect(l, n));
+    sink(phong::half_vector(l, v(0.0, 0.0, 1.0)));
+    sink(phong::lambert(n, l));
+    sink(phong::phong_specular(l, n, f(16.0)));
+    sink(phong::blinn_phong_specular(n, l, f(16.5)));
+}
+
+fn parameters() {
+    let lights = lights();
+    let scene = scene(&lights);
+    sink(scene.validate());
+    sink(material().validate());
+    sink(Material::GL_DEFAULT.validate());
+    for l in &lights {
+        sink(l.validate());
+        if let Some(s) = l.spot {
+            sink(s.validate());
+        }
+    }
+    sink(Spot::from_degrees(v(0.0, 0.0, -1.0), f(90.0), f(0.0)));
+    let e = Exponent::new(f(12.5));
+    sink((e.value(), e.half(), e.integer(), Exponent::ZERO));
+    sink(Param::new("x").of_light(black_box(3)));
+}
+
+fn attenuation() {
+    let all = [
+        Attenuation::NONE,
+        Attenuation::new(f(1.0), f(0.5), f(0.25)).unwrap_or(Attenuation::NONE),
+        Attenuation::unclamped(f(0.0), f(1.0), f(0.0)).unwrap_or(Attenuation::NONE),
+        Attenuation::for_range(f(50.0)).unwrap_or(Attenuation::NONE),
+        Attenuation::for_range(f(1.0e-30)).unwrap_or(Attenuation::NONE),
+        Attenuation::windowed(f(3.0)).unwrap_or(Attenuation::NONE),
+    ];
+    for a in black_box(all) {
+        sink(a.factor(f(2.5)));
+        sink(a.factor_lanes(f(2.5)));
+        sink(a.factor_lanes(black_box(f32x4::splat(2.5))));
+        sink(a.factor_lanes(black_box(f32x8::splat(2.5))));
+        sink(a.factor_lanes(black_box(f32x16::splat(2.5))));
+        sink((a.coefficients(), a.radius(), a.is_clamped()));
+    }
+}
+
+fn normals() {
+    let m = black_box(Mat3::from_cols(
+        v(1.0, 0.0, 0.0),
+        v(1.0, 1.0, 0.0),
+        v(0.0, 0.0, 2.0),
+    ));
+    let nm = NormalMatrix::from_mat3(m);
+    sink(NormalMatrix::from_mat4(Mat4::from_mat3(m)));
+    sink(NormalMatrix::from_affine3(Affine3A::from_mat3(m)));
+    if let Ok(nm) = nm {
+        sink(nm.matrix());
+        sink(nm.transform(v(0.0, 1.0, 0.0)));
+        sink(nm.transform_lanes(black_box(Vec3x::<f32>::splat(Vec3::Y))));
+        sink(nm.transform_lanes(black_box(Vec3x::<f32x4>::splat(Vec3::Y))));
+        sink(nm.transform_lanes(black_box(Vec3x::<f32x8>::splat(Vec3::Y))));
+        sink(nm.transform_lanes(black_box(Vec3x::<f32x16>::splat(Vec3::Y))));
+        let mut x = [0.0f32; 37];
+        let mut y = [1.0f32; 37];
+        let mut z = [0.0f32; 37];
+        let n = black_box(37usize).min(37);
+        let (x, y, z) = (
+            black_box(&mut x[..n]),
+            black_box(&mut y[..]),
+            black_box(&mut z[..]),
+        );
+        sink(batch::transform_normals(&nm, [x, y, z]));
+    }
+}
+
+/// Every method of the lane trait, `Vec3x`, the lane-wise geometry and `phong::pow` for `L`.
+fn lanes<L: Lane>() {
+    let buf = black_box([0.5f32; 32]);
+    let src: &[f32] = black_box(&buf[..]);
+    let a = L::load(src);
+    let b = L::load_full(src, black_box(3));
+    let c = L::splat(f(0.25));
+    let mut out = [0.0f32; 32];
+    let dst: &mut [f32] = black_box(&mut out[..]);
+    a.store(dst);
+    b.store_full(dst, black_box(5));
+    sink(a.lane(black_box(2)));
+    sink(a.mul_add(b, c));
+    sink((a.max(b), a.min(b), a.sqrt()));
+    let m = L::and(a.gt(b), L::not(a.ge(c)));
+    sink(L::any(L::and(m, a.eq(c))));
+    sink(L::select(m, a, b));
+    let e = Exponent::new(f(7.0));
+    let g = Exponent::new(f(7.3));
+    sink((a.pow(&e), a.pow_sq(&g)));
+    sink((a.split_exponent(), a.split_exponent_normal()));
+    sink(L::splat(f(1.26e7)).exp2_from_shifted());
+    sink((
+        pow::pow(a, &e),
+        pow::pow(a, &g),
+        pow::pow_sq(a, &e),
+        pow::pow_sq(a, &g),
+    ));
+
+    let p = Vec3x::<L>::load([src, src, black_box(&buf[1..])]);
+    let q = Vec3x::new(a, b, c);
+    let s = Vec3x::<L>::splat(v(0.0, 0.0, 1.0));
+    sink((p.dot(q), p.length_squared(), p.scale(a), p.scale_add(b, q)));
+    sink((p.mul_elem(q), p.mul_elem_add(q, s), Vec3x::select(m, p, q)));
+    sink((
+        p.normalize_or_zero(),
+        p.normalize_robust(),
+        p + q,
+        p - q,
+        -p,
+        p * a,
+    ));
+    sink((
+        p.lane(black_box(1)),
+        Vec3x::reflect(p, s),
+        Vec3x::half_vector(p, s),
+    ));
+    sink(Vec3x::lambert(s, p));
+    sink((
+        Vec3x::phong_specular(p, s, &e),
+        Vec3x::blinn_phong_specular(p, s, &g),
+    ));
+    let mut o = [[0.0f32; 17]; 3];
+    let [ox, oy, oz] = &mut o;
+    p.store([
+        black_box(&mut ox[..]),
+        black_box(&mut oy[..]),
+        black_box(&mut oz[..]),
+    ]);
+    sink(o);
+    let one: Vec3 = Vec3x::<f32>::from(v(1.0, 2.0, 3.0)).into();
+    sink(one);
+}
+
+/// The batch kernels: every entry point, every lane type, with visibility and albedo, lengths
+/// the optimizer cannot see, and more lights than one chunk (the blocked path).
+fn batches() {
+    let base = lights();
+    let mut many = [base[0]; 20];
+    for (i, l) in many.iter_mut().enumerate() {
+        *l = base[i % 4];
+    }
+    let many = black_box(many);
+    let m = material();
+    let data = black_box([[0.25f32; 41]; 9]);
+    let n = black_box(41usize).min(41);
+    let s = |k: usize| -> &[f32] { black_box(&data[k % 9][..n]) };
+    let vis_all = [s(6); 20];
+    for count in [black_box(4usize).min(20), black_box(20usize).min(20)] {
+        let lights = many.get(..count).unwrap_or(&[]);
+        let scene = scene(lights);
+        let vis: &[&[f32]] = black_box(vis_all.get(..count).unwrap_or(&[]));
+        let surf = Surfaces {
+            albedo: if black_box(true) {
+                Some([s(3), s(4), s(5)])
+            } else {
+                None
+            },
+            visibility: if black_box(true) { Some(vis) } else { None },
+            ..Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
+        };
+        sink((surf.len(), surf.is_empty(), surf.validate(count)));
+        let mut o = [[0.0f32; 41]; 6];
+        let [o0, o1, o2, o3, o4, o5] = &mut o;
+        let mut out = [
+            black_box(&mut o0[..]),
+            black_box(&mut o1[..]),
+            black_box(&mut o2[..]),
+        ];
+        let mut sec = [
+            black_box(&mut o3[..]),
+            black_box(&mut o4[..]),
+            black_box(&mut o5[..]),
+        ];
+        macro_rules! again {
+            ($a:expr) => {{
+                let [x, y, z] = &mut $a;
+                [&mut **x, &mut **y, &mut **z]
+            }};
+        }
+        sink(batch::shade(&scene, &m, &surf, again!(out)));
+        sink(batch::shade_split(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        sink(batch::shade_lanes::<f32>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade_lanes::<f32x4>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade_lanes::<f32x8>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade_lanes::<f32x16>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade_split_lanes::<f32>(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        sink(batch::shade_split_lanes::<f32x4>(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        sink(batch::shade_split_lanes::<f32x8>(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        sink(batch::shade_split_lanes::<f32x16>(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        // The uniform kernels: no visibility, one kind of light.
+        let uniform = Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)]);
+        let one = [base[0]; 3];
+        let scene1 = Scene::new(black_box(&one[..]), Viewer::Infinite(v(0.0, 0.0, 1.0)));
+        sink(batch::shade(&scene1, &m, &uniform, again!(out)));
+        sink(batch::shade_lanes::<f32>(
+            &scene1,
+            &m,
+            &uniform,
+            again!(out),
+        ));
+        sink(o);
+    }
+}
+
+/// A fixed-size buffer for `Display` (truncates; never panics).
+struct Buf {
+    bytes: [u8; 160],
+    len: usize,
+}
+
+impl Write for Buf {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let room = self.bytes.len().saturating_sub(self.len);
+        for (d, b) in self.bytes.iter_mut().skip(self.len).zip(s.bytes()) {
+            *d = b;
+        }
+        self.len = self.len.saturating_add(s.len()).min(self.bytes.len());
+        if s.len() > room {
+            Err(core::fmt::Error)
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// Every error variant (and `Param`'s `Display`).
+///
+/// `Error`'s `Display` is left out: `Error::OutOfRange` formats its `f32` fields
+/// (`src/error.rs`, `write!(f, "{param} is {value}, outside [{min}, {max}]")`), which brings in
+/// core's float formatting (`core::num::flt2dec`: Grisu with the Dragon fallback, on
+/// `core::num::bignum`), whose bounds checks and asserts the optimizer cannot remove. And since
+/// `write!` reaches `Display::fmt` through `core::fmt::write`'s function pointers, any `Error`
+/// displayed links the whole `fmt`, with that arm. With the feature `display` it is put back
+/// (and the link fails).
+fn errors() {
+    let p = Param::new("material.shininess");
+    let all = [
+        Error::NotFinite(p),
+        Error::Negative(p.of_light(2)),
+        Error::OutOfRange {
+            param: p,
+            value: f(200.0),
+            min: 0.0,
+            max: 128.0,
+        },
+        Error::ZeroVector(p),
+        Error::ZeroAttenuation,
+        Error::EmptySpotEdge { light: Some(1) },
+        Error::EmptySpotEdge { light: None },
+        Error::SingularMatrix,
+        Error::NonFiniteMatrix,
+        Error::LengthMismatch {
+            slice: "normal[1]",
+            expected: 4,
+            found: 3,
+        },
+        Error::VisibilityCount {
+            expected: 2,
+            found: 1,
+        },
+    ];
+    for e in black_box(all) {
+        let mut b = Buf {
+            bytes: [0; 160],
+            len: 0,
+        };
+        // PANIC PATH: src/error.rs, `impl fmt::Display for Error`, the `Error::OutOfRange` arm
+        // (`{value}`, `{min}`, `{max}`: f32 Display, core::num::flt2dec).
+        #[cfg(feature = "display")]
+        sink(write!(b, "{e}"));
+        sink(e);
+        sink(write!(b, "{}", p.of_light(black_box(7))));
+        sink(write!(b, "{p}"));
+        sink(b.bytes);
+    }
+}
+
+/// A deliberate panic, for checking the check: an index the optimizer cannot bound.
+#[cfg(feature = "canary")]
+fn canary() {
+    let a = black_box([1.0f32; 4]);
+    sink(a[black_box(7usize)]);
+}
