@@ -66,11 +66,11 @@ if ! cargo build --release --target "$target" --features size --target-dir targe
 fi
 bin=target/size/$target/release/phong-nopanic
 # Legacy-mangled names demangle to `phong::batch::all_lights::h<hash>`: sum by function.
-"$nm" -C --size-sort -S "$bin" 2>/dev/null | awk '
+{ "$nm" -C -t d --size-sort -S "$bin" 2>/dev/null | awk '
     $3 ~ /^[tT]$/ {
         name = $4; for (i = 5; i <= NF; i++) name = name " " $i
-        sub(/::h[0-9a-f]{16}$/, "", name)
-        if (name ~ /^(<)?phong::/) { size[name] += strtonum("0x" $2); count[name]++ }
+        sub(/::h[0-9a-f]+$/, "", name)
+        if (name ~ /^(<)?phong::/) { size[name] += $2 + 0; count[name]++ }
     }
     END {
         for (n in size) {
@@ -80,4 +80,4 @@ bin=target/size/$target/release/phong-nopanic
         }
         printf "%8d bytes  total phong::batch (batch::shade with its kernels)\n", batch
         printf "%8d bytes  total phong::shade (shade_point)\n", point
-    }' | sort -n
+    }' | sort -n; } || echo "(the size report failed; the no-panic check passed)"
