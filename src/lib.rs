@@ -43,6 +43,8 @@
 //! - Degenerate geometry has defined answers: `L + V = 0` gives `H = 0` (no highlight); a light
 //!   at the surface point has no direction (`L = 0`, so only its ambient term, at `f_att(0)`);
 //!   an eye at the point gives `V = 0`; a singular matrix is an [`Error`], never a NaN normal.
+//!   "At the point" means closer than `2⁻⁶⁰` (a squared distance under `2⁻¹²⁰`), where `f32`'s
+//!   `|d|²` would underflow and no direction could be computed from it.
 //!
 //! # Quick start
 //!
@@ -126,8 +128,8 @@
 //! | zero normal | `batch::*`, [`shade_point`] | emission and ambient only (`N·L = 0`: no diffuse, gate closed) |
 //! | zero light or viewer direction, zero spot axis | `validate`, `batch::*`, [`Spot::from_degrees`] | [`Error::ZeroVector`] |
 //! | `l + v = 0` | [`half_vector`], the shading | `Vec3::ZERO`: no highlight |
-//! | light at the surface point | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
-//! | eye at the surface point | the shading | `V = 0` |
+//! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
+//! | eye at the surface point (closer than `2⁻⁶⁰`) | the shading | `V = 0` |
 //! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice; nothing written |
 //! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
 //! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |

@@ -57,9 +57,12 @@ impl Exponent {
     };
 
     /// Classifies `n` (any `f32`; the crate validates `n` in `[0, 128]` before it gets here).
+    /// An exponent below `2⁻¹²⁶` counts as `0` (so `x^n = 1`, also at `x = 0`): `n/2` would
+    /// otherwise round to zero in one path and not in another.
     #[inline]
     #[must_use]
     pub fn new(n: f32) -> Self {
+        let n = if n.abs() < f32::MIN_POSITIVE { 0.0 } else { n };
         let integer = if (0.0..=128.0).contains(&n) && n == (n as u8) as f32 {
             Some(n as u8)
         } else {

@@ -264,9 +264,15 @@ pub(crate) struct At<T: Lane> {
     v: Vec3x<T>,
     /// `N·V`, for Phong's `R·V = 2 (N·L)(N·V) - L·V` and Blinn-Phong's `N·(d + |d| V)`.
     ndv: T,
+    /// `|N|²`, the bound of a squared cosine `(N·H)²`.
+    n2: T,
     /// Back-facing lanes (none unless two-sided).
     back: T::Mask,
 }
+
+/// `2⁻¹²⁰`: a squared distance below this (points closer than `2⁻⁶⁰`) counts as zero, so a
+/// direction is never taken from a squared length that underflowed.
+pub(crate) const NEAR2: f32 = 7.523_164e-37;
 
 /// The per-light sums, before the material multiplies them.
 #[derive(Clone, Copy, Debug)]
@@ -300,7 +306,8 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
         Eye::Local(e) => {
             let d = Vec3x::splat(e) - p;
             let d2 = d.length_squared();
-            let inv = T::select(d2.gt(zero), T::splat(1.0) / d2.sqrt(), zero);
+            // The eye (closer than 2⁻⁶⁰) at the point: V = 0.
+            let inv = T::select(d2.gt(T::splat(NEAR2)), T::splat(1.0) / d2.sqrt(), zero);
             (d.scale(inv), n.dot(d))
         }
         Eye::Infinite(v) => {
@@ -315,7 +322,15 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
         (n, zero.gt(zero))
     };
     let ndv = n.dot(v);
-    At { p, n, v, ndv, back }
+    let n2 = n.length_squared();
+    At {
+        p,
+        n,
+        v,
+        ndv,
+        n2,
+        back,
+    }
 }
 
 /// Adds one light's ambient and diffuse terms to `sums` and returns its specular term, up to
@@ -343,11 +358,12 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     let phong = k & key::PHONG != 0;
     let (lit, ndl, w, y) = if k & key::POINT != 0 {
         let d = Vec3x::splat(light.at) - at.p;
-        let dist = d.length_squared().sqrt();
+        let d2 = d.length_squared();
+        let dist = d2.sqrt();
         let nd = at.n.dot(d);
-        // A light at the point (d = 0) gets a finite 1/|d|, so L = 0: no diffuse, no specular,
-        // no NaN.
-        let inv = T::splat(1.0) / dist.max(T::splat(f32::MIN_POSITIVE));
+        // A light at the point (closer than 2⁻⁶⁰: its squared distance may have underflowed)
+        // has no direction: L = 0, so no diffuse and no specular, and no NaN.
+        let inv = T::select(d2.gt(T::splat(NEAR2)), T::splat(1.0) / dist, zero);
         let ndl = nd * inv;
         let [c1, c2, c3, max] = light.att;
         let mut w = if k & key::ATT_POLY != 0 {
@@ -368,10 +384,10 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
             // H ∝ L + V ∝ d + |d| V, and N·(d + |d| V) = N·d + |d| N·V: the squared cosine
             // (N·H)² without a square root.
             let hu = at.v.scale_add(dist, d);
-            blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared())
+            blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared(), at.n2)
         };
-        // The gate is decided on N·d, before the division: the sign of N·L.
-        (nd.gt(zero), ndl, w, y)
+        // The gate: N·L > 0, which is N·d > 0 except for a light at the point (L = 0).
+        (ndl.gt(zero), ndl, w, y)
     } else {
         let l = Vec3x::splat(light.at);
         let ndl = at.n.dot(l);
@@ -382,7 +398,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         } else if k & key::HALF != 0 {
             squared(at.n.dot(Vec3x::splat(light.h)))
         } else {
-            blinn_sq(ndl + at.ndv, (l + at.v).length_squared())
+            blinn_sq(ndl + at.ndv, (l + at.v).length_squared(), at.n2)
         };
         (ndl.gt(zero), ndl, T::splat(1.0), y)
     };
@@ -457,11 +473,14 @@ fn squared<T: Lane>(x: T) -> T {
     x * x
 }
 
-/// `(N·H)²` from `N·u` and `|u|²` for `u ∝ L + V`: `max(N·u, 0)² / |u|²`, and `0` where `u`
-/// vanishes (`L + V = 0`: no half-vector, no highlight), since then `N·u = 0` too.
+/// `(N·H)²` from `N·u` and `|u|²` for `u ∝ L + V`: `max(N·u, 0)² / |u|²`, at most `|N|²`, and
+/// `0` where `u` vanishes (`L + V = 0`: no half-vector, no highlight), since then `N·u = 0`
+/// too. The cap matters only where `u` nearly cancels: `N·u` and `|u|²` are rounded
+/// separately, so their ratio there is rounding noise, which could otherwise exceed `|N|²` by
+/// any amount and overflow the `pow`.
 #[inline(always)]
-fn blinn_sq<T: Lane>(nu: T, u2: T) -> T {
-    squared(nu) / u2.max(T::splat(f32::MIN_POSITIVE))
+fn blinn_sq<T: Lane>(nu: T, u2: T, n2: T) -> T {
+    (squared(nu) / u2.max(T::splat(f32::MIN_POSITIVE))).min(n2)
 }
 
 /// Phong's `R·V = 2 (N·L)(N·V) - L·V`, without forming `R`.
