@@ -76,10 +76,11 @@ impl Attenuation {
     }
 
     fn polynomial(c1: f32, c2: f32, c3: f32, max: f32) -> Result<Attenuation, Error> {
+        // `+ 0.0` turns an accepted `-0.0` into `+0.0`, so `1 / (c1 + ...)` is never `-∞`.
         let c = [
-            non_negative(c1, Param::new("attenuation.c1"))?,
-            non_negative(c2, Param::new("attenuation.c2"))?,
-            non_negative(c3, Param::new("attenuation.c3"))?,
+            non_negative(c1, Param::new("attenuation.c1"))? + 0.0,
+            non_negative(c2, Param::new("attenuation.c2"))? + 0.0,
+            non_negative(c3, Param::new("attenuation.c3"))? + 0.0,
         ];
         if c == [0.0; 3] {
             return Err(Error::ZeroAttenuation);
@@ -141,8 +142,8 @@ impl Attenuation {
     /// course notes, eq. 9). Equal to 1 at `d = 0`, smooth, and 0 for `d >= r`.
     ///
     /// # Errors
-    /// [`Error::NotFinite`] or [`Error::OutOfRange`] unless `radius` is finite and `> 0`, with
-    /// `1/radius` finite.
+    /// [`Error::NotFinite`] or [`Error::OutOfRange`] unless `radius` is finite and at least
+    /// `4 · f32::MIN_POSITIVE` (so that `1/radius` is finite).
     pub fn windowed(radius: f32) -> Result<Attenuation, Error> {
         let r = crate::error::in_range(
             radius,
@@ -191,8 +192,11 @@ impl Attenuation {
     ///
     /// In `[0, 1]` for every clamped kind, never increasing with `d` (rounding is monotone, so this
     /// holds for the computed values too), and `0` only where the exact value is below `f32`'s
-    /// range (`1/(c1 + c2 d + c3 d²)` under about `2⁻¹²⁸`) or, for [`Attenuation::windowed`], at
-    /// and past the radius. Unspecified for negative or non-finite `d`.
+    /// range (`1/(c1 + c2 d + c3 d²)` under about `2⁻¹²⁸`), or where Horner's inner sum
+    /// `c2 + d c3` overflows though the whole denominator would not (coefficients near
+    /// `f32::MAX`, below `d = 1`), or, for
+    /// [`Attenuation::windowed`], at and past the radius (from about `r (1 - 2⁻²²)` on, by
+    /// rounding). Unspecified for negative or non-finite `d`.
     #[inline]
     #[must_use]
     pub fn factor(&self, d: f32) -> f32 {
@@ -220,7 +224,9 @@ impl Kind {
     }
 }
 
-/// `min(1 / (c[0] + c[1] d + c[2] d²), max)`.
+/// `min(1 / (c[0] + c[1] d + c[2] d²), max)`, by Horner's rule: `c1 + d (c2 + d c3)`. (Term by
+/// term would overflow `d²` for distances past `2⁶⁴` and make `0 · ∞ = NaN` where `c3 = 0`;
+/// Horner's inner sum overflows only for coefficients near `f32::MAX`.)
 #[inline(always)]
 pub(crate) fn polynomial<T: Lane>(c: [f32; 3], max: f32, d: T) -> T {
     let q = d.mul_add(d.mul_add(T::splat(c[2]), T::splat(c[1])), T::splat(c[0]));

@@ -14,11 +14,11 @@ use crate::vec3::Vec3x;
 /// and `(1,-1)` (page 23); a plain `M n` would give `(1,1)` and `(1,0)`, which are not normals.
 ///
 /// Stored as `sign(det M) · cof(M)`, the cofactor matrix, which equals `|det M| · M⁻ᵀ`: no
-/// division, the same directions as `M⁻ᵀ`, mirrors (`det M < 0`) included. Before the cofactors
-/// are taken, `M` is scaled by the power of two that brings its largest entry into `[1, 2)` (exact
-/// in binary), so very large and very small matrices neither overflow nor lose precision; the
-/// cofactors are computed in `f64` from the `f32` entries (the products are exact) and rounded
-/// once. [`NormalMatrix::transform`] normalizes, so the scale never shows.
+/// division, the same directions as `M⁻ᵀ`, mirrors (`det M < 0`) included. The cofactors are
+/// computed in `f64` from the `f32` entries (the products are exact), scaled by a power of two
+/// (exact in binary) so that the largest is in `[1, 2)`, and rounded once to `f32`, so very
+/// large and very small matrices neither overflow nor lose precision.
+/// [`NormalMatrix::transform`] normalizes, so the scale never shows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalMatrix {
     m: Mat3,
@@ -32,7 +32,8 @@ impl NormalMatrix {
     /// `det M` is zero or negligible against the product of the column lengths
     /// (`|det M| <= 2⁻²⁰ |m₀| |m₁| |m₂|`, Hadamard's bound, so the test does not depend on the
     /// matrix's scale; `2⁻²⁰` is 16 times the determinant's uncertainty from rounding the entries
-    /// to `f32`).
+    /// to `f32`), or if a column of the cofactor matrix is below `2⁻¹⁰⁰` of the largest (columns
+    /// of `M` whose lengths span more than about `2¹⁰⁰`: `M⁻ᵀ` does not fit `f32`).
     pub fn from_mat3(m: Mat3) -> Result<NormalMatrix, Error> {
         if !m.is_finite() {
             return Err(Error::NonFiniteMatrix);
@@ -65,7 +66,22 @@ impl NormalMatrix {
             return Err(Error::SingularMatrix);
         }
         let signed = if det < 0.0 { -cof } else { cof };
-        let m = signed.as_mat3();
+        // Scale the cofactors too, by the power of two that brings the largest into [1, 2), so
+        // that f32 holds every column to full precision. A column below 2⁻¹⁰⁰ of that would
+        // be stored with lost bits (or as zero): such a matrix, whose columns' lengths span
+        // more than about 2¹⁰⁰, is singular as far as f32 goes.
+        let cols = [signed.x_axis, signed.y_axis, signed.z_axis];
+        let col_max = cols.map(|c| c.abs().max_element());
+        let largest = col_max.into_iter().fold(0.0_f64, f64::max);
+        let e = ((largest.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+        let scale = f64::from_bits(((1023 - e) as u64) << 52);
+        if col_max
+            .iter()
+            .any(|&c| c.is_nan() || c * scale < TINY_COLUMN)
+        {
+            return Err(Error::SingularMatrix);
+        }
+        let m = (signed * scale).as_mat3();
         if !m.is_finite() {
             return Err(Error::NonFiniteMatrix);
         }
@@ -88,8 +104,8 @@ impl NormalMatrix {
         Self::from_mat3(Mat3::from_mat4(m))
     }
 
-    /// The matrix applied to normals: `sign(det M') · cof(M')` for `M' = 2⁻ᵉ M` (see the type's
-    /// docs), a positive multiple of `M⁻ᵀ`.
+    /// The matrix applied to normals: `2ᵏ · sign(det M) · cof(M)` for the power of two that puts
+    /// its largest entry in `[1, 2)` (see the type's docs), a positive multiple of `M⁻ᵀ`.
     #[inline]
     #[must_use]
     pub fn matrix(&self) -> Mat3 {
@@ -115,6 +131,9 @@ impl NormalMatrix {
         v.normalize_robust()
     }
 }
+
+/// `2⁻¹⁰⁰`: a cofactor column below this fraction of the largest counts as lost.
+const TINY_COLUMN: f64 = 7.888_609_052_210_118e-31;
 
 /// `2⁻²⁰`: below this fraction of Hadamard's bound a determinant counts as zero.
 const SINGULAR: f64 = 1.0 / 1_048_576.0;
