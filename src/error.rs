@@ -70,7 +70,8 @@ pub enum Error {
         light: Option<usize>,
     },
     /// A matrix is singular: its determinant is zero or negligible against the size of its
-    /// columns (`|det M| <= 2⁻²⁰ |m₀||m₁||m₂|`), so `M⁻ᵀ` does not exist or is mostly noise.
+    /// columns (`|det M| <= 2⁻²⁰ |m₀||m₁||m₂|`), so `M⁻ᵀ` does not exist or is mostly noise; or
+    /// its columns' lengths span more than about `2¹⁰⁰`, so `M⁻ᵀ` does not fit `f32`.
     SingularMatrix,
     /// A matrix has a NaN or infinite entry, or one so large that its cofactors overflow.
     NonFiniteMatrix,
@@ -102,7 +103,15 @@ impl fmt::Display for Error {
                 value,
                 min,
                 max,
-            } => write!(f, "{param} is {value}, outside [{min}, {max}]"),
+            } => {
+                write!(f, "{param} is ")?;
+                write_f32(f, value)?;
+                f.write_str(", outside [")?;
+                write_f32(f, min)?;
+                f.write_str(", ")?;
+                write_f32(f, max)?;
+                f.write_str("]")
+            }
             Error::ZeroVector(p) => write!(f, "{p} is a zero vector"),
             Error::ZeroAttenuation => {
                 f.write_str("attenuation coefficients are all zero (c1 + c2 d + c3 d² = 0)")
@@ -137,6 +146,102 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// Writes `x` with up to 7 significant digits (`128`, `0.5`, `-1e-6`, `3.402823e38`), without
+/// `core`'s float formatting, whose bounds checks the no-panic check cannot see through.
+fn write_f32(f: &mut fmt::Formatter<'_>, x: f32) -> fmt::Result {
+    if x.is_nan() {
+        return f.write_str("NaN");
+    }
+    if x.is_sign_negative() {
+        f.write_str("-")?;
+    }
+    let a = f64::from(x.abs());
+    if a.is_infinite() {
+        return f.write_str("inf");
+    }
+    if a == 0.0 {
+        return f.write_str("0");
+    }
+    // a = m · 10^e with m in [1e6, 1e7): 7 significant digits.
+    let mut e: i32 = 0;
+    let mut m = a;
+    while m >= 1e7 {
+        m /= 10.0;
+        e += 1;
+    }
+    while m < 1e6 {
+        m *= 10.0;
+        e -= 1;
+    }
+    let mut digits = (m + 0.5) as u64;
+    if digits >= 10_000_000 {
+        digits /= 10;
+        e += 1;
+    }
+    // Drop trailing zeros.
+    let mut n = 7;
+    while n > 1 && digits.is_multiple_of(10) {
+        digits /= 10;
+        n -= 1;
+    }
+    // The value is digits · 10^(e + 7 - n); the leading digit's power is e + 6.
+    let lead = e + 6;
+    let shift = e + 7 - n;
+    if (-5..7).contains(&lead) {
+        if shift >= 0 {
+            write!(f, "{digits}")?;
+            zeros(f, shift.unsigned_abs())
+        } else {
+            // `point` digits after the decimal point; `digits` has `n <= 7` of them.
+            let point = shift.unsigned_abs();
+            if point >= n.unsigned_abs() {
+                f.write_str("0.")?;
+                zeros(f, point - n.unsigned_abs())?;
+                write!(f, "{digits}")
+            } else {
+                let scale = pow10(point);
+                write!(f, "{}.", digits / scale)?;
+                padded(f, digits % scale, point)
+            }
+        }
+    } else {
+        let point = n.unsigned_abs().saturating_sub(1);
+        let scale = pow10(point);
+        write!(f, "{}", digits / scale)?;
+        if point > 0 {
+            f.write_str(".")?;
+            padded(f, digits % scale, point)?;
+        }
+        write!(f, "e{lead}")
+    }
+}
+
+/// `10^k` for `k < 7` (`1` otherwise: never zero, so dividing by it cannot fail).
+fn pow10(k: u32) -> u64 {
+    const POW10: [u64; 7] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000];
+    POW10.get(k as usize).copied().unwrap_or(1)
+}
+
+/// Writes `k` zeros.
+fn zeros(f: &mut fmt::Formatter<'_>, k: u32) -> fmt::Result {
+    for _ in 0..k {
+        f.write_str("0")?;
+    }
+    Ok(())
+}
+
+/// Writes `v` with leading zeros to `width` digits.
+fn padded(f: &mut fmt::Formatter<'_>, v: u64, width: u32) -> fmt::Result {
+    let mut len = 1;
+    let mut rest = v / 10;
+    while rest > 0 {
+        len += 1;
+        rest /= 10;
+    }
+    zeros(f, width.saturating_sub(len))?;
+    write!(f, "{v}")
+}
 
 impl Error {
     /// The same error, attributed to light `index`.
@@ -214,4 +319,52 @@ pub(crate) fn non_negative(x: f32, p: Param) -> Result<f32, Error> {
 pub(crate) fn direction(v: glam::Vec3, p: Param) -> Result<glam::Vec3, Error> {
     let v = finite3(v, p)?;
     crate::geometry::normalize_robust(v).ok_or(Error::ZeroVector(p))
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::string::ToString;
+
+    use super::{Error, Param};
+
+    fn show(x: f32) -> std::string::String {
+        Error::OutOfRange {
+            param: Param::new("p"),
+            value: x,
+            min: 0.0,
+            max: 128.0,
+        }
+        .to_string()
+        .trim_start_matches("p is ")
+        .trim_end_matches(", outside [0, 128]")
+        .to_string()
+    }
+
+    #[test]
+    fn floats_are_written_like_display_does() {
+        for (x, s) in [
+            (128.0, "128"),
+            (0.5, "0.5"),
+            (-1.0, "-1"),
+            (130.25, "130.25"),
+            (1e-6, "1e-6"),
+            (-0.001, "-0.001"),
+            (1.5e-5, "0.000015"),
+            (f32::MAX, "3.402823e38"),
+            (f32::NAN, "NaN"),
+            (f32::NEG_INFINITY, "-inf"),
+            (0.1, "0.1"),
+            (1234567.0, "1234567"),
+            (12345678.0, "1.234568e7"),
+            (-0.0, "-0"),
+        ] {
+            assert_eq!(show(x), s, "{x}");
+        }
+        // Seven significant digits read back within half a unit of the seventh.
+        for x in [0.1f32, 0.2, 1.0 / 3.0, 2.0f32.sqrt(), 9.999_999e-9, 6.02e23] {
+            let back: f32 = show(x).parse().unwrap();
+            assert!((back - x).abs() <= x.abs() * 6e-7, "{x} -> {}", show(x));
+        }
+    }
 }

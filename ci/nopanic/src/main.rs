@@ -13,8 +13,7 @@
 //! Build: `cargo build --release --target thumbv7em-none-eabihf` in `ci/nopanic` (or
 //! `bash ci/nopanic.sh` from the repository root, which also prints the kernels' code size).
 //! Add `--features canary` to check that the check works: it adds one deliberate panic (an
-//! index behind `black_box`), and the link must then fail. `--features display` adds `Error`'s
-//! `Display`, which links core's float formatting and its panics (see [`errors`]).
+//! index behind `black_box`), and the link must then fail.
 
 #![no_std]
 #![no_main]
@@ -455,15 +454,11 @@ impl Write for Buf {
     }
 }
 
-/// Every error variant (and `Param`'s `Display`).
+/// Every error variant, displayed (and `Param`'s `Display`).
 ///
-/// `Error`'s `Display` is left out: `Error::OutOfRange` formats its `f32` fields
-/// (`src/error.rs`, `write!(f, "{param} is {value}, outside [{min}, {max}]")`), which brings in
-/// core's float formatting (`core::num::flt2dec`: Grisu with the Dragon fallback, on
-/// `core::num::bignum`), whose bounds checks and asserts the optimizer cannot remove. And since
-/// `write!` reaches `Display::fmt` through `core::fmt::write`'s function pointers, any `Error`
-/// displayed links the whole `fmt`, with that arm. With the feature `display` it is put back
-/// (and the link fails).
+/// `Error::OutOfRange` holds `f32`s; `src/error.rs` writes them with its own short formatter,
+/// since core's float formatting (`core::num::flt2dec`) keeps bounds checks and asserts the
+/// optimizer cannot remove, which this check would (rightly) reject.
 fn errors() {
     let p = Param::new("material.shininess");
     let all = [
@@ -496,9 +491,6 @@ fn errors() {
             bytes: [0; 160],
             len: 0,
         };
-        // PANIC PATH: src/error.rs, `impl fmt::Display for Error`, the `Error::OutOfRange` arm
-        // (`{value}`, `{min}`, `{max}`: f32 Display, core::num::flt2dec).
-        #[cfg(feature = "display")]
         sink(write!(b, "{e}"));
         sink(e);
         sink(write!(b, "{}", p.of_light(black_box(7))));
