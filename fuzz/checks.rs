@@ -22,9 +22,6 @@
 //!   ulp longer than 1);
 //! - unclamped attenuation ([`Attenuation::unclamped`]) only with `c1 >= 2^-20` (with `c1 = 0`
 //!   the factor reaches `f32::MAX` by design, and any colour overflows it);
-//! - no point light and no local eye closer to a point than [`MIN_DISTANCE`] (`2^-60`), with
-//!   the surface points themselves `>= 2^-60` from the origin or exactly at it, see
-//!   [`MIN_DISTANCE`] for why (not stated by the crate's docs: a bug, reported).
 //!
 //! Outside the domain only "no panic", "errors exactly as documented, nothing written", "`f32`
 //! lanes bit-identical to `shade_point`" and "`shade` is `primary + secondary`" are checked.
@@ -74,35 +71,6 @@ pub const BIG: f32 = 1_048_576.0;
 pub const TINY: f32 = 1.0 / 1_048_576.0;
 /// The smallest `f32` subnormal, `2^-149`.
 const DENORM: f64 = 1.401_298_464_324_817e-45;
-
-/// The closest a point light or a local eye may be to a surface point inside the domain:
-/// `2^-60`.
-///
-/// Why: the kernel takes `dist = sqrt(d·d)` of the light vector `d` and `L = d / max(dist,
-/// f32::MIN_POSITIVE)`. Where `|d| < 2^-63`, `d·d` is subnormal or zero, `dist` is inaccurate
-/// or zero, and `L` is far from unit length: `N·L` up to `2^126 |d|` (about `10^15` for
-/// `|d| = 2^-75`), so the diffuse term is many orders of magnitude above `|ld||md|`. The local
-/// viewer's `V = (e - p) / sqrt(|e - p|²)` has the same defect (`|V| != 1` for `|e - p| < 2^-63`,
-/// which the specular power `n` amplifies). Surface points at a tiny nonzero distance from the
-/// origin are excluded too, since a light or eye at the origin is then that close.
-pub const MIN_DISTANCE: f64 = 8.673_617_379_884_035e-19;
-
-std::thread_local! {
-    static STRICT: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
-}
-
-/// Strict mode (this thread): check the known issues too, the carve-outs marked `KNOWN ISSUE`
-/// below. `tests/fuzz_corpus.rs` replays `fuzz/known/` in strict mode.
-pub fn set_strict(on: bool) {
-    STRICT.with(|s| s.set(on));
-}
-
-/// Strict mode is also on where the environment has `PHONG_FUZZ_STRICT` (for fuzzing a fix).
-fn strict() -> bool {
-    static ENV: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    STRICT.with(core::cell::Cell::get)
-        || *ENV.get_or_init(|| std::env::var_os("PHONG_FUZZ_STRICT").is_some())
-}
 
 /// A NaN with a payload no arithmetic makes: what output buffers are pre-filled with.
 const SENTINEL: u32 = 0x7fc0_5eed;
@@ -615,56 +583,16 @@ impl BatchCase {
         let materials_ok = self.materials().iter().all(|m| {
             small3(m.emissive) && small3(m.ambient) && small3(m.diffuse) && small3(m.specular)
         });
-        // KNOWN ISSUE (fuzz/known/batch_shade/subnormal-shininess): for the shininess
-        // `n = 2^-149`, `Exponent::half()` rounds `n/2` to 0, so `shade_point`'s
-        // `powf(y, n/2)` is `powf(0, 0) = 1` where the cosine is 0 (it should be `0^n = 0`), while
-        // the SIMD lanes' `pow_poly(y, 0)` give 0: the two differ by the whole highlight.
-        let shininess_ok = strict()
-            || self
-                .materials()
-                .iter()
-                .all(|m| m.shininess == 0.0 || m.shininess >= f32::MIN_POSITIVE);
-        lights_ok && viewer_ok && materials_ok && shininess_ok && small3(self.ambient)
+        lights_ok && viewer_ok && materials_ok && small3(self.ambient)
     }
 
     /// Whether point `i` is inside the [`Domain`] (given a scene inside it).
     fn point_in_domain(&self, p: Vec3, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> bool {
         let len = n.as_dvec3().length();
-        let far = |a: Vec3| (a.as_dvec3() - p.as_dvec3()).length() >= MIN_DISTANCE;
-        let lights_far = self.lights.iter().all(|l| match l.source {
-            Source::Point(q) => far(q),
-            Source::Directional(_) => true,
-        });
-        let eye_far = match self.viewer {
-            Viewer::Local(e) => far(e),
-            Viewer::Infinite(_) => true,
-        };
-        let origin = p == Vec3::ZERO || p.as_dvec3().length() >= MIN_DISTANCE;
-        // KNOWN ISSUE (fuzz/known/batch_shade/blinn-opposite-nan): Blinn-Phong's
-        // `(N·H)² = max(N·u, 0)² / |u|²`, `u ∝ L + V`, takes `N·u` and `|u|²` from separately
-        // rounded quantities; where `u` nearly vanishes (a light straight behind the point as
-        // seen from the eye) the ratio is rounding noise, far above 1, `y^(n/2)` overflows, and
-        // a zero weight (gate closed, spot or visibility 0) times `∞` is NaN.
-        let blinn = !matches!(self.specular, Specular::Phong);
-        let v = match self.viewer {
-            Viewer::Local(e) => (e.as_dvec3() - p.as_dvec3()).normalize_or_zero(),
-            Viewer::Infinite(v) => v.as_dvec3().normalize_or_zero(),
-        };
-        let opposite = blinn
-            && self.lights.iter().any(|l| {
-                let l = match l.source {
-                    Source::Point(q) => (q.as_dvec3() - p.as_dvec3()).normalize_or_zero(),
-                    Source::Directional(d) => d.as_dvec3().normalize_or_zero(),
-                };
-                l != DVec3::ZERO && v != DVec3::ZERO && (l + v).length() < 1.0 / 64.0
-            });
-        // KNOWN ISSUE (MIN_DISTANCE): lights and eyes a hair away from the point.
-        let known = strict() || (lights_far && eye_far && origin && !opposite);
         small3(p)
             && (0.5..=1.0 + f64::from(TINY)).contains(&len)
             && small3(albedo)
             && vis.is_none_or(|v| v.iter().all(|x| x.abs() <= BIG))
-            && known
     }
 
     /// Whether every colour of the scene and material is `>= 0`.
@@ -1086,7 +1014,28 @@ fn reference_cofactors(m: Mat3) -> Option<(DMat3, DMat3, f64, f64)> {
         + c.x * (a.y * b.z - b.y * a.z);
     let cof = DMat3::from_cols(b.cross(c), c.cross(a), a.cross(b));
     let signed = if det < 0.0 { -cof } else { cof };
+    // ... scaled again by the power of two that puts the largest cofactor in [1, 2).
+    let largest = signed
+        .abs()
+        .to_cols_array()
+        .into_iter()
+        .fold(0.0f64, f64::max);
+    let e2 = largest.log2().floor() as i32;
+    let signed = if largest > 0.0 {
+        signed * 2f64.powi(-e2)
+    } else {
+        signed
+    };
     Some((d, signed, det, a.length() * b.length() * c.length()))
+}
+
+/// The smallest of the largest entries of the (scaled) cofactor columns: below `2^-100` the
+/// crate calls the matrix singular (its inverse transpose does not fit `f32`).
+fn smallest_column(c: DMat3) -> f64 {
+    [c.x_axis, c.y_axis, c.z_axis]
+        .map(|col| col.abs().max_element())
+        .into_iter()
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The normal-matrix properties:
@@ -1138,7 +1087,14 @@ pub fn check_normal_matrix(m: Mat3, normals: &[Vec3], extra: Vec3, shift: i32, m
         return;
     };
     let threshold = hadamard / 1_048_576.0;
-    if det.abs() > threshold * (1.0 + 1e-9) {
+    let column = smallest_column(c) / 2f64.powi(-100);
+    if det.abs() > threshold * (1.0 + 1e-9) && column < 1.0 - 1e-9 {
+        assert_eq!(
+            res,
+            Err(Error::SingularMatrix),
+            "{m:?}: a cofactor column is {column:e} of 2^-100 of the largest"
+        );
+    } else if det.abs() > threshold * (1.0 + 1e-9) && column > 1.0 + 1e-9 {
         assert!(
             res.is_ok(),
             "{m:?}: |det| {det:e} > 2^-20 H = {threshold:e}, got {res:?}"
@@ -1153,24 +1109,21 @@ pub fn check_normal_matrix(m: Mat3, normals: &[Vec3], extra: Vec3, shift: i32, m
         assert!(matches!(res, Ok(_) | Err(Error::SingularMatrix)), "{res:?}");
     }
     let Ok(nm) = res else { return };
+    // Accepted: every cofactor column keeps its precision in f32.
+    assert!(
+        smallest_column(c) >= 2f64.powi(-101),
+        "{m:?}: accepted with a lost column"
+    );
 
     // The stored matrix: the signed cofactors, rounded once.
     let stored = nm.matrix();
     assert!(stored.is_finite(), "{m:?}: {stored:?}");
     let (sa, ca) = (stored.to_cols_array(), c.to_cols_array());
     for k in 0..9 {
-        // KNOWN ISSUE (fuzz/known/normal_matrix/cofactor-underflow): the crate scales M by its
-        // largest entry only, so with columns of very unequal lengths (1 : 1e-16 : 1e-32, an
-        // accepted matrix: the singularity test is per column) cofactors fall below f32's
-        // normal range and are stored as subnormals or 0: `transform(X)` is then `0` or points
-        // the wrong way, against "very large and very small matrices neither overflow nor lose
-        // precision". Strict mode asks for no underflow.
-        assert!(
-            !strict() || ca[k] == 0.0 || ca[k].abs() >= f64::from(f32::MIN_POSITIVE),
-            "{m:?}: cofactor {k} = {:e} underflows f32's normal range (stored {:e})",
-            ca[k],
-            sa[k]
-        );
+        // (Fixed: fuzz/corpus/normal_matrix/cofactor-underflow, where columns of lengths
+        // 1 : 1e-16 : 1e-32 stored cofactors as subnormals or 0; the cofactors are now scaled
+        // to [1, 2) and matrices that would lose a column are rejected. Entries far below
+        // their column's largest may still be subnormal: they are negligible.)
         let err = (f64::from(sa[k]) - ca[k]).abs();
         assert!(
             err <= (U + 1.0 / 2f64.powi(51)) * ca[k].abs() + DENORM,
@@ -1275,7 +1228,7 @@ fn check_transform(nm: &NormalMatrix, d: DMat3, c: DMat3, n: Vec3, extra: Vec3, 
     let nd = n.as_dvec3();
     let v = c * nd;
     let abs_c = DMat3::from_cols(c.x_axis.abs(), c.y_axis.abs(), c.z_axis.abs());
-    // The stored entries may also be off by a subnormal step each (see the KNOWN ISSUE above).
+    // The stored entries may also be off by a subnormal step each (see the comment above).
     let n1 = nd.abs().element_sum();
     let e = (abs_c * nd.abs()) * (4.01 * U) + DVec3::splat(4.0 * DENORM + DENORM * n1);
     let (e, vl) = (e.length(), v.length());
@@ -1509,13 +1462,8 @@ pub fn attenuation(data: &[u8]) {
             assert_eq!(f, 1.0, "NONE at {d}");
         }
     }
-    // KNOWN ISSUE (fuzz/known/attenuation/negative-zero-c1): the constructors accept
-    // `c1 = -0.0` (it is `>= 0`), and then `factor(-0.0)` is `1 / (-0.0) = -∞`: outside
-    // `[0, 1]`. The kernels never pass `-0.0` (their distances are square roots).
-    let negative_zero = a
-        .coefficients()
-        .is_some_and(|c| c[0].to_bits() == (-0.0f32).to_bits());
-    ds.retain(|d| strict() || !(negative_zero && d.to_bits() == (-0.0f32).to_bits()));
+    // (Fixed: fuzz/corpus/attenuation/negative-zero-c1, where the constructors kept `c1 = -0.0`
+    // and `factor(-0.0)` was `1 / (-0.0) = -∞`; they now store `+0.0`.)
     let mut ok: Vec<f32> = ds
         .iter()
         .copied()
@@ -1535,14 +1483,15 @@ pub fn attenuation(data: &[u8]) {
         }
         last = Some((d, f));
         let dd = f64::from(d);
-        // KNOWN ISSUE (fuzz/known/attenuation/horner-overflow): `polynomial` evaluates
+        // Documented (fuzz/corpus/attenuation/horner-overflow): `polynomial` evaluates
         // `c1 + d (c2 + d c3)`, whose inner sum overflows for coefficients near f32::MAX even
         // where the exact `1/q` is far inside f32's range (c2 = c3 = f32::MAX, d = 2^-24:
-        // exact 2^-104, computed 0).
+        // exact 2^-104, computed 0). Term by term would fail elsewhere (`d²` overflowing, and
+        // `0 · ∞` where `c3 = 0`), so the crate keeps Horner's rule and says so.
         let horner_overflow = a
             .coefficients()
             .is_some_and(|[_, c2, c3]| f64::from(c2) + f64::from(c3) * dd > f64::from(f32::MAX));
-        if f == 0.0 && (strict() || !horner_overflow) {
+        if f == 0.0 && !horner_overflow {
             let exact = if let Some([c1, c2, c3]) = a.coefficients() {
                 1.0 / (f64::from(c1) + f64::from(c2) * dd + f64::from(c3) * dd * dd)
             } else if let Some(r) = a.radius() {

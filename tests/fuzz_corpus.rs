@@ -3,8 +3,8 @@
 //! `cargo +nightly fuzz run <target>` does (`fuzz/checks.rs`), so an input that once broke a
 //! property keeps being checked by plain `cargo test`.
 //!
-//! `fuzz/known/<target>/` holds inputs that break a property the crate does not meet yet (each
-//! named after the issue); `known_issues` replays them and is ignored until the crate is fixed.
+//! Inputs that once found a bug are kept in the corpus under a name that says what it was
+//! (`fuzz/corpus/batch_shade/blinn-opposite-nan`, ...).
 
 #[path = "../fuzz/checks.rs"]
 mod checks;
@@ -34,8 +34,7 @@ fn files(dir: &Path) -> Vec<PathBuf> {
 
 /// Runs every file of `root/<target>/` through the target's checks; returns how many ran and
 /// the names of those that failed.
-fn replay(root: &str, target: &str, strict: bool) -> (usize, Vec<String>) {
-    checks::set_strict(strict);
+fn replay(root: &str, target: &str) -> (usize, Vec<String>) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(root)
         .join(target);
@@ -51,7 +50,7 @@ fn replay(root: &str, target: &str, strict: bool) -> (usize, Vec<String>) {
 }
 
 fn corpus(target: &str) {
-    let (ran, failed) = replay("fuzz/corpus", target, false);
+    let (ran, failed) = replay("fuzz/corpus", target);
     assert!(ran > 0, "no corpus files for {target}");
     assert!(
         failed.is_empty(),
@@ -73,20 +72,6 @@ fn normal_matrix_corpus() {
 #[test]
 fn attenuation_corpus() {
     corpus("attenuation");
-}
-
-/// The inputs of `fuzz/known/`, in strict mode (without the carve-outs marked `KNOWN ISSUE` in
-/// `fuzz/checks.rs`): properties the crate does not meet yet. Run with
-/// `cargo test --test fuzz_corpus -- --ignored`.
-#[test]
-#[ignore = "known issues of the crate, kept as reproducers until fixed"]
-fn known_issues() {
-    let mut all = Vec::new();
-    for target in TARGETS {
-        let (_, failed) = replay("fuzz/known", target, true);
-        all.extend(failed);
-    }
-    assert!(all.is_empty(), "still failing: {all:#?}");
 }
 
 /// The `empty` seed of each target decodes (all bytes zero) to a valid, in-domain input.
