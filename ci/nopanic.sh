@@ -60,24 +60,29 @@ if [ -z "$nm" ]; then
     echo " apt-get install binutils-arm-none-eabi, or rustup component add llvm-tools)"
     exit 0
 fi
-if ! cargo build --release --target "$target" --features size --target-dir target/size; then
-    echo "!! the size build failed: size report skipped"
-    exit 0
-fi
-bin=target/size/$target/release/phong-nopanic
-# Legacy-mangled names demangle to `phong::batch::all_lights::h<hash>`: sum by function.
-{ "$nm" -C -t d --size-sort -S "$bin" 2>/dev/null | awk '
-    $3 ~ /^[tT]$/ {
-        name = $4; for (i = 5; i <= NF; i++) name = name " " $i
-        sub(/::h[0-9a-f]+$/, "", name)
-        if (name ~ /^(<)?phong::/) { size[name] += $2 + 0; count[name]++ }
-    }
-    END {
-        for (n in size) {
-            printf "%8d bytes  %s%s\n", size[n], n, (count[n] > 1 ? "  (" count[n] " instances)" : "")
-            if (n ~ /^phong::batch::/) batch += size[n]
-            if (n ~ /^phong::shade::/) point += size[n]
+report() { # $1: features, $2: what
+    echo "-- $2"
+    if ! cargo build --release --target "$target" --features "$1" --target-dir target/size; then
+        echo "!! the size build failed: size report skipped"
+        return 0
+    fi
+    bin=target/size/$target/release/phong-nopanic
+    # Legacy-mangled names demangle to `phong::batch::all_lights::h<hash>`: sum by function.
+    { "$nm" -C -t d --size-sort -S "$bin" 2>/dev/null | awk '
+        $3 ~ /^[tT]$/ {
+            name = $4; for (i = 5; i <= NF; i++) name = name " " $i
+            sub(/::h[0-9a-f]+$/, "", name)
+            if (name ~ /^(<)?phong::/) { size[name] += $2 + 0; count[name]++ }
         }
-        printf "%8d bytes  total phong::batch (batch::shade with its kernels)\n", batch
-        printf "%8d bytes  total phong::shade (shade_point)\n", point
-    }' | sort -n; } || echo "(the size report failed; the no-panic check passed)"
+        END {
+            for (n in size) {
+                printf "%8d bytes  %s%s\n", size[n], n, (count[n] > 1 ? "  (" count[n] " instances)" : "")
+                if (n ~ /^phong::batch::/) batch += size[n]
+                if (n ~ /^phong::shade::/) point += size[n]
+            }
+            printf "%8d bytes  total phong::batch (batch::shade with its kernels)\n", batch
+            printf "%8d bytes  total phong::shade (shade_point)\n", point
+        }' | sort -n; } || echo "(the size report failed; the no-panic check passed)"
+}
+report size "default features"
+report size,compact "phong's feature compact (the general kernel only)"

@@ -403,23 +403,28 @@ fn light_kernel<L: Lane>(
     vis: Option<L>,
     sums: &mut Sums<L>,
 ) {
-    use crate::shade::key::*;
-    macro_rules! fixed {
-        ($($k:expr),*) => {
-            match light.key {
-                $( x if x == $k => add_light::<L, { FIXED | VIS | BACK | $k }>(pre, light, p, vis, sums), )*
-                _ => add_light::<L, 0>(pre, light, p, vis, sums),
-            }
-        };
+    #[cfg(feature = "compact")]
+    add_light::<L, 0>(pre, light, p, vis, sums);
+    #[cfg(not(feature = "compact"))]
+    {
+        use crate::shade::key::*;
+        macro_rules! fixed {
+            ($($k:expr),*) => {
+                match light.key {
+                    $( x if x == $k => add_light::<L, { FIXED | VIS | BACK | $k }>(pre, light, p, vis, sums), )*
+                    _ => add_light::<L, 0>(pre, light, p, vis, sums),
+                }
+            };
+        }
+        fixed!(
+            POINT | ATT_POLY | SPECULAR,
+            POINT | SPECULAR,
+            POINT | ATT_POLY | SPECULAR | PHONG,
+            POINT | ATT_POLY,
+            SPECULAR,
+            SPECULAR | HALF
+        )
     }
-    fixed!(
-        POINT | ATT_POLY | SPECULAR,
-        POINT | SPECULAR,
-        POINT | ATT_POLY | SPECULAR | PHONG,
-        POINT | ATT_POLY,
-        SPECULAR,
-        SPECULAR | HALF
-    )
 }
 
 /// Every lane group through `plans` with the kernel `K`: the full groups, then the tail. Not
@@ -499,7 +504,9 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
 fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
-    if scene.lights.len() <= CHUNK {
+    // (With the feature `compact`, every scene takes the blocked path below: one copy of the
+    // general kernel.)
+    if !cfg!(feature = "compact") && scene.lights.len() <= CHUNK {
         let k = prepare(&pre, scene.lights, &mut plans);
         let plans = plans.get(..k).unwrap_or(&[]);
         use crate::shade::key::*;

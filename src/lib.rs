@@ -110,6 +110,7 @@
 //! | `std` | no | float functions from `std` instead of `libm` | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
+//! | `compact` | no | smaller code for microcontrollers: `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower on big CPUs (`BENCHMARKS.md`). On `thumbv7em-none-eabihf`, `batch::shade` with its kernels is about 27 KB instead of 350 KB | |
 //! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`] (lane-wise), [`Material`], [`Light`], [`Source`], [`Spot`], [`SpotEdge`], [`Attenuation`] | |
 //!
 //! # Bad input
