@@ -1020,7 +1020,9 @@ fn reference_cofactors(m: Mat3) -> Option<(DMat3, DMat3, f64, f64)> {
         .to_cols_array()
         .into_iter()
         .fold(0.0f64, f64::max);
-    let e2 = largest.log2().floor() as i32;
+    // (From the exponent bits: `log2().floor()` rounds up to the next power for a `largest`
+    // just below one, fuzz/corpus/normal_matrix/log2-rounds-up.)
+    let e2 = ((largest.to_bits() >> 52) & 0x7ff) as i32 - 1023;
     let signed = if largest > 0.0 {
         signed * 2f64.powi(-e2)
     } else {
