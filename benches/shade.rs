@@ -125,6 +125,31 @@ fn glam_loop(points: &[Aos], out: &mut [Vec3], shininess: f32) {
     }
 }
 
+/// The workload's formula transcribed literally (`shared/bench/workload.md`): every light's
+/// `max(N·L, 0)` and `gate · max(N·H, 0)^n` computed, no early out. Slower than
+/// [`glam_loop`], which skips the lights behind the surface; ratios are stated against the
+/// faster one.
+fn glam_literal(points: &[Aos], out: &mut [Vec3], shininess: f32) {
+    let (ka, kd, ks) = K;
+    let ambient = Vec3::splat(0.2);
+    for (pt, o) in points.iter().zip(out.iter_mut()) {
+        let v = (EYE - pt.p).normalize();
+        let mut color = Vec3::splat(0.01) + ambient * ka * pt.c;
+        for &(pos, col) in &LIGHTS {
+            let d = pos - pt.p;
+            let dist = d.length();
+            let l = d / dist;
+            let h = (l + v).normalize();
+            let ndl = pt.n.dot(l);
+            let gate = if ndl > 0.0 { 1.0 } else { 0.0 };
+            let att = (1.0 / (C.0 + C.1 * dist + C.2 * dist * dist)).min(1.0);
+            let spec = gate * pt.n.dot(h).max(0.0).powf(shininess);
+            color += att * col * (kd * pt.c * ndl.max(0.0) + Vec3::splat(ks * spec));
+        }
+        *o = color;
+    }
+}
+
 fn out_buffers(n: usize) -> [Vec<f32>; 3] {
     [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
 }
@@ -196,6 +221,9 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
     }
     g.bench_function("glam AoS loop (baseline)", |b| {
         b.iter(|| glam_loop(black_box(&aos), &mut aos_out, shininess))
+    });
+    g.bench_function("glam AoS loop, workload formula literally", |b| {
+        b.iter(|| glam_literal(black_box(&aos), &mut aos_out, shininess))
     });
     g.finish();
 }
