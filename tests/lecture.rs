@@ -125,8 +125,13 @@ proptest! {
     /// Normals stay perpendicular to transformed tangents: (M t)·transform(n) = 0 when t ⊥ n.
     #[test]
     fn normal_matrix_keeps_normals_perpendicular(m in invertible(), n in unit_vector(), t in unit_vector()) {
-        let t = (t - n * t.dot(n)).normalize_or_zero();
-        prop_assume!(t != Vec3::ZERO);
+        // The tangent: t's part perpendicular to n, in f64 and only where it is not nearly
+        // parallel to n (in f32, t - n (t·n) cancels and is perpendicular to n only up to
+        // about 2^-24 / |t - n (t·n)|).
+        let (td, nd) = (t.as_dvec3(), n.as_dvec3());
+        let perp = td - nd * td.dot(nd);
+        prop_assume!(perp.length() > 0.1);
+        let t = perp.normalize().as_vec3();
         let nm = NormalMatrix::from_mat3(m).unwrap();
         let n2 = nm.transform(n);
         let t2 = m * t;
