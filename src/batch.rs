@@ -261,10 +261,7 @@ pub fn shade(
     surfaces: &Surfaces,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run::<Fast, _>(scene, material, surfaces, n, &mut Sum(out));
-    Ok(())
+    shade_lanes::<Fast>(scene, material, surfaces, out)
 }
 
 /// [`shade`] on the lane type `L`: `f32`, `wide::f32x4`, `wide::f32x8` or `wide::f32x16`.
@@ -296,15 +293,7 @@ pub fn shade_split(
     primary: [&mut [f32]; 3],
     secondary: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
-    check_out(
-        &secondary,
-        ["secondary[0]", "secondary[1]", "secondary[2]"],
-        n,
-    )?;
-    run::<Fast, _>(scene, material, surfaces, n, &mut Split(primary, secondary));
-    Ok(())
+    shade_split_lanes::<Fast>(scene, material, surfaces, primary, secondary)
 }
 
 /// [`shade_split`] on the lane type `L`.
@@ -391,6 +380,21 @@ fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> 
     k
 }
 
+/// Calls the macro `$m` with the light keys that get a kernel of their own (the common kinds of
+/// light), so that the per-light and the uniform dispatch specialize the same list.
+macro_rules! specialized {
+    ($m:ident) => {
+        $m!(
+            POINT | ATT_POLY | SPECULAR,
+            POINT | SPECULAR,
+            POINT | ATT_POLY | SPECULAR | PHONG,
+            POINT | ATT_POLY,
+            SPECULAR,
+            SPECULAR | HALF
+        )
+    };
+}
+
 /// One light for one lane group, through the kernel specialized for the light's key where
 /// there is one (the common kinds of light; any other goes through the kernel that tests the key
 /// at run time). A branch per light and group, always the same way for the same light.
@@ -416,14 +420,7 @@ fn light_kernel<L: Lane>(
                 }
             };
         }
-        fixed!(
-            POINT | ATT_POLY | SPECULAR,
-            POINT | SPECULAR,
-            POINT | ATT_POLY | SPECULAR | PHONG,
-            POINT | ATT_POLY,
-            SPECULAR,
-            SPECULAR | HALF
-        )
+        specialized!(fixed)
     }
 }
 
@@ -524,14 +521,7 @@ fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: us
                 }
             };
         }
-        uniform!(
-            POINT | ATT_POLY | SPECULAR,
-            POINT | SPECULAR,
-            POINT | ATT_POLY | SPECULAR | PHONG,
-            POINT | ATT_POLY,
-            SPECULAR,
-            SPECULAR | HALF
-        );
+        specialized!(uniform);
     }
     let mut state = [(load::<L, false>(&pre, s, n), Sums::<L>::zero()); BLOCK];
     let mut at = 0;
