@@ -98,6 +98,15 @@ fn point_light(at: Vec3) -> Light {
     Light::point(at, Vec3::ONE, Attenuation::NONE)
 }
 
+/// A white, purely diffuse material.
+fn white_diffuse() -> Material {
+    Material {
+        diffuse: Vec3::ONE,
+        specular: Vec3::ZERO,
+        ..white_specular(0.0)
+    }
+}
+
 fn white_specular(n: f32) -> Material {
     Material {
         emissive: Vec3::ZERO,
@@ -231,14 +240,7 @@ fn directional_lights_are_never_attenuated() {
     l.attenuation = Attenuation::new(10.0, 10.0, 10.0).unwrap();
     let lights = [l];
     let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
-    let m = Material {
-        diffuse: Vec3::ONE,
-        ..white_specular(0.0)
-    };
-    let m = Material {
-        specular: Vec3::ZERO,
-        ..m
-    };
+    let m = white_diffuse();
     assert_eq!(
         phong::shade_point(&scene, &m, Vec3::splat(100.0), Vec3::Z, Vec3::ONE),
         Vec3::ONE
@@ -423,14 +425,7 @@ fn smooth_spot_edge() {
     let light = point_light(Vec3::Z).with_spot(spot).with_smooth_edge(inner);
     let lights = [light];
     let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
-    let m = Material {
-        diffuse: Vec3::ONE,
-        ..white_specular(0.0)
-    };
-    let m = Material {
-        specular: Vec3::ZERO,
-        ..m
-    };
+    let m = white_diffuse();
     // Points on the plane z = 0 at angle θ from the axis, normals facing the light.
     let at = |deg: f32| {
         let p = Vec3::new(deg.to_radians().tan(), 0.0, 0.0);
