@@ -391,7 +391,7 @@ fn micro(c: &mut Criterion) {
     g.bench_function("attenuation factor_lanes (f32x8)", |b| {
         b.iter(|| {
             for (o, d) in f.chunks_exact_mut(8).zip(black_box(&d).chunks_exact(8)) {
-                a.factor_lanes(f32x8::load(d)).store(o);
+                a.factor_lanes(<f32x8 as Lane>::load(d)).store(o);
             }
         })
     });

@@ -120,7 +120,7 @@ impl<T: Lane + PartialEq> Fields for Vec3x<T> {
 /// use phong::{Vec3x, wide::f32x4};
 ///
 /// let a = Vec3x::<f32x4>::splat(Vec3::new(0.25, 0.5, 1.0));
-/// let b = Vec3x::new(a.x, a.y + f32x4::new([0.0, 0.0, 1e-6, 0.0]), a.z);
+/// let b = Vec3x::new(a.x, a.y + f32x4::from([0.0, 0.0, 1e-6, 0.0]), a.z);
 /// assert_abs_diff_eq!(a, b, epsilon = 1e-5);
 /// assert_relative_ne!(a, b); // lane 2's y is off by 1e-6, 17 ulps of 0.5
 /// ```

@@ -48,7 +48,7 @@
 //! whichever lane group or tail it falls in.
 
 use crate::error::Error;
-use crate::lanes::{Fast, Lane, Widest};
+use crate::lanes::{COMPACT, Fast, Lane};
 use crate::light::Light;
 use crate::material::Material;
 use crate::normal::NormalMatrix;
@@ -407,10 +407,9 @@ fn light_kernel<L: Lane>(
     vis: Option<L>,
     sums: &mut Sums<L>,
 ) {
-    #[cfg(feature = "compact")]
-    add_light::<L, 0>(pre, light, p, vis, sums);
-    #[cfg(not(feature = "compact"))]
-    {
+    if COMPACT {
+        add_light::<L, 0>(pre, light, p, vis, sums);
+    } else {
         use crate::shade::key::*;
         macro_rules! fixed {
             ($($k:expr),*) => {
@@ -501,9 +500,9 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
 fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
-    // (With the feature `compact`, every scene takes the blocked path below: one copy of the
-    // general kernel.)
-    if !cfg!(feature = "compact") && scene.lights.len() <= CHUNK {
+    // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
+    // kernel.)
+    if !COMPACT && scene.lights.len() <= CHUNK {
         let k = prepare(&pre, scene.lights, &mut plans);
         let plans = plans.get(..k).unwrap_or(&[]);
         use crate::shade::key::*;
@@ -567,16 +566,29 @@ pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<()
             });
         }
     }
-    let lanes = Widest::LANES;
-    for ((x, y), z) in x
-        .chunks_mut(lanes)
-        .zip(y.chunks_mut(lanes))
-        .zip(z.chunks_mut(lanes))
-    {
-        let v = Vec3x::<Widest>::load([&*x, &*y, &*z]);
-        m.transform_lanes(v).store([x, y, z]);
+    // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
+    // by the chunk length): its bounds need no inlining to be proven, so no panic path is
+    // left at any opt-level.
+    let mut at = 0;
+    while at < n {
+        let v = Vec3x::<Fast>::load([tail(x, at), tail(y, at), tail(z, at)]);
+        m.transform_lanes(v)
+            .store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
+        at = at.saturating_add(<Fast as Lane>::LANES);
     }
     Ok(())
+}
+
+/// `s[at..]`, or empty.
+#[inline(always)]
+fn tail(s: &[f32], at: usize) -> &[f32] {
+    s.get(at..).unwrap_or(&[])
+}
+
+/// `s[at..]`, or empty.
+#[inline(always)]
+fn tail_mut(s: &mut [f32], at: usize) -> &mut [f32] {
+    s.get_mut(at..).unwrap_or(&mut [])
 }
 
 /// Points per task of [`par_shade`]: 4096 points are 144 KiB of input and output, about an L2's

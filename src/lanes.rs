@@ -12,7 +12,8 @@
 //! let l = Vec3x::<f32x8>::load([&[0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7], &[1.0; 8], &[0.0; 8]]);
 //! let n = Vec3x::<f32x8>::splat(phong::glam::Vec3::Y);
 //! let r = Vec3x::reflect(l, n);
-//! for i in 0..f32x8::LANES {
+//! // `<f32x8 as Lane>::LANES`: the trait's constant (wide has an inherent `LANES` of its own).
+//! for i in 0..<f32x8 as Lane>::LANES {
 //!     assert_eq!(r.lane(i), phong::reflect(l.lane(i), n.lane(i)));
 //! }
 //! ```
@@ -298,13 +299,13 @@ macro_rules! wide_lane {
             #[inline(always)]
             fn load(src: &[f32]) -> Self {
                 match src.first_chunk::<$n>() {
-                    Some(a) => wide::$t::new(*a),
+                    Some(a) => wide::$t::from(*a),
                     None => {
                         let mut a = [0.0; $n];
                         for (d, s) in a.iter_mut().zip(src) {
                             *d = *s;
                         }
-                        wide::$t::new(a)
+                        wide::$t::from(a)
                     }
                 }
             }
@@ -322,7 +323,7 @@ macro_rules! wide_lane {
             #[inline(always)]
             fn load_full(src: &[f32], at: usize) -> Self {
                 match src.get(at..).and_then(<[f32]>::first_chunk::<$n>) {
-                    Some(a) => wide::$t::new(*a),
+                    Some(a) => wide::$t::from(*a),
                     None => wide::$t::splat(0.0),
                 }
             }
@@ -439,17 +440,54 @@ wide_lane!(f32x4, u32x4, i32x4, 4);
 wide_lane!(f32x8, u32x8, i32x8, 8);
 wide_lane!(f32x16, u32x16, i32x16, 16);
 
+/// Whether the build's target has a SIMD unit that `wide` uses: SSE2 on x86, NEON on aarch64,
+/// `simd128` on wasm32. Elsewhere (a Cortex-M4F, RISC-V without V, wasm32 without `simd128`)
+/// `wide`'s vectors are arrays of scalars, so wider lanes only multiply the code.
+pub(crate) const SIMD: bool = cfg!(any(
+    all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ),
+    all(target_arch = "aarch64", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+));
+
+/// Whether [`crate::batch`] keeps only its general kernel (each light's kind tested at run
+/// time) instead of one specialized kernel per common kind of light: with the feature
+/// `compact`, and always on targets without SIMD ([`SIMD`]), where the code size matters more
+/// than the tests the specialization saves. The same results either way, bit for bit.
+pub(crate) const COMPACT: bool = cfg!(feature = "compact") || !SIMD;
+
 /// The lane width [`crate::batch::shade`] uses in this build, chosen by measurement from the
-/// target features the crate is compiled with (`BENCHMARKS.md`): `f32x16` on x86 (one AVX-512
-/// register, two AVX ones or four SSE ones: on the machines measured, the widest was the
-/// fastest with every instruction set), `f32x4` elsewhere (NEON and WASM SIMD are 128 bits wide;
-/// on targets without SIMD, `wide` spells `f32x4` as four scalars, the smallest code).
-#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+/// target features the crate is compiled with (`BENCHMARKS.md`): `f32x16` on x86 with SSE2
+/// (one AVX-512 register, two AVX ones or four SSE ones: on the machines measured, the widest
+/// was the fastest with every instruction set).
+#[cfg(all(
+    any(target_arch = "x86", target_arch = "x86_64"),
+    target_feature = "sse2"
+))]
 pub type Widest = wide::f32x16;
 
-/// The lane width [`crate::batch::shade`] uses in this build (see the x86 definition).
-#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+/// The lane width [`crate::batch::shade`] uses in this build: `f32x4` on aarch64 with NEON and
+/// on wasm32 with `simd128` (both 128 bits wide).
+#[cfg(any(
+    all(target_arch = "aarch64", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+))]
 pub type Widest = wide::f32x4;
+
+/// The lane width [`crate::batch::shade`] uses in this build: `f32` on targets without a SIMD
+/// unit (`wide` would spell every vector operation as scalar copies, for more code and no
+/// speed). Then `batch::shade` is bit-identical to [`crate::shade_point`].
+#[cfg(not(any(
+    all(
+        any(target_arch = "x86", target_arch = "x86_64"),
+        target_feature = "sse2"
+    ),
+    all(target_arch = "aarch64", target_feature = "neon"),
+    all(target_arch = "wasm32", target_feature = "simd128"),
+)))]
+pub type Widest = f32;
 
 /// The kernel lane type of [`crate::batch::shade`].
 pub(crate) type Fast = Widest;

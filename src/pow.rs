@@ -27,7 +27,7 @@
 //! use phong::wide::f32x4;
 //! use phong::{Exponent, Lane};
 //!
-//! let x = f32x4::new([0.0, 0.5, 0.9, 1.0]);
+//! let x = f32x4::from([0.0, 0.5, 0.9, 1.0]);
 //! for n in [0.0, 1.0, 32.0, 32.5, 128.0] {
 //!     let e = Exponent::new(n);
 //!     let y = phong::pow::pow(x, &e);
