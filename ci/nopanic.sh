@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Link-time check that no public function of phong can reach a panic, on thumbv7em-none-eabihf
-# (release, LTO): builds ci/nopanic, whose panic handler calls a symbol defined nowhere, so the
-# link fails if any panic survives optimization. Then checks the check (a build with one
-# deliberate panic must fail to link; NOPANIC_SKIP_CANARY=1 skips that), and prints the code
-# size of `shade_point` and `batch::shade` for the target (skipped if no `nm` is found).
+# Link-time check that no public function of phong can reach a panic, on thumbv7em-none-eabihf,
+# at every opt-level an embedded user picks (2, 3, "s", "z"), with and without LTO: builds
+# ci/nopanic, whose panic handler calls a symbol defined nowhere, so the link fails if any panic
+# survives optimization. Then checks the check (a build with one deliberate panic must fail to
+# link; NOPANIC_SKIP_CANARY=1 skips that), and prints the footprint table: `.text` of a program
+# calling `shade_point` alone and of one calling the whole API, at opt-levels 3 and "z" (LTO).
 #
-#   bash ci/nopanic.sh
+#   bash ci/nopanic.sh            # NOPANIC_LEVELS="z 3" to check fewer opt-levels
 set -euo pipefail
 cd "$(dirname "$0")/nopanic"
 target=thumbv7em-none-eabihf
@@ -17,23 +18,37 @@ if ! rustup target list --installed 2>/dev/null | grep -qx "$target"; then
     fi
 fi
 
-echo "== no-panic link check ($target, release, LTO)"
-if ! cargo build --release --target "$target"; then
-    echo "!! FAILED: a panic is reachable from phong's public API (undefined symbol"
-    echo "!! phong_nopanic_a_panic_is_reachable above). To find it, link with the symbol"
-    echo "!! defined and look for the callers of core::panicking::* / slice_index_fail:"
-    echo "!!   CARGO_PROFILE_RELEASE_DEBUG=line-tables-only CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS=\\"
-    echo "!!   '-C link-arg=--entry=_start -C link-arg=--defsym=phong_nopanic_a_panic_is_reachable=_start' \\"
-    echo "!!   cargo build --release --target $target --target-dir /tmp/nopanic-find"
-    echo "!!   llvm-objdump -d -l -C /tmp/nopanic-find/$target/release/phong-nopanic | less"
-    exit 1
-fi
-echo "ok: no panic path"
+# $1 opt-level, $2 lto (true/false), rest: cargo arguments. Profile from the environment, so
+# the check sees the code a user's own profile gets; one target directory per profile.
+build() {
+    local o=$1 l=$2
+    shift 2
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=$o CARGO_PROFILE_RELEASE_LTO=$l \
+        cargo build -q --release --target "$target" --target-dir "target/o$o-lto$l" "$@"
+}
+
+failed=0
+for o in ${NOPANIC_LEVELS:-2 3 s z}; do
+    for l in true false; do
+        if build "$o" "$l"; then
+            echo "ok: no panic path (opt-level $o, lto $l)"
+        else
+            failed=1
+            echo "!! FAILED: a panic is reachable from phong's public API at opt-level $o, lto $l"
+            echo "!! (undefined symbol phong_nopanic_a_panic_is_reachable above). To find it, link"
+            echo "!! with the symbol defined and look for the callers of core::panicking::*:"
+            echo "!!   CARGO_PROFILE_RELEASE_OPT_LEVEL=$o CARGO_PROFILE_RELEASE_LTO=$l CARGO_PROFILE_RELEASE_DEBUG=line-tables-only \\"
+            echo "!!   CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS='-C link-arg=--entry=_start -C link-arg=--defsym=phong_nopanic_a_panic_is_reachable=_start' \\"
+            echo "!!   cargo build --release --target $target --target-dir /tmp/nopanic-find"
+            echo "!!   llvm-objdump -d -l -C /tmp/nopanic-find/$target/release/phong-nopanic | less"
+        fi
+    done
+done
+[ "$failed" = 0 ] || exit 1
 
 if [ "${NOPANIC_SKIP_CANARY:-0}" != 1 ]; then
     echo "== canary: one deliberate panic must fail the link"
-    if cargo build --release --target "$target" --features canary --target-dir target/canary \
-        > target/canary.log 2>&1; then
+    if build 3 true --features canary > target/canary.log 2>&1; then
         echo "!! FAILED: the canary build linked: the check cannot see panics"
         exit 1
     elif grep -q "undefined symbol: phong_nopanic_a_panic_is_reachable" target/canary.log; then
@@ -45,44 +60,30 @@ if [ "${NOPANIC_SKIP_CANARY:-0}" != 1 ]; then
     fi
 fi
 
-echo "== code size ($target, release, LTO): shade_point and batch::shade"
-nm=""
-for c in arm-none-eabi-nm llvm-nm; do
-    if command -v "$c" >/dev/null 2>&1; then nm=$c; break; fi
-done
-if [ -z "$nm" ]; then
-    for c in "$(rustc --print sysroot)"/lib/rustlib/*/bin/llvm-nm; do
-        if [ -x "$c" ]; then nm=$c; break; fi
-    done
-fi
-if [ -z "$nm" ]; then
-    echo "(no arm-none-eabi-nm or llvm-nm found: size report skipped;"
-    echo " apt-get install binutils-arm-none-eabi, or rustup component add llvm-tools)"
-    exit 0
-fi
-report() { # $1: features, $2: what
-    echo "-- $2"
-    if ! cargo build --release --target "$target" --features "$1" --target-dir target/size; then
-        echo "!! the size build failed: size report skipped"
-        return 0
+echo "== footprint ($target, LTO, codegen-units 1, panic abort): .text in bytes"
+text_of() { # the .text size of an ELF, or "?"
+    if command -v size >/dev/null 2>&1; then
+        size -A "$1" | awk '$1 == ".text" { print $2 }'
+    elif command -v llvm-size >/dev/null 2>&1; then
+        llvm-size -A "$1" | awk '$1 == ".text" { print $2 }'
+    else
+        echo "?"
     fi
-    bin=target/size/$target/release/phong-nopanic
-    # Legacy-mangled names demangle to `phong::batch::all_lights::h<hash>`: sum by function.
-    { "$nm" -C -t d --size-sort -S "$bin" 2>/dev/null | awk '
-        $3 ~ /^[tT]$/ {
-            name = $4; for (i = 5; i <= NF; i++) name = name " " $i
-            sub(/::h[0-9a-f]+$/, "", name)
-            if (name ~ /^(<)?phong::/) { size[name] += $2 + 0; count[name]++ }
-        }
-        END {
-            for (n in size) {
-                printf "%8d bytes  %s%s\n", size[n], n, (count[n] > 1 ? "  (" count[n] " instances)" : "")
-                if (n ~ /^phong::batch::/) batch += size[n]
-                if (n ~ /^phong::shade::/) point += size[n]
-            }
-            printf "%8d bytes  total phong::batch (batch::shade with its kernels)\n", batch
-            printf "%8d bytes  total phong::shade (shade_point)\n", point
-        }' | sort -n; } || echo "(the size report failed; the no-panic check passed)"
 }
-report size "default features"
-report size,compact "phong's feature compact (the general kernel only)"
+printf '| program | opt-level 3 | opt-level "z" |\n| --- | ---: | ---: |\n'
+for prog in size-point size-api; do
+    row=""
+    for o in 3 z; do
+        if build "$o" true --features "$prog" > /dev/null 2>&1; then
+            row="$row | $(text_of "target/o$o-ltotrue/$target/release/phong-nopanic")"
+        else
+            row="$row | build failed"
+        fi
+    done
+    case $prog in
+        size-point) what='`shade_point` alone (with `Attenuation::new`, `reflect`, `half_vector`)' ;;
+        *) what='the whole API (`shade_point`, `batch::shade`, `transform_normals`, `NormalMatrix`, the attenuation constructors and factor, `reflect`, `half_vector`)' ;;
+    esac
+    echo "| $what$row |"
+done
+echo "(targets: the whole API within 32 KiB = 32768 B, shade_point alone within 8 KiB = 8192 B, at opt-level \"z\")"

@@ -17,7 +17,10 @@
 
 #![no_std]
 #![no_main]
-#![cfg_attr(feature = "size", allow(dead_code, unused_imports))]
+#![cfg_attr(
+    any(feature = "size-point", feature = "size-api"),
+    allow(dead_code, unused_imports)
+)]
 
 use core::fmt::Write;
 use core::hint::black_box;
@@ -45,16 +48,16 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 /// The entry point (rust-lld's default entry symbol; no runtime crate, no linker script).
 #[unsafe(no_mangle)]
 pub extern "C" fn _start() -> ! {
-    #[cfg(feature = "size")]
+    #[cfg(any(feature = "size-point", feature = "size-api"))]
     size_probe();
-    #[cfg(not(feature = "size"))]
+    #[cfg(not(any(feature = "size-point", feature = "size-api")))]
     all();
     #[allow(clippy::empty_loop)]
     loop {}
 }
 
 /// Every public function and kernel.
-#[cfg(not(feature = "size"))]
+#[cfg(not(any(feature = "size-point", feature = "size-api")))]
 fn all() {
     scalar_api();
     parameters();
@@ -70,17 +73,35 @@ fn all() {
     canary();
 }
 
-/// Only `shade_point` and `batch::shade`, through function pointers, so each is a symbol of its
-/// own whose size `ci/nopanic.sh` reports (feature `size`).
-#[cfg(feature = "size")]
+/// The footprint programs of `ci/nopanic.sh`'s size table. `size-point`: what a renderer that
+/// shades one point at a time links (`shade_point`, with attenuation, `reflect` and
+/// `half_vector`). `size-api`: the whole public API a firmware would use (`reflect`,
+/// `half_vector`, the attenuation constructors and factor, `NormalMatrix`, `shade_point`,
+/// `batch::shade`, `batch::transform_normals`).
+#[cfg(any(feature = "size-point", feature = "size-api"))]
 fn size_probe() {
-    type Point = fn(&Scene, &Material, Vec3, Vec3, Vec3) -> Vec3;
-    type Batch = fn(&Scene, &Material, &Surfaces, [&mut [f32]; 3]) -> Result<(), Error>;
-    let point: Point = black_box(phong::shade_point);
-    let shade: Batch = black_box(batch::shade);
+    #[cfg(feature = "size-api")]
     let lights = lights();
+    // Only `shade_point`'s code: lights of every kind from literals (opaque values, so no kind
+    // is optimized away), with the one constructor a renderer needs, `Attenuation::new`.
+    #[cfg(not(feature = "size-api"))]
+    let lights = {
+        let att = Attenuation::new(f(1.0), f(0.1), f(0.01)).unwrap_or(Attenuation::NONE);
+        let spot = black_box(Spot {
+            direction: Vec3::NEG_Y,
+            cos_cutoff: 0.5,
+            exponent: 1.0,
+        });
+        black_box([
+            Light::point(v(1.0, 2.0, 3.0), v(1.0, 1.0, 1.0), att).with_spot(spot),
+            Light::directional(v(0.0, 1.0, 1.0), v(0.5, 0.5, 0.5)),
+        ])
+    };
     let scene = scene(&lights);
     let m = material();
+    // Through a pointer: `shade_point` is then a symbol of its own in the size report.
+    type Point = fn(&Scene, &Material, Vec3, Vec3, Vec3) -> Vec3;
+    let point: Point = black_box(phong::shade_point);
     sink(point(
         &scene,
         &m,
@@ -88,19 +109,50 @@ fn size_probe() {
         v(0.0, 0.0, 1.0),
         v(1.0, 1.0, 1.0),
     ));
-    let data = black_box([[0.25f32; 41]; 6]);
-    let n = black_box(41usize).min(41);
-    let s = |k: usize| -> &[f32] { black_box(&data[k % 6][..n]) };
-    let surf = Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)]);
-    let mut o = [[0.0f32; 41]; 3];
-    let [x, y, z] = &mut o;
-    sink(shade(
-        &scene,
-        &m,
-        &surf,
-        [&mut x[..], &mut y[..], &mut z[..]],
-    ));
-    sink(o);
+    let (l, n) = (v(1.0, 1.0, 0.0), v(0.0, 1.0, 0.0));
+    sink(phong::reflect(l, n));
+    sink(phong::half_vector(l, v(0.0, 0.0, 1.0)));
+    #[cfg(feature = "size-api")]
+    {
+        attenuation_scalar();
+        let mat = black_box(Mat3::from_cols(
+            v(1.0, 0.0, 0.0),
+            v(1.0, 1.0, 0.0),
+            v(0.0, 0.0, 2.0),
+        ));
+        let data = black_box([[0.25f32; 41]; 6]);
+        let n = black_box(41usize).min(41);
+        let s = |k: usize| -> &[f32] { black_box(data[k % 6].get(..n).unwrap_or(&[])) };
+        let surf = Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)]);
+        let mut o = [[0.0f32; 41]; 3];
+        let [x, y, z] = &mut o;
+        let (x, y, z) = (
+            black_box(&mut x[..]),
+            black_box(&mut y[..]),
+            black_box(&mut z[..]),
+        );
+        sink(batch::shade(&scene, &m, &surf, [&mut *x, &mut *y, &mut *z]));
+        if let Ok(nm) = NormalMatrix::from_mat3(mat) {
+            sink(nm.transform(v(0.0, 1.0, 0.0)));
+            sink(batch::transform_normals(&nm, [x, y, z]));
+        }
+        sink(o);
+    }
+}
+
+/// The attenuation constructors and the scalar factor (the size table's API program).
+#[cfg(feature = "size-api")]
+fn attenuation_scalar() {
+    let all = [
+        Attenuation::NONE,
+        Attenuation::new(f(1.0), f(0.5), f(0.25)).unwrap_or(Attenuation::NONE),
+        Attenuation::unclamped(f(0.0), f(1.0), f(0.0)).unwrap_or(Attenuation::NONE),
+        Attenuation::for_range(f(50.0)).unwrap_or(Attenuation::NONE),
+        Attenuation::windowed(f(3.0)).unwrap_or(Attenuation::NONE),
+    ];
+    for a in black_box(all) {
+        sink(a.factor(f(2.5)));
+    }
 }
 
 /// An opaque `f32`.
@@ -344,7 +396,7 @@ fn batches() {
     let m = material();
     let data = black_box([[0.25f32; 41]; 9]);
     let n = black_box(41usize).min(41);
-    let s = |k: usize| -> &[f32] { black_box(&data[k % 9][..n]) };
+    let s = |k: usize| -> &[f32] { black_box(data[k % 9].get(..n).unwrap_or(&[])) };
     let vis_all = [s(6); 20];
     for count in [black_box(4usize).min(20), black_box(20usize).min(20)] {
         let lights = many.get(..count).unwrap_or(&[]);
