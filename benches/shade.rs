@@ -1,4 +1,4 @@
-//! Throughput of the batch kernels on the reference workload (`shared/bench/workload.md`):
+//! Throughput of the batch kernels on the reference workload (BENCHMARKS.md, "The workload"):
 //! Blinn-Phong, 4 colored point lights with the lecture's clamped attenuation, a local viewer,
 //! per-point albedo; 16,384 points (cache resident) and 1,048,576 (memory).
 //!
@@ -125,7 +125,7 @@ fn glam_loop(points: &[Aos], out: &mut [Vec3], shininess: f32) {
     }
 }
 
-/// The workload's formula transcribed literally (`shared/bench/workload.md`): every light's
+/// The workload's formula transcribed literally (BENCHMARKS.md, "The workload"): every light's
 /// `max(N·L, 0)` and `gate · max(N·H, 0)^n` computed, no early out. Slower than
 /// [`glam_loop`], which skips the lights behind the surface; ratios are stated against the
 /// faster one.

@@ -71,19 +71,32 @@ text_of() { # the .text size of an ELF, or "?"
     fi
 }
 printf '| program | opt-level 3 | opt-level "z" |\n| --- | ---: | ---: |\n'
+over=0
 for prog in size-point size-api; do
     row=""
     for o in 3 z; do
         if build "$o" true --features "$prog" > /dev/null 2>&1; then
-            row="$row | $(text_of "target/o$o-ltotrue/$target/release/phong-nopanic")"
+            t=$(text_of "target/o$o-ltotrue/$target/release/phong-nopanic")
         else
-            row="$row | build failed"
+            t="build failed"
+        fi
+        row="$row | $t"
+        if [ "$o" = z ]; then
+            case $prog in size-point) limit=8192 ;; *) limit=32768 ;; esac
+            case $t in
+                ''|*[!0-9]*) ;;
+                *) if [ "$t" -gt "$limit" ]; then over=1; echo "!! $prog at opt-level z: $t B > $limit B"; fi ;;
+            esac
         fi
     done
     case $prog in
-        size-point) what='`shade_point` alone (with `Attenuation::new`, `reflect`, `half_vector`)' ;;
+        size-point) what='`shade_point` alone, lights of every kind (with the attenuation constructors, `reflect`, `half_vector`)' ;;
         *) what='the whole API (`shade_point`, `batch::shade`, `transform_normals`, `NormalMatrix`, the attenuation constructors and factor, `reflect`, `half_vector`)' ;;
     esac
     echo "| $what$row |"
 done
-echo "(targets: the whole API within 32 KiB = 32768 B, shade_point alone within 8 KiB = 8192 B, at opt-level \"z\")"
+echo "(budgets at opt-level \"z\": shade_point alone 8 KiB = 8192 B, the whole API 32 KiB = 32768 B)"
+if [ "$over" = 1 ]; then
+    echo "!! FAILED: a footprint is over its budget"
+    exit 1
+fi

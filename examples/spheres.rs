@@ -2,7 +2,13 @@
 //! shininess `n`; one colored point light plus ambient, the lecture's model (page 19).
 //!
 //! `cargo run --release --example spheres` writes `spheres.png` and prints where, how long it
-//! took and the throughput `batch::shade` reached.
+//! took and the throughput `batch::shade` reached. Arguments: the output path (default
+//! `spheres.png`) and, optionally, a path for a half-size copy as base64 text, the form the
+//! crate docs embed. The repository's pictures are made with
+//!
+//! ```text
+//! cargo run --release --example spheres -- docs/spheres.png docs/spheres-small.b64
+//! ```
 
 use std::time::Instant;
 
@@ -81,37 +87,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
 
-    // Box-filter the supersamples, clamp, and encode as sRGB.
-    let srgb = |c: f32| {
-        let c = c.clamp(0.0, 1.0);
-        let s = if c <= 0.003_130_8 {
-            12.92 * c
-        } else {
-            1.055 * c.powf(1.0 / 2.4) - 0.055
-        };
-        (s * 255.0 + 0.5) as u8
-    };
-    let mut bytes = Vec::with_capacity(w * h * 3);
-    for y in 0..h {
-        for x in 0..w {
-            let mut sum = Vec3::ZERO;
-            for j in 0..SS {
-                for i in 0..SS {
-                    sum += image[(y * SS + j) * sw + x * SS + i];
-                }
-            }
-            let c = sum / (SS * SS) as f32;
-            bytes.extend([srgb(c.x), srgb(c.y), srgb(c.z)]);
-        }
+    let mut args = std::env::args_os().skip(1);
+    let path = std::path::PathBuf::from(args.next().unwrap_or_else(|| "spheres.png".into()));
+    std::fs::write(&path, png_of(&image, sw, SS)?)?;
+    println!("wrote {}", path.display());
+    if let Some(small) = args.next() {
+        let bytes = png_of(&image, sw, 2 * SS)?;
+        std::fs::write(&small, base64(&bytes))?;
+        println!("wrote {} (half size, base64)", small.to_string_lossy());
     }
-    let path = std::env::current_dir()?.join("spheres.png");
-    let mut encoder = png::Encoder::new(std::fs::File::create(&path)?, w as u32, h as u32);
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.write_header()?.write_image_data(&bytes)?;
 
     let lane_lights = (pix.len() * KS.len() * N.len() * lights.len()) as f64;
-    println!("wrote {}", path.display());
     println!(
         "{} spheres, {}x{} pixels ({}x supersampled), {:.1} ms in all",
         KS.len() * N.len(),
@@ -127,4 +113,60 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         lane_lights / shading.as_secs_f64() / 1e6
     );
     Ok(())
+}
+
+/// `image` (linear RGB, `width` pixels a row) box-filtered by `factor` in each direction,
+/// clamped and sRGB-encoded, as PNG bytes.
+fn png_of(image: &[Vec3], width: usize, factor: usize) -> Result<Vec<u8>, png::EncodingError> {
+    let srgb = |c: f32| {
+        let c = c.clamp(0.0, 1.0);
+        let s = if c <= 0.003_130_8 {
+            12.92 * c
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        };
+        (s * 255.0 + 0.5) as u8
+    };
+    let (w, h) = (width / factor, image.len() / width / factor);
+    let mut bytes = Vec::with_capacity(w * h * 3);
+    for y in 0..h {
+        for x in 0..w {
+            let mut sum = Vec3::ZERO;
+            for j in 0..factor {
+                for i in 0..factor {
+                    sum += image[(y * factor + j) * width + x * factor + i];
+                }
+            }
+            let c = sum / (factor * factor) as f32;
+            bytes.extend([srgb(c.x), srgb(c.y), srgb(c.z)]);
+        }
+    }
+    let mut png = Vec::new();
+    let mut encoder = png::Encoder::new(&mut png, w as u32, h as u32);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.write_header()?.write_image_data(&bytes)?;
+    Ok(png)
+}
+
+/// Standard base64 (RFC 4648, with padding) of `bytes`.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = u32::from(b[0]) << 16 | u32::from(b[1]) << 8 | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(ABC[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
 }

@@ -72,6 +72,7 @@ trait Fields {
 macro_rules! approx_by_fields {
     ($(#[$doc:meta])* $t:ty) => {
         $(#[$doc])*
+        #[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
         impl AbsDiffEq for $t {
             type Epsilon = f32;
             fn default_epsilon() -> f32 {
@@ -83,6 +84,7 @@ macro_rules! approx_by_fields {
         }
 
         /// Field by field, as the [`AbsDiffEq`] impl.
+        #[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
         impl RelativeEq for $t {
             fn default_max_relative() -> f32 {
                 f32::default_max_relative()
@@ -93,6 +95,7 @@ macro_rules! approx_by_fields {
         }
 
         /// Field by field, as the [`AbsDiffEq`] impl.
+        #[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
         impl UlpsEq for $t {
             fn default_max_ulps() -> u32 {
                 f32::default_max_ulps()
@@ -124,6 +127,7 @@ impl<T: Lane + PartialEq> Fields for Vec3x<T> {
 /// assert_abs_diff_eq!(a, b, epsilon = 1e-5);
 /// assert_relative_ne!(a, b); // lane 2's y is off by 1e-6, 17 ulps of 0.5
 /// ```
+#[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
 impl<T: Lane + PartialEq> AbsDiffEq for Vec3x<T> {
     type Epsilon = f32;
     fn default_epsilon() -> f32 {
@@ -135,6 +139,7 @@ impl<T: Lane + PartialEq> AbsDiffEq for Vec3x<T> {
 }
 
 /// Lane-wise, as the [`AbsDiffEq`] impl.
+#[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
 impl<T: Lane + PartialEq> RelativeEq for Vec3x<T> {
     fn default_max_relative() -> f32 {
         Vec3::default_max_relative()
@@ -145,6 +150,7 @@ impl<T: Lane + PartialEq> RelativeEq for Vec3x<T> {
 }
 
 /// Lane-wise, as the [`AbsDiffEq`] impl.
+#[cfg_attr(docsrs, doc(cfg(feature = "approx")))]
 impl<T: Lane + PartialEq> UlpsEq for Vec3x<T> {
     fn default_max_ulps() -> u32 {
         Vec3::default_max_ulps()

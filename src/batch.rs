@@ -603,6 +603,7 @@ const PAR_CHUNK: usize = 4096;
 /// # Errors
 /// As [`shade`], before any thread starts.
 #[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
 pub fn par_shade(
     scene: &Scene,
     material: &Material,

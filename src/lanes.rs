@@ -178,11 +178,10 @@ impl Lane for f32 {
     }
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
-        // The policy of `wide::f32x4::mul_add`, so the scalar path rounds exactly as the SIMD
-        // paths do; the compiler reduces this to one scalar instruction (or two).
-        wide::f32x4::splat(self)
-            .mul_add(wide::f32x4::splat(b), wide::f32x4::splat(c))
-            .as_array()[0]
+        // Two roundings on every target (no `f32::mul_add`, which is a libm call without FMA
+        // hardware, and no detour through `wide`, whose four scalar lanes on targets without
+        // SIMD cost 2.5 KB of Cortex-M4 code).
+        self * b + c
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {

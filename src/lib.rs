@@ -93,7 +93,11 @@
 //! # Choosing a lane type
 //!
 //! [`batch::shade`] picks [`lanes::Widest`] for the build: `f32x16` on x86 (measured fastest
-//! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` elsewhere. Compile with
+//! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` on aarch64 (NEON) and on
+//! wasm32 with `simd128`, and `f32` on targets without SIMD (a Cortex-M4F, RISC-V, wasm32
+//! without `simd128`), where `wide`'s vectors would be scalar copies of every operation: more
+//! code, no speed. There `batch::shade` also keeps only its general kernel (as with the feature
+//! `compact`), and its results are bit-identical to [`shade_point`]. Compile with
 //! `-C target-cpu=native` (or the target features of your deployment) to get AVX2 or AVX-512:
 //! the crate has no run-time dispatch. [`batch::shade_lanes`] takes the lane type explicitly:
 //! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
@@ -110,7 +114,7 @@
 //! | `std` | no | float functions from `std` instead of `libm` | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
-//! | `compact` | no | smaller code for microcontrollers: `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower on big CPUs (`BENCHMARKS.md`). On `thumbv7em-none-eabihf`, `batch::shade` with its kernels is about 27 KB instead of 350 KB | |
+//! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |
 //! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`] (lane-wise), [`Material`], [`Light`], [`Source`], [`Spot`], [`SpotEdge`], [`Attenuation`] | |
 //!
 //! # Bad input
@@ -184,6 +188,7 @@
 //! [`Material::GL_DEFAULT`] is GL's default material. Not modelled: alpha (GL takes it from the
 //! diffuse material), and GL's clamping of the lit color to `[0, 1]` (clamp the output yourself).
 #![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -205,6 +210,7 @@ pub mod pow;
 mod scene;
 mod shade;
 #[cfg(feature = "proptest")]
+#[cfg_attr(docsrs, doc(cfg(feature = "proptest")))]
 pub mod strategies;
 mod vec3;
 
@@ -221,3 +227,8 @@ pub use scene::{Scene, Specular, Viewer};
 pub use shade::{shade_point, shade_point_split};
 pub use vec3::Vec3x;
 pub use wide;
+
+/// The README's examples, compiled and run as doctests so that they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+mod readme {}

@@ -75,11 +75,11 @@ impl Prepared {
     /// (but never panicking) results.
     pub(crate) fn new(scene: &Scene, material: &Material) -> Self {
         let front = MaterialPlan::new(material, scene.specular);
-        let back_material = match (scene.two_sided, scene.back) {
+        let back_material = match (scene.two_sided, &scene.back) {
             (true, Some(b)) => b,
-            _ => *material,
+            _ => material,
         };
-        let back = MaterialPlan::new(&back_material, scene.specular);
+        let back = MaterialPlan::new(back_material, scene.specular);
         let has_back = scene.two_sided && back != front;
         let eye = match scene.viewer {
             Viewer::Local(e) => Eye::Local(e),

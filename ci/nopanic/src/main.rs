@@ -82,23 +82,58 @@ fn all() {
 fn size_probe() {
     #[cfg(feature = "size-api")]
     let lights = lights();
-    // Only `shade_point`'s code: lights of every kind from literals (opaque values, so no kind
-    // is optimized away), with the one constructor a renderer needs, `Attenuation::new`.
+    // Only `shade_point`'s code, for lights of every kind (polynomial and windowed attenuation,
+    // hard and smooth spot edges, directional), from numbers the optimizer cannot see (read
+    // through an opaque reference, as a firmware reads its scene from memory).
     #[cfg(not(feature = "size-api"))]
     let lights = {
-        let att = Attenuation::new(f(1.0), f(0.1), f(0.01)).unwrap_or(Attenuation::NONE);
-        let spot = black_box(Spot {
-            direction: Vec3::NEG_Y,
-            cos_cutoff: 0.5,
-            exponent: 1.0,
-        });
-        black_box([
-            Light::point(v(1.0, 2.0, 3.0), v(1.0, 1.0, 1.0), att).with_spot(spot),
-            Light::directional(v(0.0, 1.0, 1.0), v(0.5, 0.5, 0.5)),
-        ])
+        static K: [f32; 16] = [
+            1.0, 0.1, 0.01, 1.0, 2.0, 3.0, 1.0, 0.9, 0.8, 0.0, -1.0, 0.0, 0.5, 0.0, 1.0, 1.0,
+        ];
+        let k: &[f32; 16] = black_box(&K);
+        let at = |i: usize| Vec3::new(k[i], k[i + 1], k[i + 2]);
+        let att = Attenuation::new(k[0], k[1], k[2]).unwrap_or(Attenuation::NONE);
+        let spot = Spot {
+            direction: at(9),
+            cos_cutoff: k[12],
+            exponent: k[15],
+        };
+        let window = Attenuation::windowed(k[3]).unwrap_or(Attenuation::NONE);
+        [
+            Light::point(at(3), at(6), att).with_spot(spot),
+            Light::point(at(6), at(3), window)
+                .with_spot(spot)
+                .with_smooth_edge(k[13]),
+            Light::directional(at(12), at(6)),
+        ]
     };
-    let scene = scene(&lights);
-    let m = material();
+    #[cfg(feature = "size-api")]
+    let (scene, m) = (scene(&lights), material());
+    #[cfg(not(feature = "size-api"))]
+    let (scene, m) = {
+        // Every kind of scene stays possible: the viewer, the specular model, the sides and
+        // the back material come from opaque numbers too.
+        let k: &[f32; 4] = black_box(&[0.0, 0.1, 0.7, 32.0]);
+        let m = Material::from_coefficients(Vec3::ONE, k[1], k[2], k[1], k[3]);
+        let viewer = if k[0] > 0.5 {
+            Viewer::Infinite(Vec3::Z)
+        } else {
+            Viewer::Local(Vec3::new(k[0], k[1], k[3]))
+        };
+        let specular = match k[0] as u8 {
+            0 => Specular::BlinnPhong,
+            1 => Specular::Phong,
+            _ => Specular::NormalizedBlinnPhong,
+        };
+        let scene = Scene {
+            ambient: Vec3::splat(k[1]),
+            specular,
+            two_sided: k[0] < 0.5,
+            back: if k[0] < 0.25 { Some(m) } else { None },
+            ..Scene::new(&lights, viewer)
+        };
+        (scene, m)
+    };
     // Through a pointer: `shade_point` is then a symbol of its own in the size report.
     type Point = fn(&Scene, &Material, Vec3, Vec3, Vec3) -> Vec3;
     let point: Point = black_box(phong::shade_point);
