@@ -432,13 +432,6 @@ fn vector_inputs(r: &mut Rng) -> VectorInputs {
 
 fn vector_terms<L: Lane>(inp: &VectorInputs, rows: &mut Rows) {
     let name = lane_name::<L>();
-    let mut st = Stat::default();
-    let got = map_lanes::<L>(&inp.moderate, &inp.moderate, |a, _| a.normalize_or_zero());
-    for (g, v) in got.iter().zip(&inp.moderate) {
-        st.add3(*g, dvec(*v).normalize(), 1.0);
-    }
-    rows.push(("`normalize_or_zero`, \\|v\\| in 2^±20".into(), name, st));
-
     for (label, vs) in [("2^±20", &inp.moderate), ("2^±120", &inp.extreme)] {
         let mut st = Stat::default();
         let got = map_lanes::<L>(vs, vs, |a, _| a.normalize_robust());

@@ -27,8 +27,8 @@
 //! lanes bit-identical to `shade_point`" and "`shade` is `primary + secondary`" are checked.
 //!
 //! # The bound against `shade_point`
-//! `batch`'s docs promise `|batch - shade_point| <= 2^-16 · max(1, S)` per channel, `S` the sum
-//! of the magnitudes of the terms. `S` is not exposed, so [`magnitude`] computes an upper bound
+//! `batch`'s docs promise `|batch - shade_point| <= 2^-16 · S` per channel, `S` the sum of the
+//! magnitudes of the terms. `S` is not exposed, so [`magnitude`] computes an upper bound
 //! `Ŝ >= S` from the parameters alone, per channel `c`:
 //!
 //! ```text
@@ -459,7 +459,7 @@ impl BatchCase {
         let mut albedo = [vec![], vec![], vec![]];
         let mut vis = vec![vec![]; count];
         for _ in 0..n {
-            let p = position_of_point(r, &anchors);
+            let p = self::position(r, &anchors);
             let nn = normal(r);
             for c in 0..3 {
                 position[c].push(p[c]);
@@ -804,12 +804,6 @@ impl BatchCase {
             }
         }
     }
-}
-
-/// A surface point's position: as [`position`], and more often a hair away from a light or
-/// the eye.
-fn position_of_point(r: &mut Reader, anchors: &[Vec3]) -> Vec3 {
-    position(r, anchors)
 }
 
 fn s3(v: &[Vec<f32>; 3]) -> [&[f32]; 3] {

@@ -6,6 +6,11 @@ use crate::lanes::Lane;
 
 /// How a point light's intensity falls off with the distance `d` to the surface point.
 ///
+/// **Porting OpenGL or GLSL?** [`Attenuation::new`] is the lecture's *clamped* form,
+/// `min(1 / (c1 + c2 d + c3 d²), 1)`; OpenGL's `GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION` (and
+/// the usual GLSL `1.0 / (kc + kl * d + kq * d * d)`) is [`Attenuation::unclamped`]. They differ
+/// wherever the denominator is below 1 (a light closer than its falloff).
+///
 /// Valid by construction: every constructor checks its coefficients. Applies to
 /// [`crate::Source::Point`] lights only; directional lights are never attenuated.
 ///
@@ -50,12 +55,16 @@ const RANGE_TABLE: [[f32; 3]; 12] = [
     [3250.0, 0.0014, 0.000007],
 ];
 
+/// The last segment of [`RANGE_TABLE`], which extends it beyond its last row.
+const LAST_SEGMENT: (&[f32; 3], &[f32; 3]) = (&RANGE_TABLE[10], &RANGE_TABLE[11]);
+
 impl Attenuation {
     /// No attenuation: `factor(d) = 1` for every `d`.
     pub const NONE: Attenuation = Attenuation { kind: Kind::None };
 
     /// The lecture's `f_att(d) = min(1 / (c1 + c2 d + c3 d²), 1)` (page 18): `c1` keeps close lights
-    /// from blowing up, `c2` models linear falloff, `c3` quadratic.
+    /// from blowing up, `c2` models linear falloff, `c3` quadratic. Clamped to 1, unlike
+    /// OpenGL's attenuation, which is [`Attenuation::unclamped`].
     ///
     /// # Errors
     /// [`Error::NotFinite`] or [`Error::Negative`] for a coefficient that is not finite and `>= 0`;
@@ -108,15 +117,12 @@ impl Attenuation {
             f32::MAX,
             Param::new("attenuation.range"),
         )?;
-        let i = RANGE_TABLE
+        // The table's segment (a, b) with range <= b's range, or the last one beyond it.
+        let (a, b) = RANGE_TABLE
             .iter()
-            .skip(1)
-            .position(|row| range <= row[0])
-            .unwrap_or(RANGE_TABLE.len() - 2);
-        let (a, b) = match (RANGE_TABLE.get(i), RANGE_TABLE.get(i + 1)) {
-            (Some(a), Some(b)) => (a, b),
-            _ => return Err(Error::ZeroAttenuation), // unreachable: the table has 12 rows
-        };
+            .zip(RANGE_TABLE.iter().skip(1))
+            .find(|(_, b)| range <= b[0])
+            .unwrap_or(LAST_SEGMENT);
         let t = (crate::float::ln(range) - crate::float::ln(a[0]))
             / (crate::float::ln(b[0]) - crate::float::ln(a[0]));
         // Extrapolating far below the table can overflow: cap at f32::MAX (the factor is then

@@ -99,34 +99,42 @@ impl<'a> Surfaces<'a> {
         self.len() == 0
     }
 
-    /// Checks that every slice has length `len()`, and that `visibility` has one slice per light.
+    /// Checks that every slice has the same length, and that `visibility` has one slice per
+    /// light, each of that length. Returns the length.
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] naming the first slice with another length, or
-    /// [`Error::VisibilityCount`].
+    /// [`Error::LengthMismatch`] naming the first slice whose length differs from the one most
+    /// of the others share (so a short `position[0]` is blamed, not the slices that agree), or
+    /// [`Error::VisibilityCount`], or [`Error::VisibilityLength`] naming the light.
     pub fn validate(&self, lights: usize) -> Result<usize, Error> {
-        let n = self.len();
-        let same = |slice: &'static str, s: &[f32]| {
-            if s.len() == n {
-                Ok(())
-            } else {
-                Err(Error::LengthMismatch {
-                    slice,
-                    expected: n,
-                    found: s.len(),
-                })
+        let [p0, p1, p2] = self.position.map(<[f32]>::len);
+        let [n0, n1, n2] = self.normal.map(<[f32]>::len);
+        let geometry = [
+            ("position[0]", p0),
+            ("position[1]", p1),
+            ("position[2]", p2),
+            ("normal[0]", n0),
+            ("normal[1]", n1),
+            ("normal[2]", n2),
+        ];
+        let n = match self.albedo {
+            None => same_length(&geometry)?,
+            Some(a) => {
+                let [a0, a1, a2] = a.map(<[f32]>::len);
+                let [g0, g1, g2, g3, g4, g5] = geometry;
+                same_length(&[
+                    g0,
+                    g1,
+                    g2,
+                    g3,
+                    g4,
+                    g5,
+                    ("albedo[0]", a0),
+                    ("albedo[1]", a1),
+                    ("albedo[2]", a2),
+                ])?
             }
         };
-        same("position[1]", self.position[1])?;
-        same("position[2]", self.position[2])?;
-        same("normal[0]", self.normal[0])?;
-        same("normal[1]", self.normal[1])?;
-        same("normal[2]", self.normal[2])?;
-        if let Some(a) = self.albedo {
-            same("albedo[0]", a[0])?;
-            same("albedo[1]", a[1])?;
-            same("albedo[2]", a[2])?;
-        }
         if let Some(v) = self.visibility {
             if v.len() != lights {
                 return Err(Error::VisibilityCount {
@@ -134,8 +142,14 @@ impl<'a> Surfaces<'a> {
                     found: v.len(),
                 });
             }
-            for s in v {
-                same("visibility[i]", s)?;
+            for (light, s) in v.iter().enumerate() {
+                if s.len() != n {
+                    return Err(Error::VisibilityLength {
+                        light,
+                        expected: n,
+                        found: s.len(),
+                    });
+                }
             }
         }
         Ok(n)
@@ -228,6 +242,7 @@ impl Sink for Split<'_> {
     }
 }
 
+/// Checks that the output slices have the points' length `n`.
 fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Result<(), Error> {
     for (s, slice) in out.iter().zip(names) {
         if s.len() != n {
@@ -239,6 +254,27 @@ fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Resul
         }
     }
     Ok(())
+}
+
+/// The length the named slices share: the one most of them have (the first slice's on a tie),
+/// or [`Error::LengthMismatch`] naming the first slice that differs from it. The one length
+/// check of the module: a slice is blamed only when the others outvote it.
+pub(crate) fn same_length(slices: &[(&'static str, usize)]) -> Result<usize, Error> {
+    let votes = |len: usize| slices.iter().filter(|s| s.1 == len).count();
+    let mut best = slices.first().map_or(0, |s| s.1);
+    for &(_, len) in slices {
+        if votes(len) > votes(best) {
+            best = len;
+        }
+    }
+    match slices.iter().find(|s| s.1 != best) {
+        Some(&(slice, found)) => Err(Error::LengthMismatch {
+            slice,
+            expected: best,
+            found,
+        }),
+        None => Ok(best),
+    }
 }
 
 fn check(scene: &Scene, material: &Material, surfaces: &Surfaces) -> Result<usize, Error> {
@@ -556,16 +592,11 @@ fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: us
 /// [`Error::LengthMismatch`] (nothing written) if the three slices differ in length.
 pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<(), Error> {
     let [x, y, z] = normal;
-    let n = x.len();
-    for (slice, s) in [("normal[1]", &*y), ("normal[2]", &*z)] {
-        if s.len() != n {
-            return Err(Error::LengthMismatch {
-                slice,
-                expected: n,
-                found: s.len(),
-            });
-        }
-    }
+    let n = same_length(&[
+        ("normal[0]", x.len()),
+        ("normal[1]", y.len()),
+        ("normal[2]", z.len()),
+    ])?;
     // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
     // by the chunk length): its bounds need no inlining to be proven, so no panic path is
     // left at any opt-level.

@@ -79,9 +79,18 @@ pub enum Error {
     LengthMismatch {
         /// The slice whose length is wrong, e.g. `"normal[1]"` or `"out[2]"`.
         slice: &'static str,
-        /// The length of `position[0]`, which all the others must match.
+        /// The length the others share (for an output slice: the number of points).
         expected: usize,
         /// Its length.
+        found: usize,
+    },
+    /// A light's visibility slice has another length than the points.
+    VisibilityLength {
+        /// The light (its index in [`crate::Scene::lights`] and in `visibility`).
+        light: usize,
+        /// The number of points.
+        expected: usize,
+        /// The length of its visibility slice.
         found: usize,
     },
     /// `visibility` has a slice count other than the number of lights.
@@ -135,12 +144,24 @@ impl fmt::Display for Error {
                 found,
             } => write!(
                 f,
-                "{slice} has length {found}, but position[0] has length {expected}"
+                "{slice} has length {found}, but the other slices have length {expected}"
             ),
-            Error::VisibilityCount { expected, found } => write!(
+            Error::VisibilityLength {
+                light,
+                expected,
+                found,
+            } => write!(
                 f,
-                "visibility has {found} slices, but the scene has {expected} lights"
+                "visibility[{light}] has length {found}, but there are {expected} points"
             ),
+            Error::VisibilityCount { expected, found } => {
+                let slices = if found == 1 { "slice" } else { "slices" };
+                let lights = if expected == 1 { "light" } else { "lights" };
+                write!(
+                    f,
+                    "visibility has {found} {slices}, but the scene has {expected} {lights}"
+                )
+            }
         }
     }
 }

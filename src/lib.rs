@@ -135,14 +135,16 @@
 //! | `l + v = 0` | [`half_vector`], the shading | `Vec3::ZERO`: no highlight |
 //! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
 //! | eye at the surface point (closer than `2⁻⁶⁰`) | the shading | `V = 0` |
-//! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice; nothing written |
+//! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice the others outvote; nothing written |
+//! | a visibility slice of another length | `batch::*` | [`Error::VisibilityLength`] naming the light; nothing written |
 //! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
 //! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |
 //! | all-zero coefficients | the same | [`Error::ZeroAttenuation`] |
 //! | range or radius not finite and positive | [`Attenuation::for_range`], [`Attenuation::windowed`] | [`Error::OutOfRange`], [`Error::NotFinite`] |
 //! | shininess or spot exponent outside `[0, 128]` | `validate`, `batch::*` | [`Error::OutOfRange`] |
 //! | spot cutoff outside `[0°, 90°]` (`cos_cutoff` outside `[0, 1]`) | [`Spot::from_degrees`], `validate` | [`Error::OutOfRange`] (GL's 180° is `spot: None`) |
-//! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate` | [`Error::EmptySpotEdge`] |
+//! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate`, [`Light::with_smooth_edge_degrees`] | [`Error::EmptySpotEdge`] |
+//! | smooth spot edge outside `[0°, 90°]` | [`Light::with_smooth_edge_degrees`] | [`Error::OutOfRange`] |
 //! | singular matrix (`|det| <= 2⁻²⁰ Π|columns|`) | [`NormalMatrix::from_mat3`] etc. | [`Error::SingularMatrix`] |
 //! | non-finite matrix, or cofactors that overflow | the same | [`Error::NonFiniteMatrix`] |
 //! | zero normal | [`NormalMatrix::transform`], [`batch::transform_normals`] | `Vec3::ZERO` |
@@ -174,7 +176,7 @@
 //! | `glLight(GL_SPOT_DIRECTION)` | `(0, 0, -1)` | [`Spot::direction`] |
 //! | `glLight(GL_SPOT_EXPONENT)` | `0` | [`Spot::exponent`] |
 //! | `glLight(GL_SPOT_CUTOFF)` | `180` | `180`: `spot: None`; `0`-`90`: [`Spot::from_degrees`] |
-//! | `glLight(GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION)` | `1, 0, 0` | [`Attenuation::unclamped`]`(k0, k1, k2)` (positional lights only, as in GL) |
+//! | `glLight(GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION)` | `1, 0, 0` | [`Attenuation::unclamped`]`(k0, k1, k2)` (positional lights only, as in GL), **not** [`Attenuation::new`], which is the lecture's form clamped to 1 |
 //! | `glMaterial(GL_AMBIENT)` | `(0.2, 0.2, 0.2)` | [`Material::ambient`] |
 //! | `glMaterial(GL_DIFFUSE)` | `(0.8, 0.8, 0.8)` | [`Material::diffuse`] |
 //! | `glMaterial(GL_AMBIENT_AND_DIFFUSE)` | | both |

@@ -51,15 +51,9 @@ impl Spot {
         cutoff_degrees: f32,
         exponent: f32,
     ) -> Result<Spot, Error> {
-        let cutoff = in_range(cutoff_degrees, 0.0, 90.0, Param::new("spot.cutoff_degrees"))?;
         let spot = Spot {
             direction,
-            // cos(90°) in f32 is -4.4e-8: make the 90° cone exactly the half space.
-            cos_cutoff: if cutoff == 90.0 {
-                0.0
-            } else {
-                crate::float::cos(cutoff.to_radians())
-            },
+            cos_cutoff: cos_degrees(cutoff_degrees, Param::new("spot.cutoff_degrees"))?,
             exponent,
         };
         spot.validate()?;
@@ -159,13 +153,31 @@ impl Light {
         }
     }
 
-    /// The same light with a smooth spot edge (see [`SpotEdge::Smooth`]).
+    /// The same light with a smooth spot edge (see [`SpotEdge::Smooth`]), given as the
+    /// **cosine** of the inner cone's half-angle, like [`Spot::cos_cutoff`]. For degrees, as
+    /// [`Spot::from_degrees`] takes the outer cone, use [`Light::with_smooth_edge_degrees`].
     #[must_use]
     pub fn with_smooth_edge(self, cos_inner: f32) -> Self {
         Light {
             spot_edge: SpotEdge::Smooth { cos_inner },
             ..self
         }
+    }
+
+    /// The same light with a smooth spot edge from the inner cone's half-angle in degrees, in
+    /// `[0, 90]` and smaller than the outer cone's (the units of [`Spot::from_degrees`]):
+    /// `cos_inner = cos(inner_degrees)`.
+    ///
+    /// # Errors
+    /// [`Error::NotFinite`] or [`Error::OutOfRange`] for `inner_degrees`;
+    /// [`Error::EmptySpotEdge`] if the light has a spot whose cone is not wider than
+    /// `inner_degrees`.
+    pub fn with_smooth_edge_degrees(self, inner_degrees: f32) -> Result<Self, Error> {
+        let cos_inner = cos_degrees(inner_degrees, Param::new("spot_edge.inner_degrees"))?;
+        if self.spot.is_some_and(|spot| cos_inner <= spot.cos_cutoff) {
+            return Err(Error::EmptySpotEdge { light: None });
+        }
+        Ok(self.with_smooth_edge(cos_inner))
     }
 
     /// Checks every field: positions and colors finite, directions finite and nonzero, the spot
@@ -197,4 +209,15 @@ impl Light {
         }
         Ok(())
     }
+}
+
+/// `cos(degrees)` for `degrees` in `[0, 90]`, with `cos(90°) = 0` exactly (in `f32` it would be
+/// `-4.4e-8`, and the 90° cone would not be exactly the half space).
+fn cos_degrees(degrees: f32, param: Param) -> Result<f32, Error> {
+    let d = in_range(degrees, 0.0, 90.0, param)?;
+    Ok(if d == 90.0 {
+        0.0
+    } else {
+        crate::float::cos(d.to_radians())
+    })
 }

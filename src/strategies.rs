@@ -337,7 +337,7 @@ pub fn surfaces(len: RangeInclusive<usize>, lights: usize) -> impl Strategy<Valu
 pub mod invalid {
     use super::*;
 
-    /// A float that is NaN, infinite, or (where `negative` is allowed to be bad) negative.
+    /// A float that is NaN or infinite (callers that also reject negative values add those).
     fn bad_float() -> impl Strategy<Value = f32> {
         prop_oneof![Just(f32::NAN), Just(f32::INFINITY), Just(f32::NEG_INFINITY)]
     }
@@ -363,6 +363,13 @@ pub mod invalid {
             })
     }
 
+    /// A valid spot, for the lights that have none when a spot field is to be made bad.
+    const SOME_SPOT: Spot = Spot {
+        direction: Vec3::Z,
+        cos_cutoff: 0.5,
+        exponent: 1.0,
+    };
+
     /// Lights with exactly one bad field: a non-finite position or color, a zero or non-finite
     /// direction, a spot with a bad cutoff or exponent, an empty smooth edge.
     pub fn light() -> impl Strategy<Value = Light> {
@@ -374,22 +381,14 @@ pub mod invalid {
                 3 => l.ambient.x = bad,
                 4 => l.specular.z = bad,
                 5 => {
-                    let s = l.spot.unwrap_or(Spot {
-                        direction: Vec3::Z,
-                        cos_cutoff: 0.5,
-                        exponent: 1.0,
-                    });
+                    let s = l.spot.unwrap_or(SOME_SPOT);
                     l.spot = Some(Spot {
                         cos_cutoff: -0.5,
                         ..s
                     });
                 }
                 6 => {
-                    let s = l.spot.unwrap_or(Spot {
-                        direction: Vec3::Z,
-                        cos_cutoff: 0.5,
-                        exponent: 1.0,
-                    });
+                    let s = l.spot.unwrap_or(SOME_SPOT);
                     l.spot = Some(Spot {
                         exponent: 129.0,
                         ..s
@@ -414,9 +413,9 @@ pub mod invalid {
     pub fn attenuation_coefficients() -> impl Strategy<Value = (f32, f32, f32)> {
         let bad = prop_oneof![bad_float(), -1e6f32..-1e-6];
         prop_oneof![
-            (bad.clone(), 0.0f32..1.0, 0.0f32..1.0).prop_map(|(a, b, c)| (a, b, c)),
-            (0.0f32..1.0, bad.clone(), 0.0f32..1.0).prop_map(|(a, b, c)| (a, b, c)),
-            (0.0f32..1.0, 0.0f32..1.0, bad).prop_map(|(a, b, c)| (a, b, c)),
+            (bad.clone(), 0.0f32..1.0, 0.0f32..1.0),
+            (0.0f32..1.0, bad.clone(), 0.0f32..1.0),
+            (0.0f32..1.0, 0.0f32..1.0, bad),
             Just((0.0, 0.0, 0.0)),
         ]
     }

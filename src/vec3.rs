@@ -118,16 +118,6 @@ impl<T: Lane> Vec3x<T> {
             T::select(m, a.z, b.z),
         )
     }
-
-    /// `v / |v|`, or zero where `v·v` is zero (or underflows to zero). Overflowing lengths
-    /// (`v·v = ∞`) give zero too: callers in this crate bound their inputs or rescale first.
-    #[inline(always)]
-    #[must_use]
-    pub fn normalize_or_zero(self) -> Self {
-        let len2 = self.length_squared();
-        let inv = T::splat(1.0) / len2.sqrt();
-        self.scale(T::select(len2.gt(T::splat(0.0)), inv, T::splat(0.0)))
-    }
 }
 
 impl<T: Lane> Add for Vec3x<T> {

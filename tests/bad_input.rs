@@ -355,6 +355,38 @@ fn shininess_and_spot_ranges() {
         shade_5(&scene(&lights), &material()).0,
         Err(Error::EmptySpotEdge { light: Some(0) })
     );
+    // The smooth edge in degrees, the unit of `Spot::from_degrees`: the same light as the
+    // cosine form, and checked where it is given.
+    let spotted = light().with_spot(Spot::from_degrees(Vec3::Z, 30.0, 0.0).unwrap());
+    let by_degrees = spotted.with_smooth_edge_degrees(20.0).unwrap();
+    assert_eq!(
+        by_degrees,
+        spotted.with_smooth_edge(20.0f32.to_radians().cos())
+    );
+    assert_eq!(by_degrees.validate(), Ok(()));
+    for (inner, want) in [
+        (
+            95.0,
+            Error::OutOfRange {
+                param: Param::new("spot_edge.inner_degrees"),
+                value: 95.0,
+                min: 0.0,
+                max: 90.0,
+            },
+        ),
+        (
+            f32::NAN,
+            Error::NotFinite(Param::new("spot_edge.inner_degrees")),
+        ),
+        (30.0, Error::EmptySpotEdge { light: None }),
+        (45.0, Error::EmptySpotEdge { light: None }),
+    ] {
+        assert_eq!(
+            spotted.with_smooth_edge_degrees(inner),
+            Err(want),
+            "{inner}"
+        );
+    }
 }
 
 #[test]
@@ -415,6 +447,11 @@ fn errors_display_and_are_core_errors() {
             expected: 2,
             found: 1,
         },
+        Error::VisibilityLength {
+            light: 3,
+            expected: 2,
+            found: 1,
+        },
     ];
     for e in all {
         is_error(&e);
@@ -423,5 +460,32 @@ fn errors_display_and_are_core_errors() {
     assert_eq!(
         Error::Negative(Param::new("x").of_light(3)).to_string(),
         "lights[3].x is negative"
+    );
+    // Messages a newcomer reads: the index of the light, and plurals that agree.
+    assert_eq!(
+        Error::VisibilityLength {
+            light: 3,
+            expected: 10,
+            found: 9
+        }
+        .to_string(),
+        "visibility[3] has length 9, but there are 10 points"
+    );
+    assert_eq!(
+        Error::VisibilityCount {
+            expected: 1,
+            found: 2
+        }
+        .to_string(),
+        "visibility has 2 slices, but the scene has 1 light"
+    );
+    assert_eq!(
+        Error::LengthMismatch {
+            slice: "position[0]",
+            expected: 10,
+            found: 9
+        }
+        .to_string(),
+        "position[0] has length 9, but the other slices have length 10"
     );
 }

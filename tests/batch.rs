@@ -16,15 +16,14 @@ use proptest::prelude::*;
 const BOUND: f64 = 1.0 / 65536.0;
 
 thread_local! {
-    /// Run the entry points that pick their own lanes (`batch::shade`, `batch::shade_split`).
-    static AUTO: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// Run the entry points that choose their own lanes and kernel (`batch::shade`,
+    /// `batch::shade_split`) instead of `shade_lanes::<L>` / `shade_split_lanes::<L>`.
+    static ENTRY: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-/// Marker for "the lanes `batch::shade` picks" (its kernel may interleave two lane groups).
-type Auto = phong::lanes::Widest;
-
-/// Runs `shade_split_lanes::<L>` and `shade_lanes::<L>` (or, for `L = Auto`, `shade_split`
-/// and `shade`) and returns `(primary, secondary, total)` per point.
+/// Runs `shade_split_lanes::<L>` and `shade_lanes::<L>` (or, with `ENTRY` set, `shade_split`
+/// and `shade`, where `L` is the build's `lanes::Widest`) and returns `(primary, secondary,
+/// total)` per point.
 fn run<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<Vec<[Vec3; 3]>, Error> {
     let n = b.len();
     let vis = b.visibility_slices();
@@ -39,7 +38,7 @@ fn run<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<Vec<[Vec3; 3]>, Error
         let [p0, p1, p2] = &mut p;
         let [q0, q1, q2] = &mut q;
         let [t0, t1, t2] = &mut t;
-        if AUTO.with(|a| a.get()) {
+        if ENTRY.with(|a| a.get()) {
             batch::shade_split(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
             batch::shade(&scene, &s.material, &surf, [t0, t1, t2])?;
         } else {
@@ -107,10 +106,10 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
 
 macro_rules! per_lane {
     ($name:ident, $lane:ty) => { per_lane!($name, $lane, false); };
-    ($name:ident, $lane:ty, $auto:expr) => {
+    ($name:ident, $lane:ty, $entry:expr) => {
         mod $name {
             use super::*;
-            fn set() { AUTO.with(|a| a.set($auto)); }
+            fn set() { ENTRY.with(|a| a.set($entry)); }
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(300))]
                 #[test]
@@ -172,7 +171,8 @@ per_lane!(lanes_f32, f32);
 per_lane!(lanes_f32x4, f32x4);
 per_lane!(lanes_f32x8, f32x8);
 per_lane!(lanes_f32x16, f32x16);
-per_lane!(lanes_auto, Auto, true);
+// `batch::shade` and `batch::shade_split` themselves: the lanes and kernel they choose.
+per_lane!(entry_points, phong::lanes::Widest, true);
 
 /// Every output slice is left as it was.
 fn untouched(out: &[Vec<f32>; 3]) -> bool {
@@ -182,15 +182,15 @@ fn untouched(out: &[Vec<f32>; 3]) -> bool {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
-    /// Invalid scenes and materials are rejected before anything is written.
+    /// Invalid scenes and materials are rejected before anything is written: a bad scene (with
+    /// its own material), or a valid scene with a bad material.
     #[test]
-    fn invalid_parameters_write_nothing(bad in invalid::scene(), bad_m in invalid::material(), b in surfaces(0..=20, 0), which in any::<bool>()) {
-        let good = phong::strategies::scene(1..=1);
-        let _ = good;
+    fn invalid_parameters_write_nothing(bad in invalid::scene(), bad_m in invalid::material(), good in scene(1..=4), b in surfaces(0..=20, 0), which in any::<bool>()) {
         let n = b.len();
         let mut out = [vec![42.0; n], vec![42.0; n], vec![42.0; n]];
         let surf = b.surfaces(None);
-        let (scene, material) = if which { (bad.scene(), bad.material) } else { (bad.scene(), bad_m) };
+        let (scene, material) = if which { (bad.scene(), bad.material) } else { (good.scene(), bad_m) };
+        prop_assert!(scene.validate().is_err() || material.validate().is_err());
         let [o0, o1, o2] = &mut out;
         let r = batch::shade(&scene, &material, &Surfaces { visibility: None, ..surf }, [o0, o1, o2]);
         prop_assert!(r.is_err());
@@ -267,8 +267,20 @@ fn mismatched_lengths_write_nothing() {
                 visibility: Some(&vis_short),
                 ..base
             },
+            Error::VisibilityLength {
+                light: 0,
+                expected: 10,
+                found: 9,
+            },
+        ),
+        // The short slice is blamed even when it is position[0], the one `len()` reads.
+        (
+            Surfaces {
+                position: [&short, &a, &a],
+                ..base
+            },
             Error::LengthMismatch {
-                slice: "visibility[i]",
+                slice: "position[0]",
                 expected: 10,
                 found: 9,
             },

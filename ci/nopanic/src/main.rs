@@ -390,7 +390,6 @@ fn lanes<L: Lane>() {
     sink((p.dot(q), p.length_squared(), p.scale(a), p.scale_add(b, q)));
     sink((p.mul_elem(q), p.mul_elem_add(q, s), Vec3x::select(m, p, q)));
     sink((
-        p.normalize_or_zero(),
         p.normalize_robust(),
         p + q,
         p - q,
@@ -569,6 +568,11 @@ fn errors() {
             found: 3,
         },
         Error::VisibilityCount {
+            expected: 2,
+            found: 1,
+        },
+        Error::VisibilityLength {
+            light: 1,
             expected: 2,
             found: 1,
         },
