@@ -18,7 +18,6 @@
 //! - `u·S` (shade only): `|g - r| / (2⁻²⁴ · S)`, `S` the sum of the magnitudes of the terms added
 //!   for that channel: the unit the crate's shading bounds are stated in.
 
-use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use glam::{DMat3, DQuat, DVec3, Vec3};
@@ -43,8 +42,6 @@ const POINTS: usize = 256;
 /// The cosine slacks tried against the documented `shade_point` bound, as powers of two: the
 /// documented `2⁻¹⁹` first, then tighter ones, to see how much of it is needed.
 const SLACKS: [i32; 5] = [-19, -20, -21, -22, -23];
-/// ... times this for Phong's `R·V` (the docs' statement: 1).
-const PHONG_SLACK: f64 = 1.0;
 
 // ---------------------------------------------------------------------------------------------
 // Deterministic inputs.
@@ -473,258 +470,6 @@ fn vector_terms<L: Lane>(inp: &VectorInputs, rows: &mut Rows) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The shading model in f64.
-
-/// A closed interval: the model's range over cosines moved by at most the slack (a point when
-/// the slack is zero).
-#[derive(Clone, Copy, Debug)]
-struct Iv {
-    lo: f64,
-    hi: f64,
-}
-
-impl Iv {
-    fn at(x: f64) -> Iv {
-        Iv { lo: x, hi: x }
-    }
-    fn new(a: f64, b: f64) -> Iv {
-        Iv {
-            lo: a.min(b),
-            hi: a.max(b),
-        }
-    }
-    fn add(self, o: Iv) -> Iv {
-        Iv {
-            lo: self.lo + o.lo,
-            hi: self.hi + o.hi,
-        }
-    }
-    fn mul(self, o: Iv) -> Iv {
-        let p = [
-            self.lo * o.lo,
-            self.lo * o.hi,
-            self.hi * o.lo,
-            self.hi * o.hi,
-        ];
-        Iv {
-            lo: p.into_iter().fold(f64::INFINITY, f64::min),
-            hi: p.into_iter().fold(f64::NEG_INFINITY, f64::max),
-        }
-    }
-    fn scale(self, c: f64) -> Iv {
-        Iv::new(self.lo * c, self.hi * c)
-    }
-    fn union(self, o: Iv) -> Iv {
-        Iv {
-            lo: self.lo.min(o.lo),
-            hi: self.hi.max(o.hi),
-        }
-    }
-    fn mag(self) -> f64 {
-        self.lo.abs().max(self.hi.abs())
-    }
-    /// How far `g` lies outside.
-    fn outside(self, g: f64) -> f64 {
-        (self.lo - g).max(g - self.hi).max(0.0)
-    }
-}
-
-/// The model at one point.
-#[derive(Clone, Copy, Debug)]
-struct Shaded {
-    /// Per channel: the value (an interval if the slack is nonzero).
-    value: [Iv; 3],
-    /// Per channel: `S`, the sum of the magnitudes of the terms.
-    magnitude: [f64; 3],
-    /// The largest exponent in play (shininess, spot exponents).
-    exponent: f64,
-    /// None of the model's ill-conditioned places is near (see [`shade_terms`]).
-    well_conditioned: bool,
-}
-
-/// `max(x, 0)^e` with IEEE's `0^0 = 1`.
-fn powp(x: f64, e: f64) -> f64 {
-    x.max(0.0).powf(e)
-}
-
-fn smoothstep(e0: f64, e1: f64, x: f64) -> f64 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
-}
-
-/// `f_att(d)`, from the parameters the attenuation was built with.
-fn falloff(a: &Attenuation, d: f64) -> f64 {
-    if let Some([c1, c2, c3]) = a.coefficients() {
-        let f = 1.0 / (f64::from(c1) + f64::from(c2) * d + f64::from(c3) * d * d);
-        if a.is_clamped() { f.min(1.0) } else { f }
-    } else if let Some(r) = a.radius() {
-        let u = d / f64::from(r);
-        let w = (1.0 - u.powi(4)).max(0.0);
-        w * w / (d * d + 1.0)
-    } else {
-        1.0
-    }
-}
-
-/// The model (OpenGL 2.1 §2.14.1 with the crate's extensions: albedo, Phong's `R·V`, the
-/// energy normalization, windowed falloff, smooth spot edges, two-sided lighting) at one point,
-/// transcribed plainly, with every cosine moved by at most `slack` (the point value for 0).
-fn model(st: &Setup, p: Vec3, n: Vec3, albedo: Vec3, slack: f64) -> Shaded {
-    let (p, n0) = (dvec(p), dvec(n));
-    let v = match st.viewer {
-        Viewer::Local(e) => (dvec(e) - p).normalize_or_zero(),
-        Viewer::Infinite(v) => dvec(v).normalize(),
-    };
-    let facing = n0.dot(v);
-    let sides: &[bool] = match (st.two_sided, facing) {
-        (false, _) => &[false],
-        (true, f) if slack > 0.0 && f.abs() <= slack => &[false, true],
-        (true, f) => &[f < 0.0],
-    };
-    let mut out: Option<Shaded> = None;
-    for &back in sides {
-        let mut s = one_side(
-            st,
-            p,
-            if back { -n0 } else { n0 },
-            v,
-            dvec(albedo),
-            back,
-            slack,
-        );
-        s.well_conditioned &= !st.two_sided || facing.abs() > 1e-3;
-        out = Some(match out {
-            None => s,
-            Some(o) => Shaded {
-                value: [0, 1, 2].map(|c| o.value[c].union(s.value[c])),
-                magnitude: [0, 1, 2].map(|c| o.magnitude[c].max(s.magnitude[c])),
-                exponent: o.exponent.max(s.exponent),
-                well_conditioned: false,
-            },
-        });
-    }
-    out.expect("one side at least")
-}
-
-fn one_side(st: &Setup, p: DVec3, n: DVec3, v: DVec3, albedo: DVec3, back: bool, s: f64) -> Shaded {
-    let m = if back {
-        st.back.unwrap_or(st.material)
-    } else {
-        st.material
-    };
-    let shin = f64::from(m.shininess);
-    let norm = match st.specular {
-        Specular::NormalizedBlinnPhong => (shin + 8.0) / (8.0 * PI),
-        Specular::BlinnPhong | Specular::Phong => 1.0,
-    };
-    let (ma, md, ms) = (
-        dvec(m.ambient) * albedo,
-        dvec(m.diffuse) * albedo,
-        dvec(m.specular) * norm,
-    );
-    let base = dvec(m.emissive) + dvec(st.ambient) * ma;
-    let mut value = [0, 1, 2].map(|c| Iv::at(base[c]));
-    let mut mag = (dvec(m.emissive).abs() + (dvec(st.ambient) * ma).abs()).to_array();
-    let mut exponent = shin;
-    let mut well = shin >= 1.0;
-    let nlen = n.length().max(1.0);
-
-    for light in &st.lights {
-        let (l, att) = match light.source {
-            Source::Point(q) => {
-                let d = dvec(q) - p;
-                let dist = d.length();
-                let att = &light.attenuation;
-                let w = Iv::new(
-                    falloff(att, dist * (1.0 - s)),
-                    falloff(att, dist * (1.0 + s)),
-                );
-                (d.normalize_or_zero(), w)
-            }
-            Source::Directional(dir) => (dvec(dir).normalize(), Iv::at(1.0)),
-        };
-        let spot = match light.spot {
-            None => Iv::at(1.0),
-            Some(sp) => {
-                let c = -l.dot(dvec(sp.direction).normalize());
-                let (cut, e) = (f64::from(sp.cos_cutoff), f64::from(sp.exponent));
-                exponent = exponent.max(e);
-                well &= e == 0.0 || e >= 1.0 || c > 1e-3;
-                match light.spot_edge {
-                    SpotEdge::Hard => {
-                        well &= (c - cut).abs() > 1e-3;
-                        let inside = Iv::new(powp(c - s, e), powp(c + s, e));
-                        if s > 0.0 && (c - cut).abs() <= s {
-                            inside.union(Iv::at(0.0))
-                        } else if c >= cut {
-                            inside
-                        } else {
-                            Iv::at(0.0)
-                        }
-                    }
-                    SpotEdge::Smooth { cos_inner } => {
-                        let inner = f64::from(cos_inner);
-                        let f = |x: f64| powp(x, e) * smoothstep(cut, inner, x);
-                        Iv::new(f(c - s), f(c + s))
-                    }
-                }
-            }
-        };
-        let w = spot.mul(att);
-
-        let ndl = n.dot(l);
-        let sn = s * nlen;
-        well &= ndl.abs() > 1e-3;
-        let diffuse = Iv::new((ndl - sn).max(0.0), (ndl + sn).max(0.0));
-        let x = match st.specular {
-            Specular::Phong => {
-                let r = 2.0 * n * ndl - l;
-                let x = r.dot(v);
-                Iv::new(x - PHONG_SLACK * sn, x + PHONG_SLACK * sn)
-            }
-            Specular::BlinnPhong | Specular::NormalizedBlinnPhong => {
-                let h = l + v;
-                let len = h.length();
-                well &= len > 1e-2;
-                if s > 0.0 && len <= 16.0 * s {
-                    Iv::new(0.0, nlen)
-                } else if len == 0.0 {
-                    Iv::at(0.0)
-                } else {
-                    let x = n.dot(h / len);
-                    let sx = sn * (1.0 + 4.0 / len);
-                    Iv::new(x - sx, x + sx)
-                }
-            }
-        };
-        let mut spec = Iv::new(powp(x.lo, shin), powp(x.hi, shin));
-        if s > 0.0 && ndl.abs() <= sn {
-            spec = spec.union(Iv::at(0.0));
-        } else if ndl <= 0.0 {
-            spec = Iv::at(0.0);
-        }
-        let (la, ld, ls) = (
-            dvec(light.ambient),
-            dvec(light.diffuse),
-            dvec(light.specular),
-        );
-        for c in 0..3 {
-            let amb = w.scale(la[c] * ma[c]);
-            let dif = w.mul(diffuse).scale(ld[c] * md[c]);
-            let spc = w.mul(spec).scale(ls[c] * ms[c]);
-            value[c] = value[c].add(amb).add(dif).add(spc);
-            mag[c] += amb.mag() + dif.mag() + spc.mag();
-        }
-    }
-    Shaded {
-        value,
-        magnitude: mag,
-        exponent,
-        well_conditioned: well,
-    }
-}
-
-// ---------------------------------------------------------------------------------------------
 // The whole shade.
 
 /// The documented bounds and the worst measured ratio to each.
@@ -793,12 +538,15 @@ fn shade_terms(r: &mut Rng, rows: &mut Rows, b: &mut Bounds) {
         shade_lanes_into::<f32x16>(&scene, &m, &surfaces, &mut outs[3]);
         for (i, &(p, n, a)) in pts.iter().enumerate() {
             let scalar = phong::shade_point(&scene, &m, p, n, a);
-            let point = model(&setup, p, n, a, 0.0);
-            let moved = SLACKS.map(|k| model(&setup, p, n, a, 2f64.powi(k)));
+            // The crate's one f64 model (`phong-reference`): at the point, and with the
+            // cosines moved by each slack (in units of U).
+            let point = phong_reference::reference(&scene, &m, p, n, a, None, 0.0);
+            let moved = SLACKS
+                .map(|k| phong_reference::reference(&scene, &m, p, n, a, None, 2f64.powi(k) / U));
             b.points += 1;
             b.well += u64::from(point.well_conditioned);
             for c in 0..3 {
-                let (r, s) = (point.value[c].lo, point.magnitude[c]);
+                let (r, s) = (point.total()[c].lo, point.magnitude[c]);
                 let mut got = [scalar[c]; 4];
                 for k in 1..4 {
                     got[k] = outs[k][c][i];
@@ -818,7 +566,7 @@ fn shade_terms(r: &mut Rng, rows: &mut Rows, b: &mut Bounds) {
                     }
                 }
                 for (worst, m) in b.scalar_interval.iter_mut().zip(&moved) {
-                    let outside = m.value[c].outside(f64::from(scalar[c]));
+                    let outside = m.total()[c].outside(f64::from(scalar[c]));
                     if outside > 0.0 {
                         *worst = worst.max(outside / (U * s));
                     }

@@ -62,6 +62,7 @@ use phong::{
     Attenuation, Error, Lane, Light, Material, NormalMatrix, Param, Scene, Source, Specular, Spot,
     SpotEdge, Vec3x, Viewer,
 };
+use phong_reference::tolerance;
 
 /// `f32`'s unit roundoff, `2^-24`.
 pub const U: f64 = 1.0 / 16_777_216.0;
@@ -737,8 +738,8 @@ impl BatchCase {
             }
             let in_domain = scene_ok && self.point_in_domain(p, nrm, albedo, vis);
             let tol = in_domain.then(|| {
-                let s = magnitude(self, nrm, albedo, vis);
-                (s.map(|s| (1.0 + s) / 65536.0), s)
+                let s = magnitude(&scene, m, p, nrm, albedo, vis);
+                (s.map(|s| (1.0 + s) * tolerance::LANES), s)
             });
             let non_negative = non_negative
                 && albedo.cmpge(Vec3::ZERO).all()
@@ -902,40 +903,18 @@ fn run_split(
     }
 }
 
-/// `Ŝ`, the upper bound of the sum of the magnitudes of the terms, per channel (module docs).
-pub fn magnitude(case: &BatchCase, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> [f64; 3] {
-    let nlen = n.as_dvec3().length();
-    let pmax = nlen.max(1.0).powi(512) * 1.01;
-    let mut out = [0.0f64; 3];
-    for m in case.materials() {
-        let norm = match case.specular {
-            Specular::NormalizedBlinnPhong => {
-                (f64::from(m.shininess) + 8.0) / (8.0 * core::f64::consts::PI)
-            }
-            _ => 1.0,
-        };
-        for c in 0..3 {
-            let a = f64::from(albedo[c]).abs();
-            let f = |v: Vec3| f64::from(v[c]).abs();
-            let mut s = f(m.emissive) + f(case.ambient) * f(m.ambient) * a;
-            for (i, l) in case.lights.iter().enumerate() {
-                let att = match (l.source, l.attenuation.is_clamped()) {
-                    (Source::Point(_), false) => l
-                        .attenuation
-                        .coefficients()
-                        .map_or(1.0, |k| (1.0 / f64::from(k[0])).min(f64::from(f32::MAX))),
-                    _ => 1.0,
-                };
-                let v = vis.map_or(1.0, |v| f64::from(v[i]).abs());
-                s += att
-                    * (f(l.ambient) * f(m.ambient) * a
-                        + v * (f(l.diffuse) * f(m.diffuse) * a * nlen
-                            + f(l.specular) * f(m.specular) * norm * pmax));
-            }
-            out[c] = out[c].max(s);
-        }
-    }
-    out
+/// `S`, the sum of the magnitudes of the terms, per channel, from the crate's one `f64`
+/// reference model (`phong-reference`), with the cosines moved by `shade_point`'s documented
+/// slack (so both sides of a gate or a cone edge that close count).
+pub fn magnitude(
+    scene: &phong::Scene,
+    m: &Material,
+    p: Vec3,
+    n: Vec3,
+    albedo: Vec3,
+    vis: Option<&[f32]>,
+) -> [f64; 3] {
+    phong_reference::reference(scene, m, p, n, albedo, vis, tolerance::SCALAR).magnitude
 }
 
 /// Fuzz entry point: decodes a scene, material and batch and checks `batch::shade` and friends

@@ -535,7 +535,8 @@ pub(crate) fn finish<T: Lane>(
 /// The scalar reference: `libm::powf` (or `std`'s), correctly rounded `sqrt` and division.
 /// Each channel lies within `2⁻¹⁹ · S` of the model evaluated exactly (in real arithmetic,
 /// from the same `f32` inputs) with every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`)
-/// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`) and every distance
+/// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`; for Phong's `R·V`,
+/// which is `2 (N·L)(N·V) - L·V`, `3 · 2⁻¹⁹ · max(1, |N|)²`) and every distance
 /// by at most `2⁻¹⁹` relative; `S` is the sum of the magnitudes of the terms added. That is: a
 /// few ulps of `S`, plus whatever the model itself does with a cosine a few ulps off, which
 /// only matters where it is ill-conditioned (`x^n` near `x = 1` for large `n`, near `x = 0`

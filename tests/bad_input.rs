@@ -122,7 +122,8 @@ fn bad_per_point_data_spoils_only_that_point() {
             Vec3::Z,
             Vec3::ONE,
         );
-        assert!((out[0][i] - p.x).abs() <= p.x / 65536.0, "point {i}");
+        let bound = f64::from(p.x) * phong_reference::tolerance::LANES;
+        assert!(f64::from((out[0][i] - p.x).abs()) <= bound, "point {i}");
     }
     // The bad points' own outputs are unspecified (the gates treat a NaN cosine as closed, so
     // they can come out finite); that they cannot reach the others is the point.

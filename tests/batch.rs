@@ -13,7 +13,7 @@ use phong::{Error, Lane, NormalMatrix};
 use proptest::prelude::*;
 
 /// The documented bound between the SIMD lanes and `shade_point`: `2⁻¹⁶ · S` per channel.
-const BOUND: f64 = 1.0 / 65536.0;
+const BOUND: f64 = common::tolerance::LANES;
 
 thread_local! {
     /// Run the entry points that choose their own lanes and kernel (`batch::shade`,
@@ -58,12 +58,20 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
     for (i, got) in out.iter().enumerate() {
         let (pos, n, albedo) = b.point(i);
         let v: Option<Vec<f32>> = vis.map(|v| v.iter().map(|l| l[i]).collect());
-        let r = common::reference(&scene, &s.material, pos, n, albedo, v.as_deref(), 16.0);
+        let r = common::reference(
+            &scene,
+            &s.material,
+            pos,
+            n,
+            albedo,
+            v.as_deref(),
+            common::tolerance::SCALAR,
+        );
         if v.is_some() {
             // No scalar path takes visibility: check against the f64 reference, with the
             // scalar bound widened by the SIMD one.
             for c in 0..3 {
-                let tol = 16.0 + BOUND / common::U;
+                let tol = common::tolerance::SCALAR + common::tolerance::LANES_IN_U;
                 prop_assert!(
                     common::excess(got[2][c], r.total()[c], r.magnitude[c]) <= tol,
                     "point {i} channel {c}: {} vs {:?}",

@@ -55,10 +55,10 @@ proptest! {
         let p = p - Vec3::Z * 5.0;
         let scene = s.scene();
         let (prim, sec) = phong::shade_point_split(&scene, &s.material, p, n, albedo);
-        let r = common::reference(&scene, &s.material, p, n, albedo, None, 32.0);
+        let r = common::reference(&scene, &s.material, p, n, albedo, None, common::tolerance::SCALAR);
         for c in 0..3 {
-            prop_assert!(common::excess(prim[c], r.primary[c], r.magnitude[c]) <= 32.0);
-            prop_assert!(common::excess(sec[c], r.secondary[c], r.magnitude[c]) <= 32.0);
+            prop_assert!(common::excess(prim[c], r.primary[c], r.magnitude[c]) <= common::tolerance::SCALAR);
+            prop_assert!(common::excess(sec[c], r.secondary[c], r.magnitude[c]) <= common::tolerance::SCALAR);
             let total = f64::from(prim[c] + sec[c]);
             let (lo, hi) = (r.total()[c].lo, r.total()[c].hi);
             let tol = 1e-4 * total.abs().max(1.0);
@@ -82,9 +82,10 @@ proptest! {
         batch::shade(&scene, &s.material, &b.surfaces(None), [o0, o1, o2]).unwrap();
         for i in 0..n {
             let (p, nn, albedo) = b.point(i);
-            let r = common::reference(&scene, &s.material, p, nn, albedo, None, 32.0);
+            let r = common::reference(&scene, &s.material, p, nn, albedo, None, common::tolerance::SCALAR);
             for c in 0..3 {
-                let tol = 32.0 + 256.0; // 2⁻¹⁹ S + 2⁻¹⁶ S, in units of 2⁻²⁴ S
+                // 2⁻¹⁹ S + 2⁻¹⁶ S: the scalar bound and the lanes' bound on top of it.
+                let tol = common::tolerance::SCALAR + common::tolerance::LANES_IN_U;
                 prop_assert!(common::excess(out[c][i], r.total()[c], r.magnitude[c]) <= tol);
                 let got = f64::from(out[c][i]);
                 let t = 1e-4 * got.abs().max(1.0);

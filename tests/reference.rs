@@ -10,14 +10,14 @@
 
 mod common;
 
-use common::{excess, reference};
+use common::{excess, reference, tolerance};
 use phong::strategies::{scene, scene_with, signed_color, surface_point};
 use proptest::prelude::*;
 
 /// Slack on the cosines, in units of `2⁻²⁴`: `2⁻¹⁹`.
-const SLACK: f64 = 32.0;
+const SLACK: f64 = tolerance::SCALAR;
 /// Then the result may be off by this many `2⁻²⁴` of the magnitude: `2⁻¹⁹ S`.
-const ULPS: f64 = 32.0;
+const ULPS: f64 = tolerance::SCALAR;
 
 fn check(
     s: &phong::strategies::SceneSpec,

@@ -1,0 +1,404 @@
+//! The `f64` reference model of `phong`, the one its tests (`tests/common`), its accuracy
+//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks.rs`) compare against, as
+//! `libm-test` is `libm`'s: the shading equation transcribed plainly from its sources,
+//! independent of the crate's code, evaluated in `f64` from the same `f32` inputs.
+//!
+//! The equation is OpenGL 2.1's (§2.14.1, eq. 2.1), of which the lecture's page-19 aggregate is
+//! the special case with white specular and one light color:
+//!
+//! ```text
+//! c = e_cm + a_cm * a_cs
+//!   + Σ_i att_i spot_i [ a_cm * a_cli + (n ⊙ VP_pli) d_cm * d_cli + f_i (n ⊙ ĥ_i)^s_rm s_cm * s_cli ]
+//! ```
+//!
+//! with `u ⊙ v = max(u·v, 0)`, `f_i = 1` where `n ⊙ VP_pli ≠ 0`, `ĥ_i = normalize(VP_pli + VP_e)`
+//! (or `+ (0,0,1)`-like fixed `V` for an infinite viewer); spot and attenuation as the spec;
+//! plus the crate's documented extensions (per-point albedo on `a_cm` and `d_cm`, visibility on
+//! the diffuse and specular terms, Phong's `R·V`, the energy normalization, the windowed
+//! falloff, the smooth spot edge, two-sided lighting by `N·V`).
+//!
+//! Because a few places of the model are discontinuous (the gate `N·L > 0`, the spot cone edge,
+//! the two-sided facing test, `H` where `L + V = 0`) or ill-conditioned (`x^n` near `x = 0` for
+//! small `n`), the reference returns an **interval** per channel: the range of the model over
+//! cosines perturbed by at most `slack` (the rounding an `f32` evaluation of them incurs), with
+//! both sides of every discontinuity that close. A correct `f32` result lies in the interval
+//! widened by a few ulps of the magnitude `S` (the sum of the magnitudes of the terms).
+
+//!
+//! [`tolerance`] names every bound the checks enforce, next to the documented statement it
+//! enforces.
+
+#![allow(clippy::needless_range_loop, clippy::should_implement_trait)]
+
+use phong::glam::{DVec3, Vec3};
+use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
+
+/// `f32`'s unit roundoff, `2⁻²⁴`.
+pub const U: f64 = 1.0 / 16_777_216.0;
+
+/// The tolerances of the checks, each named once, next to the documented bound it enforces.
+/// Units: `U = 2⁻²⁴` of `S`, the sum of the magnitudes of the terms (see [`Reference`]).
+pub mod tolerance {
+    /// `shade_point`'s documented bound: every cosine moved by at most `2⁻¹⁹` (the slack of
+    /// [`super::reference`], in units of `U`), and then the result within `2⁻¹⁹ · S` of the
+    /// model's interval: 32 units of `U · S`.
+    pub const SCALAR: f64 = 32.0;
+    /// The SIMD lanes' documented bound against `shade_point`: `|batch - shade_point| <=
+    /// 2⁻¹⁶ · S` (a fraction of `S`, not in units of `U`).
+    pub const LANES: f64 = 1.0 / 65_536.0;
+    /// [`LANES`] in units of `U · S` (256), to add to [`SCALAR`] where a SIMD result is
+    /// checked against the model directly (no scalar path takes visibility).
+    pub const LANES_IN_U: f64 = LANES / super::U;
+}
+
+/// A closed interval `[lo, hi]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct R {
+    /// The lower end.
+    pub lo: f64,
+    /// The upper end.
+    pub hi: f64,
+}
+
+impl R {
+    /// `[x, x]`.
+    pub fn at(x: f64) -> R {
+        R { lo: x, hi: x }
+    }
+    /// The interval between `a` and `b`, in either order.
+    pub fn new(a: f64, b: f64) -> R {
+        R {
+            lo: a.min(b),
+            hi: a.max(b),
+        }
+    }
+    /// The sum of every pair of points.
+    pub fn add(self, o: R) -> R {
+        R {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+    /// The range of the products of every pair of points.
+    pub fn mul(self, o: R) -> R {
+        let p = [
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ];
+        R {
+            lo: p.iter().copied().fold(f64::INFINITY, f64::min),
+            hi: p.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+    /// Times `c`.
+    pub fn scale(self, c: f64) -> R {
+        R::new(self.lo * c, self.hi * c)
+    }
+    /// The smallest interval holding both.
+    pub fn union(self, o: R) -> R {
+        R {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+    /// The largest magnitude in the interval.
+    pub fn mag(self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
+    }
+    /// How far `g` lies outside the interval (`0` inside).
+    pub fn outside(self, g: f64) -> f64 {
+        (self.lo - g).max(g - self.hi).max(0.0)
+    }
+}
+
+/// An interval per channel.
+pub type R3 = [R; 3];
+
+fn r3(v: DVec3) -> R3 {
+    [R::at(v.x), R::at(v.y), R::at(v.z)]
+}
+fn add3(a: R3, b: R3) -> R3 {
+    [a[0].add(b[0]), a[1].add(b[1]), a[2].add(b[2])]
+}
+fn mul3(c: DVec3, w: R) -> R3 {
+    [w.scale(c.x), w.scale(c.y), w.scale(c.z)]
+}
+fn union3(a: R3, b: R3) -> R3 {
+    [a[0].union(b[0]), a[1].union(b[1]), a[2].union(b[2])]
+}
+
+/// `v` in `f64`.
+pub fn d(v: Vec3) -> DVec3 {
+    v.as_dvec3()
+}
+
+/// The reference result for one point.
+#[derive(Clone, Copy, Debug)]
+pub struct Reference {
+    /// Everything but the specular terms.
+    pub primary: R3,
+    /// The specular terms.
+    pub secondary: R3,
+    /// Per channel: the sum of the magnitudes of every term added.
+    pub magnitude: [f64; 3],
+    /// The largest exponent in play (shininess, spot exponents).
+    pub exponent: f64,
+    /// None of the model's ill-conditioned places is near: every light has `|N·L| > 1e-3` and
+    /// (Blinn-Phong) `|L + V| > 1e-2`; shininess `>= 1`; a hard spot edge is more than `1e-3`
+    /// away in cosine; a spot exponent is 0, `>= 1` or its cosine `> 1e-3`; under two-sided
+    /// lighting `|N·V| > 1e-3`. (For the accuracy report's well-conditioned subset.)
+    pub well_conditioned: bool,
+}
+
+impl Reference {
+    /// `primary + secondary`.
+    pub fn total(&self) -> R3 {
+        add3(self.primary, self.secondary)
+    }
+}
+
+/// An exponent as the crate defines it (`phong::Exponent::new`): below `2⁻¹²⁶` it counts as
+/// `0`, so `x^n = 1` (also at `x = 0`).
+fn exponent_of(n: f32) -> f64 {
+    if n.abs() < f32::MIN_POSITIVE {
+        0.0
+    } else {
+        f64::from(n)
+    }
+}
+
+/// `max(c, 0)^e` over `c` in `[c - s, c + s]` (monotone in `c`).
+fn pow_range(c: f64, s: f64, e: f64) -> R {
+    let f = |x: f64| x.max(0.0).powf(e);
+    R::new(f(c - s), f(c + s))
+}
+
+/// `smoothstep(e0, e1, x)`.
+fn smoothstep(e0: f64, e1: f64, x: f64) -> f64 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The attenuation factor, from the parameters the light was built with.
+fn attenuation(light: &Light, dist: f64) -> f64 {
+    let a = light.attenuation;
+    if let Some([c1, c2, c3]) = a.coefficients() {
+        let f = 1.0 / (f64::from(c1) + f64::from(c2) * dist + f64::from(c3) * dist * dist);
+        if a.is_clamped() { f.min(1.0) } else { f }
+    } else if let Some(r) = a.radius() {
+        let u = dist / f64::from(r);
+        let w = (1.0 - u.powi(4)).clamp(0.0, 1.0);
+        w * w / (dist * dist + 1.0)
+    } else {
+        1.0
+    }
+}
+
+/// The reference for one point, with cosines perturbed by up to `slack` (in units of `U`,
+/// scaled by the lengths involved: `max(1, |N|)` for `N·L`, `N·V` and `-L·S`, times
+/// `1 + 4/|L + V|` for `N·H`, `3 max(1, |N|)²` for Phong's `R·V`; distances relative). With
+/// `slack = 0` it is the model's value at the point (an interval only where the point sits on
+/// a discontinuity exactly).
+pub fn reference(
+    scene: &Scene,
+    material: &Material,
+    p: Vec3,
+    n: Vec3,
+    albedo: Vec3,
+    visibility: Option<&[f32]>,
+    slack: f64,
+) -> Reference {
+    let (p, n0) = (d(p), d(n));
+    let s = slack * U;
+    let v_raw = match scene.viewer {
+        Viewer::Local(e) => d(e) - p,
+        Viewer::Infinite(v) => d(v),
+    };
+    let v = v_raw.normalize_or_zero();
+    let facing = n0.dot(v);
+    let sides: &[bool] = if !scene.two_sided {
+        &[false]
+    } else if facing.abs() <= s * n0.length().max(1.0) {
+        &[false, true]
+    } else if facing < 0.0 {
+        &[true]
+    } else {
+        &[false]
+    };
+    let mut out: Option<Reference> = None;
+    for &back in sides {
+        let mut r = one_side(scene, material, p, n0, v, d(albedo), visibility, s, back);
+        r.well_conditioned &= !scene.two_sided || facing.abs() > 1e-3;
+        out = Some(match out {
+            None => r,
+            Some(o) => Reference {
+                primary: union3(o.primary, r.primary),
+                secondary: union3(o.secondary, r.secondary),
+                magnitude: [
+                    o.magnitude[0].max(r.magnitude[0]),
+                    o.magnitude[1].max(r.magnitude[1]),
+                    o.magnitude[2].max(r.magnitude[2]),
+                ],
+                exponent: o.exponent.max(r.exponent),
+                well_conditioned: false,
+            },
+        });
+    }
+    out.expect("at least one side")
+}
+
+#[allow(clippy::too_many_arguments)]
+fn one_side(
+    scene: &Scene,
+    front: &Material,
+    p: DVec3,
+    n0: DVec3,
+    v: DVec3,
+    albedo: DVec3,
+    visibility: Option<&[f32]>,
+    s: f64,
+    back: bool,
+) -> Reference {
+    let n = if back { -n0 } else { n0 };
+    let m = if back {
+        scene.back.unwrap_or(*front)
+    } else {
+        *front
+    };
+    let shin = exponent_of(m.shininess);
+    let norm = match scene.specular {
+        Specular::NormalizedBlinnPhong => (shin + 8.0) / (8.0 * std::f64::consts::PI),
+        _ => 1.0,
+    };
+    let (me, ma, md, ms) = (
+        d(m.emissive),
+        d(m.ambient) * albedo,
+        d(m.diffuse) * albedo,
+        d(m.specular) * norm,
+    );
+    let ga = d(scene.ambient) * ma;
+    let mut primary = add3(r3(me), r3(ga));
+    let mut secondary = r3(DVec3::ZERO);
+    let mut mag = me.abs() + ga.abs();
+    let nlen = n.length().max(1.0);
+    let mut exponent = shin;
+    let mut well = shin >= 1.0;
+
+    for (i, light) in scene.lights.iter().enumerate() {
+        let (l, att) = match light.source {
+            Source::Point(q) => {
+                let dv = d(q) - p;
+                let dist = dv.length();
+                let l = if dist > 0.0 { dv / dist } else { DVec3::ZERO };
+                // The factor falls with distance: its range over the distance moved by `s`
+                // (relative). Steep near a window's radius, where that matters.
+                let att = R::new(
+                    attenuation(light, dist * (1.0 - s)),
+                    attenuation(light, dist * (1.0 + s)),
+                );
+                (l, att)
+            }
+            Source::Directional(dir) => (d(dir).normalize_or_zero(), R::at(1.0)),
+        };
+        let spot = match light.spot {
+            None => R::at(1.0),
+            Some(sp) => {
+                let c = -l.dot(d(sp.direction).normalize_or_zero());
+                let cut = f64::from(sp.cos_cutoff);
+                let e = exponent_of(sp.exponent);
+                exponent = exponent.max(e);
+                well &= e == 0.0 || e >= 1.0 || c > 1e-3;
+                match light.spot_edge {
+                    SpotEdge::Hard => {
+                        well &= (c - cut).abs() > 1e-3;
+                        if (c - cut).abs() <= s {
+                            pow_range(c, s, e).union(R::at(0.0))
+                        } else if c >= cut {
+                            pow_range(c, s, e)
+                        } else {
+                            R::at(0.0)
+                        }
+                    }
+                    SpotEdge::Smooth { cos_inner } => {
+                        let inner = f64::from(cos_inner);
+                        let f = |x: f64| x.max(0.0).powf(e) * smoothstep(cut, inner, x);
+                        R::new(f(c - s), f(c + s))
+                    }
+                }
+            }
+        };
+        let w = spot.mul(att);
+        let vis = visibility.map_or(1.0, |v| f64::from(v[i]));
+
+        let ndl = n.dot(l);
+        let sg = s * nlen;
+        well &= ndl.abs() > 1e-3;
+        let gate_ambiguous = ndl.abs() <= sg;
+        let diffuse_cos = R::new((ndl - sg).max(0.0), (ndl + sg).max(0.0));
+
+        let amb = mul3(d(light.ambient) * ma, w);
+        let dif = mul3(d(light.diffuse) * md, w.mul(diffuse_cos).scale(vis));
+
+        let x = match scene.specular {
+            Specular::Phong => {
+                let r = 2.0 * n * n.dot(l) - l;
+                let x = r.dot(v);
+                R::new(x - s * 3.0 * nlen * nlen, x + s * 3.0 * nlen * nlen)
+            }
+            _ => {
+                let hs = l + v;
+                let len = hs.length();
+                well &= len > 1e-2;
+                if len == 0.0 && s == 0.0 {
+                    // `L + V = 0`: no half-vector, no highlight (the crate's definition).
+                    R::at(0.0)
+                } else if len <= 16.0 * s {
+                    R::new(0.0, nlen)
+                } else {
+                    let x = n.dot(hs / len);
+                    let sx = s * nlen * (1.0 + 4.0 / len);
+                    R::new(x - sx, x + sx)
+                }
+            }
+        };
+        let f = |x: f64| x.max(0.0).powf(shin);
+        let mut spec = R::new(f(x.lo), f(x.hi));
+        if gate_ambiguous {
+            spec = spec.union(R::at(0.0));
+        } else if ndl <= 0.0 {
+            spec = R::at(0.0);
+        }
+        let spc = mul3(d(light.specular) * ms, w.mul(spec).scale(vis));
+
+        primary = add3(primary, add3(amb, dif));
+        secondary = add3(secondary, spc);
+        for c in 0..3 {
+            mag[c] += amb[c].mag() + dif[c].mag() + spc[c].mag();
+        }
+    }
+    Reference {
+        primary,
+        secondary,
+        magnitude: mag.to_array(),
+        exponent,
+        well_conditioned: well,
+    }
+}
+
+/// How far `got` lies outside `[lo, hi]`, in units of `U · max(magnitude, 1)`; `0` inside.
+pub fn excess(got: f32, r: R, magnitude: f64) -> f64 {
+    let g = f64::from(got);
+    if g.is_nan() {
+        return f64::INFINITY;
+    }
+    let out = if g < r.lo {
+        r.lo - g
+    } else if g > r.hi {
+        g - r.hi
+    } else {
+        0.0
+    };
+    out / (U * magnitude.max(1e-30))
+}
