@@ -302,6 +302,7 @@ fn parameters() {
         }
     }
     sink(Spot::from_degrees(v(0.0, 0.0, -1.0), f(90.0), f(0.0)));
+    sink(lights[2].with_smooth_edge_degrees(f(20.0)));
     let e = Exponent::new(f(12.5));
     sink((e.value(), e.half(), e.integer(), Exponent::ZERO));
     sink(Param::new("x").of_light(black_box(3)));

@@ -1,0 +1,83 @@
+//! The no-panic link check (`ci/nopanic`) proves something only for the functions it calls, so
+//! its list of calls is checked here: every public function and method of the crate (a `pub fn`
+//! outside a `pub(crate)` item, in `src/`) must be called by name in `ci/nopanic/src/main.rs`,
+//! or be named below with the reason it is not.
+//!
+//! The check is textual (a `pub fn name` in `src/`, a `name(` or `name::<` in the program),
+//! which is enough to catch the usual miss: a new public function that nobody added to the
+//! program.
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+/// Public functions the no-panic program does not call, and why.
+const EXEMPT: &[(&str, &str)] = &[
+    ("par_shade", "feature `rayon` needs std and threads: not on a microcontroller"),
+];
+
+/// Source files that are not part of a `no_std` build.
+const STD_ONLY: &[&str] = &["strategies.rs", "approx_impls.rs"];
+
+/// The names of the `pub fn`s of one source file (not `pub(crate)`, not in test modules).
+fn public_fns(src: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for line in src.lines() {
+        if line.trim_start().starts_with("#[cfg(test)]") {
+            break;
+        }
+        let t = line.trim_start();
+        let rest = t
+            .strip_prefix("pub fn ")
+            .or_else(|| t.strip_prefix("pub const fn "));
+        if let Some(rest) = rest {
+            let name: String = rest
+                .chars()
+                .take_while(|c| c.is_alphanumeric() || *c == '_')
+                .collect();
+            if !name.is_empty() {
+                out.push(name);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_public_function_is_in_the_no_panic_program() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let program = std::fs::read_to_string(root.join("ci/nopanic/src/main.rs"))
+        .expect("ci/nopanic/src/main.rs");
+    let mut names = BTreeSet::new();
+    for entry in std::fs::read_dir(root.join("src")).expect("src/") {
+        let path = entry.expect("an entry").path();
+        let file = path.file_name().and_then(|f| f.to_str()).unwrap_or("");
+        if path.extension().is_none_or(|e| e != "rs") || STD_ONLY.contains(&file) {
+            continue;
+        }
+        let src = std::fs::read_to_string(&path).expect("a source file");
+        names.extend(public_fns(&src));
+    }
+    assert!(names.len() > 20, "found only {names:?}: the scan is broken");
+    let called = |name: &str| {
+        [
+            format!("{name}("),
+            format!("{name}::<"),
+            format!("::{name})"),
+            format!("::{name},"),
+        ]
+        .iter()
+        .any(|p| program.contains(p.as_str()))
+    };
+    let missing: Vec<&String> = names
+        .iter()
+        .filter(|n| !EXEMPT.iter().any(|(e, _)| e == n) && !called(n))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "public functions the no-panic program (ci/nopanic/src/main.rs) never calls: {missing:?}; \
+         call them there, or add them to EXEMPT with a reason"
+    );
+    for (name, _) in EXEMPT {
+        assert!(names.contains(*name), "EXEMPT names {name}, which is not a public function");
+    }
+}
