@@ -155,6 +155,40 @@ impl<'a> Surfaces<'a> {
         Ok(n)
     }
 
+    /// Checks that every normal is of unit length within `tolerance` (`| |N| - 1 | <=
+    /// tolerance`), for harnesses and debug builds: the kernels use normals as given (as OpenGL
+    /// does without `GL_NORMALIZE`), so a normal of length 2 quietly shades wrong (its cosines
+    /// double, and `pow` raises them above 1). A pass over the normals, which the kernels never
+    /// make themselves; it never panics. In debug builds of your own code:
+    ///
+    /// ```
+    /// # use phong::batch::Surfaces;
+    /// # let (p, n) = ([0.0f32; 2], [0.0f32, 0.6]);
+    /// # let z = [1.0f32, 0.8];
+    /// let surfaces = Surfaces::new([&p, &p, &p], [&n, &p, &z]);
+    /// debug_assert_eq!(surfaces.check_unit_normals(1e-4), Ok(()));
+    /// // For one normal (shade_point), glam has `Vec3::is_normalized`.
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NotUnitNormal`] for the first normal that is not (a NaN length included), or
+    /// [`Error::LengthMismatch`] if the normal slices differ in length.
+    pub fn check_unit_normals(&self, tolerance: f32) -> Result<(), Error> {
+        let [x, y, z] = self.normal;
+        same_length(&[
+            ("normal[0]", x.len()),
+            ("normal[1]", y.len()),
+            ("normal[2]", z.len()),
+        ])?;
+        for (index, ((&x, &y), &z)) in x.iter().zip(y).zip(z).enumerate() {
+            let length = glam::Vec3::new(x, y, z).length();
+            if !((length - 1.0).abs() <= tolerance) {
+                return Err(Error::NotUnitNormal { index, length });
+            }
+        }
+        Ok(())
+    }
+
     /// Points `start..start + len`, with `visibility` replaced by `vis` (the caller slices it).
     #[cfg(feature = "rayon")]
     fn range<'v>(&self, start: usize, len: usize, vis: Option<&'v [&'v [f32]]>) -> Surfaces<'v>

@@ -84,6 +84,13 @@ pub enum Error {
         /// Its length.
         found: usize,
     },
+    /// A normal is not of unit length ([`crate::batch::Surfaces::check_unit_normals`]).
+    NotUnitNormal {
+        /// The point.
+        index: usize,
+        /// The normal's length.
+        length: f32,
+    },
     /// A light's visibility slice has another length than the points.
     VisibilityLength {
         /// The light (its index in [`crate::Scene::lights`] and in `visibility`).
@@ -146,6 +153,11 @@ impl fmt::Display for Error {
                 f,
                 "{slice} has length {found}, but the other slices have length {expected}"
             ),
+            Error::NotUnitNormal { index, length } => {
+                write!(f, "normal {index} has length ")?;
+                write_f32(f, length)?;
+                f.write_str(", not 1")
+            }
             Error::VisibilityLength {
                 light,
                 expected,

@@ -391,6 +391,43 @@ fn shininess_and_spot_ranges() {
 }
 
 #[test]
+fn normals_that_are_not_unit_length_are_caught_on_request() {
+    let p = [0.0f32; 4];
+    let (nx, ny) = ([0.0f32, 0.6, 0.0, 0.0], [0.0f32, 0.0, 0.0, f32::NAN]);
+    let nz = [1.0f32, 0.8, 2.0, 1.0];
+    let s = Surfaces::new([&p, &p, &p], [&nx, &ny, &nz]);
+    assert_eq!(
+        s.check_unit_normals(1e-4),
+        Err(Error::NotUnitNormal {
+            index: 2,
+            length: 2.0
+        })
+    );
+    assert_eq!(
+        Error::NotUnitNormal {
+            index: 2,
+            length: 2.0
+        }
+        .to_string(),
+        "normal 2 has length 2, not 1"
+    );
+    // The first two are unit length; a NaN length is caught too.
+    let ok = Surfaces::new([&p[..2], &p[..2], &p[..2]], [&nx[..2], &ny[..2], &nz[..2]]);
+    assert_eq!(ok.check_unit_normals(1e-6), Ok(()));
+    let nz_nan_only = [1.0f32, 0.8, 1.0, 1.0];
+    let nan = Surfaces::new([&p, &p, &p], [&nx, &ny, &nz_nan_only]);
+    assert!(matches!(
+        nan.check_unit_normals(1e-4),
+        Err(Error::NotUnitNormal { index: 3, .. })
+    ));
+    let short = Surfaces::new([&p, &p, &p], [&nx, &ny[..3], &nz]);
+    assert!(matches!(
+        short.check_unit_normals(1e-4),
+        Err(Error::LengthMismatch { slice: "normal[1]", .. })
+    ));
+}
+
+#[test]
 fn singular_and_non_finite_matrices() {
     assert_eq!(
         NormalMatrix::from_mat3(Mat3::ZERO),

@@ -447,6 +447,7 @@ fn batches() {
             ..Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
         };
         sink((surf.len(), surf.is_empty(), surf.validate(count)));
+        sink(surf.check_unit_normals(f(1e-4)));
         let mut o = [[0.0f32; 41]; 6];
         let [o0, o1, o2, o3, o4, o5] = &mut o;
         let mut out = [
