@@ -182,7 +182,8 @@ impl<'a> Surfaces<'a> {
         ])?;
         for (index, ((&x, &y), &z)) in x.iter().zip(y).zip(z).enumerate() {
             let length = glam::Vec3::new(x, y, z).length();
-            if !((length - 1.0).abs() <= tolerance) {
+            let unit = (length - 1.0).abs() <= tolerance; // false for a NaN length
+            if !unit {
                 return Err(Error::NotUnitNormal { index, length });
             }
         }
