@@ -73,8 +73,12 @@ fn main() -> Result<(), phong::Error> {
 
     // Expected: the oracle.
     let mut out = [vec![0.0; POINTS], vec![0.0; POINTS], vec![0.0; POINTS]];
-    let [r, g, b] = &mut out;
-    batch::shade(&scene, &material, &surfaces, [r, g, b])?;
+    batch::shade(
+        &scene,
+        &material,
+        &surfaces,
+        out.each_mut().map(Vec::as_mut_slice),
+    )?;
 
     println!(
         "{POINTS} points against batch::shade, tolerance {TOLERANCE:e} · max(1, |expected|) per \

@@ -77,8 +77,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for (col, &n) in N.iter().enumerate() {
             let material = Material::from_coefficients(color, 0.3, 0.7, ks, n);
             let t = Instant::now();
-            let [r, g, b] = &mut out;
-            batch::shade(&scene, &material, &surfaces, [r, g, b])?;
+            batch::shade(
+                &scene,
+                &material,
+                &surfaces,
+                out.each_mut().map(Vec::as_mut_slice),
+            )?;
             shading += t.elapsed();
             for (i, &p) in pix.iter().enumerate() {
                 let (x, y) = (col * cell + p % cell, row * cell + p / cell);

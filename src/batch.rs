@@ -41,6 +41,27 @@
 //! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
 //! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.
 //!
+//! # Outputs
+//! Every entry point writes into `[&mut [f32]; 3]` (`[r, g, b]`), so the caller owns the
+//! storage, of any kind. From an owned array of three channels, `each_mut` makes the argument
+//! without naming each channel:
+//!
+//! ```
+//! # use phong::glam::Vec3;
+//! # use phong::batch::{self, Surfaces};
+//! # use phong::{Light, Material, Scene, Viewer};
+//! # let lights = [Light::directional(Vec3::Z, Vec3::ONE)];
+//! # let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+//! # let (p, n) = (vec![0.0f32; 5], vec![1.0f32; 5]);
+//! # let surfaces = Surfaces::new([&p, &p, &p], [&p, &p, &n]);
+//! let mut rgb = [vec![0.0f32; 5], vec![0.0; 5], vec![0.0; 5]];
+//! batch::shade(&scene, &Material::GL_DEFAULT, &surfaces, rgb.each_mut().map(Vec::as_mut_slice))?;
+//! let mut fixed = [[0.0f32; 5]; 3];
+//! batch::shade(&scene, &Material::GL_DEFAULT, &surfaces, fixed.each_mut().map(|c| &mut c[..]))?;
+//! assert_eq!(rgb[1], fixed[1]);
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
 //! # Per-point data
 //! Positions, normals, albedo and visibility are not validated (that would cost a pass over the
 //! input). Lanes are independent: a NaN, an infinity or a zero normal in one point changes only

@@ -66,8 +66,7 @@
 //! let (nx, ny, nz) = ([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]);
 //! let mut out = [[0.0f32; 2]; 3];
 //! let surfaces = phong::batch::Surfaces::new([&px, &py, &pz], [&nx, &ny, &nz]);
-//! let [r, g, b] = &mut out;
-//! phong::batch::shade(&scene, &material, &surfaces, [r, g, b])?;
+//! phong::batch::shade(&scene, &material, &surfaces, out.each_mut().map(|c| &mut c[..]))?;
 //! assert!((out[0][0] - c.x).abs() <= 1e-5 * c.x.max(1.0));
 //! # Ok::<(), phong::Error>(())
 //! ```

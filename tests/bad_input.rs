@@ -35,8 +35,7 @@ fn shade_5(scene: &Scene, m: &Material) -> (Result<(), Error>, bool) {
     let n = [1.0f32; 5];
     let s = Surfaces::new([&x, &z, &z], [&z, &z, &n]);
     let mut out = [[42.0f32; 5]; 3];
-    let [r, g, b] = &mut out;
-    let res = batch::shade(scene, m, &s, [r, g, b]);
+    let res = batch::shade(scene, m, &s, out.each_mut().map(|c| &mut c[..]));
     (res, out.iter().flatten().all(|&v| v == 42.0))
 }
 
@@ -112,8 +111,7 @@ fn bad_per_point_data_spoils_only_that_point() {
     let n = [1.0f32, 1.0, f32::NAN, 1.0, 1.0];
     let surf = Surfaces::new([&x, &z, &z], [&z, &z, &n]);
     let mut out = [[0.0f32; 5]; 3];
-    let [r, g, b] = &mut out;
-    batch::shade(&s, &material(), &surf, [r, g, b]).unwrap();
+    batch::shade(&s, &material(), &surf, out.each_mut().map(|c| &mut c[..])).unwrap();
     for i in [0usize, 4] {
         let p = phong::shade_point(
             &s,
@@ -423,7 +421,10 @@ fn normals_that_are_not_unit_length_are_caught_on_request() {
     let short = Surfaces::new([&p, &p, &p], [&nx, &ny[..3], &nz]);
     assert!(matches!(
         short.check_unit_normals(1e-4),
-        Err(Error::LengthMismatch { slice: "normal[1]", .. })
+        Err(Error::LengthMismatch {
+            slice: "normal[1]",
+            ..
+        })
     ));
 }
 
