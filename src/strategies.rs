@@ -16,6 +16,7 @@
 //! });
 //! ```
 
+use std::vec;
 use std::vec::Vec;
 
 use core::ops::RangeInclusive;
@@ -88,18 +89,10 @@ pub fn material() -> impl Strategy<Value = Material> {
 }
 
 /// Every kind of [`Attenuation`]: none, the lecture's clamped polynomial, GL's unclamped one
-/// (`c1 >= 0.05`, so it stays bounded), from a range, windowed.
+/// (`c1 >= 0.05`, so it stays bounded), from a range, windowed ([`attenuation_of`] with
+/// [`AttenuationKinds::ALL`]).
 pub fn attenuation() -> impl Strategy<Value = Attenuation> {
-    let c = || 0.0f32..=1.0;
-    prop_oneof![
-        Just(Attenuation::NONE),
-        (0.05f32..=2.0, c(), c())
-            .prop_filter_map("valid", |(a, b, q)| Attenuation::new(a, b, q).ok()),
-        (0.05f32..=2.0, c(), c())
-            .prop_filter_map("valid", |(a, b, q)| Attenuation::unclamped(a, b, q).ok()),
-        (1.0f32..=4000.0).prop_filter_map("valid", |r| Attenuation::for_range(r).ok()),
-        (0.5f32..=20.0).prop_filter_map("valid", |r| Attenuation::windowed(r).ok()),
-    ]
+    attenuation_of(AttenuationKinds::ALL)
 }
 
 /// Spot cones: any axis, cutoff 0-90°, exponent from [`exponent`].
@@ -108,38 +101,199 @@ pub fn spot() -> impl Strategy<Value = Spot> {
         .prop_filter_map("valid", |(d, c, e)| Spot::from_degrees(d, c, e).ok())
 }
 
-/// Lights of every kind: point lights in `[-4, 4]³` (so some are close to the surface points of
-/// [`surface_point`]) and directional lights, each with or without per-light ambient, a spot
-/// cone and a smooth edge. Colors from `color`.
-pub fn light_with(color: impl Strategy<Value = Vec3> + Clone) -> impl Strategy<Value = Light> {
-    let source = prop_oneof![
-        position(4.0).prop_map(Source::Point),
-        unit_vector().prop_map(|d| Source::Directional(d * 3.0)),
-    ];
-    let edge = prop_oneof![Just(None), (0.0f32..=1.0).prop_map(Some)];
+/// Which kinds of [`Attenuation`] a strategy draws (point lights only; directional lights are
+/// never attenuated). At least one must be set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AttenuationKinds {
+    /// [`Attenuation::NONE`] (GL's default, `1, 0, 0`).
+    pub none: bool,
+    /// The lecture's clamped polynomial, [`Attenuation::new`].
+    pub clamped: bool,
+    /// OpenGL's unclamped polynomial, [`Attenuation::unclamped`] (`c1 >= 0.05`).
+    pub unclamped: bool,
+    /// From a range, [`Attenuation::for_range`].
+    pub range: bool,
+    /// The windowed inverse square, [`Attenuation::windowed`].
+    pub windowed: bool,
+}
+
+impl AttenuationKinds {
+    /// Every kind.
+    pub const ALL: AttenuationKinds = AttenuationKinds {
+        none: true,
+        clamped: true,
+        unclamped: true,
+        range: true,
+        windowed: true,
+    };
+    /// The polynomial kinds only (`1 / (c1 + c2 d + c3 d²)`, clamped or not), and none.
+    pub const POLYNOMIAL: AttenuationKinds = AttenuationKinds {
+        none: true,
+        clamped: true,
+        unclamped: true,
+        range: true,
+        windowed: false,
+    };
+    /// What OpenGL 2.1 has: none or the unclamped polynomial.
+    pub const GL: AttenuationKinds = AttenuationKinds {
+        none: true,
+        clamped: false,
+        unclamped: true,
+        range: false,
+        windowed: false,
+    };
+}
+
+/// The attenuations of `kinds`, as [`attenuation`] draws them.
+///
+/// # Panics
+/// If `kinds` has none set (a mistake in the harness, reported when the strategy is made).
+pub fn attenuation_of(kinds: AttenuationKinds) -> BoxedStrategy<Attenuation> {
+    let c = || 0.0f32..=1.0;
+    let mut any: Vec<BoxedStrategy<Attenuation>> = Vec::new();
+    if kinds.none {
+        any.push(Just(Attenuation::NONE).boxed());
+    }
+    if kinds.clamped {
+        any.push(
+            (0.05f32..=2.0, c(), c())
+                .prop_filter_map("valid", |(a, b, q)| Attenuation::new(a, b, q).ok())
+                .boxed(),
+        );
+    }
+    if kinds.unclamped {
+        any.push(
+            (0.05f32..=2.0, c(), c())
+                .prop_filter_map("valid", |(a, b, q)| Attenuation::unclamped(a, b, q).ok())
+                .boxed(),
+        );
+    }
+    if kinds.range {
+        any.push(
+            (1.0f32..=4000.0)
+                .prop_filter_map("valid", |r| Attenuation::for_range(r).ok())
+                .boxed(),
+        );
+    }
+    if kinds.windowed {
+        any.push(
+            (0.5f32..=20.0)
+                .prop_filter_map("valid", |r| Attenuation::windowed(r).ok())
+                .boxed(),
+        );
+    }
+    assert!(!any.is_empty(), "AttenuationKinds: no kind is set");
+    proptest::strategy::Union::new(any).boxed()
+}
+
+/// What a light strategy draws ([`light_from`]). `Default` is every kind; narrow it to what the
+/// renderer under test implements, and every light drawn is one it can shade (no filtering,
+/// so no rejects).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LightOptions {
+    /// Point lights, in `[-4, 4]³`.
+    pub point: bool,
+    /// Directional lights.
+    pub directional: bool,
+    /// The attenuations of point lights.
+    pub attenuation: AttenuationKinds,
+    /// Spot cones (cutoff 0-90°, exponent from [`exponent`]) on some lights.
+    pub spot: bool,
+    /// Smooth spot edges on some spots (with `spot`).
+    pub smooth_edge: bool,
+    /// A per-light ambient color on some lights.
+    pub ambient: bool,
+}
+
+impl Default for LightOptions {
+    fn default() -> Self {
+        LightOptions {
+            point: true,
+            directional: true,
+            attenuation: AttenuationKinds::ALL,
+            spot: true,
+            smooth_edge: true,
+            ambient: true,
+        }
+    }
+}
+
+impl LightOptions {
+    /// The lights of OpenGL 2.1's fixed function: point and directional, no or unclamped
+    /// attenuation, hard-edged spots, per-light ambient.
+    pub const GL: LightOptions = LightOptions {
+        point: true,
+        directional: true,
+        attenuation: AttenuationKinds::GL,
+        spot: true,
+        smooth_edge: false,
+        ambient: true,
+    };
+}
+
+/// Lights as `options` say, colors from `color`.
+///
+/// # Panics
+/// If `options` allows neither point nor directional lights, or no attenuation.
+pub fn light_from(
+    options: LightOptions,
+    color: impl Strategy<Value = Vec3> + Clone + 'static,
+) -> BoxedStrategy<Light> {
+    let mut sources: Vec<BoxedStrategy<Source>> = Vec::new();
+    if options.point {
+        sources.push(position(4.0).prop_map(Source::Point).boxed());
+    }
+    if options.directional {
+        sources.push(
+            unit_vector()
+                .prop_map(|d| Source::Directional(d * 3.0))
+                .boxed(),
+        );
+    }
+    assert!(
+        !sources.is_empty(),
+        "LightOptions: neither point nor directional lights"
+    );
+    let source = proptest::strategy::Union::new(sources);
+    let ambient = if options.ambient {
+        prop_oneof![Just(Vec3::ZERO), color.clone()].boxed()
+    } else {
+        Just(Vec3::ZERO).boxed()
+    };
+    let spot = if options.spot {
+        proptest::option::of(spot()).boxed()
+    } else {
+        Just(None).boxed()
+    };
+    let edge = if options.smooth_edge {
+        prop_oneof![Just(None), (0.0f32..=1.0).prop_map(Some)].boxed()
+    } else {
+        Just(None).boxed()
+    };
     (
         source,
-        prop_oneof![Just(Vec3::ZERO), color.clone()],
+        ambient,
         color.clone(),
         color,
-        attenuation(),
-        proptest::option::of(spot()),
+        attenuation_of(options.attenuation),
+        spot,
         edge,
     )
         .prop_map(
             |(source, ambient, diffuse, specular, attenuation, spot, edge)| {
                 let spot_edge = match (spot, edge) {
-                    // Put the inner cone a fraction `t` of the way from the cutoff to the axis.
-                    (Some(s), Some(t)) if s.cos_cutoff < 1.0 => SpotEdge::Smooth {
-                        cos_inner: (s.cos_cutoff + t.max(0.01) * (1.0 - s.cos_cutoff)).min(1.0),
-                    },
-                    _ => SpotEdge::Hard,
-                };
-                let spot_edge = match (spot, spot_edge) {
-                    (Some(s), SpotEdge::Smooth { cos_inner }) if cos_inner <= s.cos_cutoff => {
-                        SpotEdge::Hard
+                    // Put the inner cone a fraction `t` of the way from the cutoff to the axis,
+                    // where that leaves an edge at all.
+                    (Some(s), Some(t)) if s.cos_cutoff < 1.0 => {
+                        let cos_inner =
+                            (s.cos_cutoff + t.max(0.01) * (1.0 - s.cos_cutoff)).min(1.0);
+                        if cos_inner > s.cos_cutoff {
+                            SpotEdge::Smooth { cos_inner }
+                        } else {
+                            SpotEdge::Hard
+                        }
                     }
-                    (_, e) => e,
+                    _ => SpotEdge::Hard,
                 };
                 Light {
                     source,
@@ -152,6 +306,22 @@ pub fn light_with(color: impl Strategy<Value = Vec3> + Clone) -> impl Strategy<V
                 }
             },
         )
+        .boxed()
+}
+
+/// Lights of every kind: point lights in `[-4, 4]³` (so some are close to the surface points of
+/// [`surface_point`]) and directional lights, each with or without per-light ambient, a spot
+/// cone and a smooth edge. Colors from `color`. ([`light_from`] with the default options.)
+pub fn light_with(
+    color: impl Strategy<Value = Vec3> + Clone + 'static,
+) -> impl Strategy<Value = Light> {
+    light_from(LightOptions::default(), color)
+}
+
+/// OpenGL 2.1's lights only ([`LightOptions::GL`]), colors in `[0, 1]`: for a harness checking
+/// a port of the fixed-function pipeline.
+pub fn gl_light() -> impl Strategy<Value = Light> {
+    light_from(LightOptions::GL, color())
 }
 
 /// [`light_with`] with colors in `[0, 1]`.
@@ -201,28 +371,150 @@ pub fn viewer() -> impl Strategy<Value = Viewer> {
     ]
 }
 
-/// Whole scenes with `lights` lights of every kind, both viewers, every specular model,
-/// one- and two-sided, with and without a back material.
-pub fn scene(lights: RangeInclusive<usize>) -> impl Strategy<Value = SceneSpec> {
-    scene_with(lights, color())
+/// What a scene strategy draws ([`scene_from`]). `Default` is everything the crate models;
+/// narrow it to what the renderer under test implements: every scene drawn is then one it can
+/// shade, without filtering (so no "too many global rejects").
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SceneOptions {
+    /// How many lights.
+    pub lights: RangeInclusive<usize>,
+    /// What kinds of light.
+    pub light: LightOptions,
+    /// The specular models to draw from (at least one).
+    pub specular: Vec<Specular>,
+    /// Local viewers, in `[-6, 6]³`.
+    pub local_viewer: bool,
+    /// Infinite viewers, any direction.
+    pub infinite_viewer: bool,
+    /// One-sided scenes.
+    pub one_sided: bool,
+    /// Two-sided scenes (with `back_material`, sometimes with a back material of their own).
+    pub two_sided: bool,
+    /// A back material of its own on some scenes.
+    pub back_material: bool,
 }
 
-/// [`scene`] with light and material colors from `color` (e.g. [`signed_color`]).
-pub fn scene_with(
-    lights: RangeInclusive<usize>,
-    color: impl Strategy<Value = Vec3> + Clone,
-) -> impl Strategy<Value = SceneSpec> {
+impl Default for SceneOptions {
+    fn default() -> Self {
+        SceneOptions {
+            lights: 1..=8,
+            light: LightOptions::default(),
+            specular: vec![
+                Specular::BlinnPhong,
+                Specular::Phong,
+                Specular::NormalizedBlinnPhong,
+            ],
+            local_viewer: true,
+            infinite_viewer: true,
+            one_sided: true,
+            two_sided: true,
+            back_material: true,
+        }
+    }
+}
+
+impl SceneOptions {
+    /// OpenGL 2.1's fixed function: its lights ([`LightOptions::GL`]), Blinn-Phong, both
+    /// viewers, one- and two-sided.
+    #[must_use]
+    pub fn gl() -> SceneOptions {
+        SceneOptions {
+            light: LightOptions::GL,
+            specular: vec![Specular::BlinnPhong],
+            ..SceneOptions::default()
+        }
+    }
+
+    /// The plainest port: point lights with the lecture's clamped attenuation (or none), no
+    /// spots, no per-light ambient, Blinn-Phong, a local viewer, one-sided.
+    #[must_use]
+    pub fn blinn_phong() -> SceneOptions {
+        SceneOptions {
+            light: LightOptions {
+                point: true,
+                directional: false,
+                attenuation: AttenuationKinds {
+                    none: true,
+                    clamped: true,
+                    ..AttenuationKinds::NONE
+                },
+                spot: false,
+                smooth_edge: false,
+                ambient: false,
+            },
+            specular: vec![Specular::BlinnPhong],
+            infinite_viewer: false,
+            two_sided: false,
+            back_material: false,
+            ..SceneOptions::default()
+        }
+    }
+}
+
+impl AttenuationKinds {
+    /// No kind (a starting point for `..` updates).
+    pub const NONE: AttenuationKinds = AttenuationKinds {
+        none: false,
+        clamped: false,
+        unclamped: false,
+        range: false,
+        windowed: false,
+    };
+}
+
+/// Scenes as `options` say, light and material colors from `color`.
+///
+/// ```
+/// use proptest::prelude::*;
+/// use phong::strategies::{SceneOptions, scene_from, color, surface_point};
+///
+/// // A harness for a plain Blinn-Phong port: only scenes it implements.
+/// proptest!(|(s in scene_from(SceneOptions::blinn_phong(), color()), (p, n, a) in surface_point())| {
+///     let scene = s.scene();
+///     prop_assert!(scene.lights.iter().all(|l| l.spot.is_none()));
+///     prop_assert!(phong::shade_point(&scene, &s.material, p, n, a).is_finite());
+/// });
+/// ```
+///
+/// # Panics
+/// If `options` allows no light kind, no attenuation, no specular model, no viewer or no
+/// sidedness (a mistake in the harness, reported when the strategy is made).
+pub fn scene_from(
+    options: SceneOptions,
+    color: impl Strategy<Value = Vec3> + Clone + 'static,
+) -> BoxedStrategy<SceneSpec> {
+    assert!(
+        !options.specular.is_empty(),
+        "SceneOptions: no specular model"
+    );
+    let mut viewers: Vec<BoxedStrategy<Viewer>> = Vec::new();
+    if options.local_viewer {
+        viewers.push(position(6.0).prop_map(Viewer::Local).boxed());
+    }
+    if options.infinite_viewer {
+        viewers.push(unit_vector().prop_map(Viewer::Infinite).boxed());
+    }
+    assert!(!viewers.is_empty(), "SceneOptions: no viewer");
+    let sides: Vec<bool> = [(options.one_sided, false), (options.two_sided, true)]
+        .into_iter()
+        .filter_map(|(on, two)| on.then_some(two))
+        .collect();
+    assert!(
+        !sides.is_empty(),
+        "SceneOptions: neither one- nor two-sided"
+    );
+    let back = if options.back_material {
+        proptest::option::of(material()).boxed()
+    } else {
+        Just(None).boxed()
+    };
     (
-        proptest::collection::vec(light_with(color.clone()), lights),
+        proptest::collection::vec(light_from(options.light, color.clone()), options.lights),
         color,
-        viewer(),
-        prop_oneof![
-            Just(Specular::BlinnPhong),
-            Just(Specular::Phong),
-            Just(Specular::NormalizedBlinnPhong)
-        ],
-        any::<bool>(),
-        proptest::option::of(material()),
+        proptest::strategy::Union::new(viewers),
+        proptest::sample::select(options.specular),
+        proptest::sample::select(sides),
+        back,
         material(),
     )
         .prop_map(
@@ -236,6 +528,38 @@ pub fn scene_with(
                 material,
             },
         )
+        .boxed()
+}
+
+/// Whole scenes with `lights` lights of every kind, both viewers, every specular model,
+/// one- and two-sided, with and without a back material.
+pub fn scene(lights: RangeInclusive<usize>) -> impl Strategy<Value = SceneSpec> {
+    scene_with(lights, color())
+}
+
+/// [`scene`] with light and material colors from `color` (e.g. [`signed_color`]).
+pub fn scene_with(
+    lights: RangeInclusive<usize>,
+    color: impl Strategy<Value = Vec3> + Clone + 'static,
+) -> impl Strategy<Value = SceneSpec> {
+    scene_from(
+        SceneOptions {
+            lights,
+            ..SceneOptions::default()
+        },
+        color,
+    )
+}
+
+/// OpenGL 2.1 scenes ([`SceneOptions::gl`]) with `lights` lights, colors in `[0, 1]`.
+pub fn gl_scene(lights: RangeInclusive<usize>) -> impl Strategy<Value = SceneSpec> {
+    scene_from(
+        SceneOptions {
+            lights,
+            ..SceneOptions::gl()
+        },
+        color(),
+    )
 }
 
 /// One surface point: `(position in [-1, 1]³, unit normal, albedo in [0, 1]³)`.

@@ -1,0 +1,129 @@
+//! The strategies a harness narrows to what its renderer implements: every value drawn has
+//! exactly the allowed kinds, is valid, and is drawn without filtering (proptest's default
+//! reject limits, which a `prop_filter` on `strategies::scene` used to exhaust).
+
+use phong::strategies::{
+    AttenuationKinds, LightOptions, SceneOptions, SceneSpec, color, gl_light, gl_scene, light_from,
+    scene_from,
+};
+use phong::{Attenuation, Light, Source, Specular, SpotEdge, Viewer};
+use proptest::prelude::*;
+
+fn attenuation_kind(a: &Attenuation) -> &'static str {
+    if *a == Attenuation::NONE {
+        "none"
+    } else if a.radius().is_some() {
+        "windowed"
+    } else if a.is_clamped() {
+        "clamped or range"
+    } else {
+        "unclamped"
+    }
+}
+
+fn is_gl(l: &Light) -> bool {
+    l.spot_edge == SpotEdge::Hard
+        && matches!(attenuation_kind(&l.attenuation), "none" | "unclamped")
+}
+
+fn valid(s: &SceneSpec) -> bool {
+    s.scene().validate().is_ok() && s.material.validate().is_ok()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(500))]
+
+    #[test]
+    fn blinn_phong_scenes_are_plain(s in scene_from(SceneOptions::blinn_phong(), color())) {
+        prop_assert!(valid(&s));
+        prop_assert_eq!(s.specular, Specular::BlinnPhong);
+        prop_assert!(matches!(s.viewer, Viewer::Local(_)));
+        prop_assert!(!s.two_sided && s.back.is_none());
+        prop_assert!((1..=8).contains(&s.lights.len()));
+        for l in &s.lights {
+            prop_assert!(matches!(l.source, Source::Point(_)));
+            prop_assert!(l.spot.is_none() && l.ambient == glam::Vec3::ZERO);
+            prop_assert!(matches!(attenuation_kind(&l.attenuation), "none" | "clamped or range"));
+        }
+    }
+
+    #[test]
+    fn gl_scenes_have_only_gl_lights(s in gl_scene(1..=8), l in gl_light()) {
+        prop_assert!(valid(&s));
+        prop_assert_eq!(s.specular, Specular::BlinnPhong);
+        prop_assert!(s.lights.iter().all(is_gl));
+        prop_assert!(is_gl(&l) && l.validate().is_ok());
+    }
+
+    #[test]
+    fn each_option_is_honoured(
+        directional in any::<bool>(),
+        infinite in any::<bool>(),
+        two_sided in any::<bool>(),
+        seed in any::<u64>(),
+    ) {
+        // Options drawn at random, then a scene drawn from them.
+        let options = SceneOptions {
+            lights: 2..=3,
+            light: LightOptions {
+                point: !directional,
+                directional,
+                attenuation: AttenuationKinds { windowed: true, ..AttenuationKinds::NONE },
+                spot: false,
+                smooth_edge: false,
+                ambient: false,
+            },
+            specular: vec![Specular::Phong],
+            local_viewer: !infinite,
+            infinite_viewer: infinite,
+            one_sided: !two_sided,
+            two_sided,
+            back_material: false,
+        };
+        let mut runner = proptest::test_runner::TestRunner::new_with_rng(
+            ProptestConfig::default(),
+            proptest::test_runner::TestRng::from_seed(
+                proptest::test_runner::RngAlgorithm::ChaCha,
+                &[seed.to_le_bytes(), [0; 8], [0; 8], [0; 8]].concat(),
+            ),
+        );
+        let s = scene_from(options, color()).new_tree(&mut runner).unwrap().current();
+        prop_assert!(valid(&s));
+        prop_assert_eq!(s.specular, Specular::Phong);
+        prop_assert_eq!(s.two_sided, two_sided);
+        prop_assert_eq!(matches!(s.viewer, Viewer::Infinite(_)), infinite);
+        prop_assert!((2..=3).contains(&s.lights.len()));
+        for l in &s.lights {
+            prop_assert_eq!(matches!(l.source, Source::Directional(_)), directional);
+            if !directional {
+                prop_assert_eq!(attenuation_kind(&l.attenuation), "windowed");
+            }
+        }
+    }
+}
+
+#[test]
+#[should_panic(expected = "no viewer")]
+fn an_empty_choice_is_reported_when_the_strategy_is_made() {
+    let _ = scene_from(
+        SceneOptions {
+            local_viewer: false,
+            infinite_viewer: false,
+            ..SceneOptions::default()
+        },
+        color(),
+    );
+}
+
+#[test]
+#[should_panic(expected = "neither point nor directional")]
+fn a_light_of_no_kind_is_reported() {
+    let _ = light_from(
+        LightOptions {
+            point: false,
+            directional: false,
+            ..LightOptions::default()
+        },
+        color(),
+    );
+}
