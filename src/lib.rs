@@ -201,6 +201,7 @@ extern crate std;
 mod approx_impls;
 mod attenuation;
 pub mod batch;
+pub mod encode;
 mod error;
 mod float;
 mod geometry;
