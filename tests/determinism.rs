@@ -52,6 +52,13 @@ fn parse(t: &str) -> BTreeMap<String, Vec<f32>> {
     m
 }
 
+/// The same bits, or both NaN: IEEE leaves the sign and payload of a NaN result to the hardware
+/// (x86 makes `0xffc00000`, ARM `0x7fc00000`), so the table records that a value is NaN, not
+/// which NaN.
+fn same(a: f32, b: f32) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
 #[test]
 fn reference_matches_the_recorded_bits() {
     let now = text(|s| cases::reference(s));
@@ -72,10 +79,7 @@ fn reference_matches_the_recorded_bits() {
         .iter()
         .filter(|(k, w)| {
             let g = &got[*k];
-            g.len() != w.len()
-                || g.iter()
-                    .zip(w.iter())
-                    .any(|(a, b)| a.to_bits() != b.to_bits())
+            g.len() != w.len() || g.iter().zip(w.iter()).any(|(a, b)| !same(*a, *b))
         })
         .map(|(k, w)| format!("{k}: recorded {w:?}, now {:?}", got[k]))
         .collect();
@@ -221,8 +225,10 @@ fn the_firmware_lines_against_the_recorded_bits() {
         match kind {
             "tbatch" => {
                 let want = &table[&format!("transform {rest}")];
-                let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(got), bits(want), "{key}: batch::transform_normals");
+                assert!(
+                    got.len() == want.len() && got.iter().zip(want).all(|(a, b)| same(*a, *b)),
+                    "{key}: batch::transform_normals {got:?} vs NormalMatrix::transform {want:?}"
+                );
             }
             "batch" => {
                 let want = &table[&format!("shade {rest}")];
