@@ -7,8 +7,10 @@
 //!    inputs), in the format of `tests/data/determinism.txt`;
 //! 2. the `batch` lines (`batch::shade` over the same scenes and points) and `tbatch` lines
 //!    (`batch::transform_normals`); `ci/check_bits.py` compares all of it with the host's table;
-//! 3. `#` lines: instructions per point for `shade_point` and per lane-light for `batch::shade`
-//!    on the reference workload (`shared/bench/workload.md`, 64 points).
+//! 3. `#` lines: instructions per point and per lane-light for `batch::shade`,
+//!    `batch::shade_lanes::<f32>` and `shade_point` on the reference workload
+//!    (`shared/bench/workload.md`, 64 points), at shininess 32 (squaring) and 32.5 (polynomial
+//!    `pow` for SIMD lanes, `libm::powf` for `f32`).
 //!
 //! Then exits QEMU through semihosting (status 0; a panic exits with a failure). Run:
 //! `qemu-system-arm -M mps2-an386 -nographic -semihosting-config enable=on,target=native
@@ -175,6 +177,22 @@ fn timing(out: &mut Out, syst: &mut SYST) -> fmt::Result {
         writeln!(
             out,
             "# | batch::shade | {shininess} | {:.0} | {:.0} |",
+            insn / N as f64,
+            insn / lane_lights
+        )?;
+        let t = ticks(|| {
+            let res = batch::shade_lanes::<f32>(
+                black_box(&scene),
+                black_box(&m),
+                black_box(&surf),
+                [&mut r, &mut g, &mut b],
+            );
+            black_box(res).ok();
+        });
+        let insn = f64::from(t) * per_tick;
+        writeln!(
+            out,
+            "# | batch::shade_lanes::<f32> | {shininess} | {:.0} | {:.0} |",
             insn / N as f64,
             insn / lane_lights
         )?;
