@@ -88,6 +88,9 @@
 //!   `simd128`, Cortex-M): no fused multiply-add, and `libm` (never the platform's C library) for
 //!   `powf`, `logf`, `expf`, `cosf`, also with the `std` feature. `tests/determinism.rs` checks
 //!   a table of bits recorded on x86_64, and CI runs it on aarch64, wasm32 and a Cortex-M4F.
+//!   One exception, which IEEE leaves to the hardware: where a result is NaN (non-finite or
+//!   overflowing input), it is NaN everywhere, but its sign and payload differ (x86 makes
+//!   `0xffc0_0000`, ARM `0x7fc0_0000`).
 //! - The SIMD lanes compute **bit-identical geometry** to the reference, on every target (every
 //!   operation but `pow` is IEEE, unfused and the same in every lane type: see [`lanes`]), so they
 //!   make the same decisions at every discontinuity (the gate, the cone edge, the facing test) and
