@@ -19,8 +19,9 @@
 //! Counting: with `-icount shift=0` QEMU advances its virtual clock by exactly 1 ns per executed
 //! instruction, and SysTick (on the core clock) counts that virtual clock. The firmware calibrates
 //! instructions per SysTick tick against `cortex_m::asm::delay`, a loop of a known instruction
-//! count, so the figures are executed instructions (not cycles: QEMU models no pipeline, and a
-//! real M4F spends 1 cycle on most instructions but more on loads, divisions and square roots).
+//! count (pinned by Cargo.lock: cortex-m 0.7.10), so the figures are executed instructions (not
+//! cycles: QEMU models no pipeline, and a real M4F spends 1 cycle on most instructions but more
+//! on loads, divisions and square roots).
 
 #![no_std]
 #![no_main]
@@ -122,13 +123,13 @@ fn timing(out: &mut Out, syst: &mut SYST) -> fmt::Result {
     syst.clear_current();
     syst.enable_counter();
 
-    // Instructions per tick: `asm::delay(c)` runs `c/2 + 1` iterations of a two-instruction loop
-    // (`subs`, `bne`) on ARMv7-M, about `c` instructions. The difference of two lengths cancels
-    // the call overhead.
+    // Instructions per tick: `asm::delay(c)` (cortex-m 0.7.10) runs `c + 1` iterations of a
+    // two-instruction loop (`subs`, `bne`), `2c + 2` instructions. The difference of two lengths
+    // cancels the call overhead. (Expected: 40, SysTick's 25 MHz against 1 ns per instruction.)
     const CAL: u32 = 2_000_000;
     let t1 = ticks(|| cortex_m::asm::delay(CAL));
     let t2 = ticks(|| cortex_m::asm::delay(2 * CAL));
-    let per_tick = f64::from(CAL) / f64::from(t2.saturating_sub(t1).max(1));
+    let per_tick = f64::from(2 * CAL) / f64::from(t2.saturating_sub(t1).max(1));
     writeln!(
         out,
         "# SysTick calibration: {t1} and {t2} ticks for delay({CAL}) and delay({}): {per_tick:.2} instructions per tick",
