@@ -19,6 +19,12 @@ use crate::vec3::Vec3x;
 /// (exact in binary) so that the largest is in `[1, 2)`, and rounded once to `f32`, so very
 /// large and very small matrices neither overflow nor lose precision.
 /// [`NormalMatrix::transform`] normalizes, so the scale never shows.
+///
+/// Deterministic, like the rest of the reference: the `f64` part is plain products, sums and a
+/// correctly rounded square root (glam's `DVec3::cross`, `dot` and `length`, no fused
+/// multiply-add), and [`NormalMatrix::transform`] runs on [`Lane`] operations, never fused; so the
+/// matrix, the singularity decision and every transformed normal have the same bits on every
+/// target, for every lane type (`batch::transform_normals` included).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalMatrix {
     m: Mat3,
