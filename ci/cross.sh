@@ -98,6 +98,8 @@ EOF
             fi
         fi
         rm -rf "$probe"
+        # Panics abort on wasm32 (no unwinding): the first failing test ends its test binary, and
+        # libtest would keep the panic message in its capture buffer, so --nocapture shows it.
         for simd in off on; do
             t0=$(date +%s)
             if [ $simd = on ]; then
@@ -105,10 +107,10 @@ EOF
                 # Its own target directory: the flags differ, so the artifacts do too.
                 CARGO_TARGET_WASM32_WASIP1_RUSTFLAGS="-C target-feature=+simd128" \
                     cargo test --target wasm32-wasip1 --target-dir target/cross-simd128 \
-                    "${tests[@]}" || failed+=(wasm32-simd128)
+                    "${tests[@]}" -- --nocapture || failed+=(wasm32-simd128)
             else
                 echo "-- simd128 off"
-                cargo test --target wasm32-wasip1 "${tests[@]}" || failed+=(wasm32)
+                cargo test --target wasm32-wasip1 "${tests[@]}" -- --nocapture || failed+=(wasm32)
             fi
             echo "(wasm32, simd128 $simd: $(($(date +%s) - t0)) s)"
         done
