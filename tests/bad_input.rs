@@ -122,7 +122,8 @@ fn bad_per_point_data_spoils_only_that_point() {
             Vec3::Z,
             Vec3::ONE,
         );
-        assert!((out[0][i] - p.x).abs() <= p.x / 65536.0, "point {i}");
+        let bound = f64::from(p.x) * phong_reference::tolerance::LANES;
+        assert!(f64::from((out[0][i] - p.x).abs()) <= bound, "point {i}");
     }
     // The bad points' own outputs are unspecified (the gates treat a NaN cosine as closed, so
     // they can come out finite); that they cannot reach the others is the point.
@@ -355,6 +356,75 @@ fn shininess_and_spot_ranges() {
         shade_5(&scene(&lights), &material()).0,
         Err(Error::EmptySpotEdge { light: Some(0) })
     );
+    // The smooth edge in degrees, the unit of `Spot::from_degrees`: the same light as the
+    // cosine form, and checked where it is given.
+    let spotted = light().with_spot(Spot::from_degrees(Vec3::Z, 30.0, 0.0).unwrap());
+    let by_degrees = spotted.with_smooth_edge_degrees(20.0).unwrap();
+    assert_eq!(
+        by_degrees,
+        spotted.with_smooth_edge(20.0f32.to_radians().cos())
+    );
+    assert_eq!(by_degrees.validate(), Ok(()));
+    for (inner, want) in [
+        (
+            95.0,
+            Error::OutOfRange {
+                param: Param::new("spot_edge.inner_degrees"),
+                value: 95.0,
+                min: 0.0,
+                max: 90.0,
+            },
+        ),
+        (
+            f32::NAN,
+            Error::NotFinite(Param::new("spot_edge.inner_degrees")),
+        ),
+        (30.0, Error::EmptySpotEdge { light: None }),
+        (45.0, Error::EmptySpotEdge { light: None }),
+    ] {
+        assert_eq!(
+            spotted.with_smooth_edge_degrees(inner),
+            Err(want),
+            "{inner}"
+        );
+    }
+}
+
+#[test]
+fn normals_that_are_not_unit_length_are_caught_on_request() {
+    let p = [0.0f32; 4];
+    let (nx, ny) = ([0.0f32, 0.6, 0.0, 0.0], [0.0f32, 0.0, 0.0, f32::NAN]);
+    let nz = [1.0f32, 0.8, 2.0, 1.0];
+    let s = Surfaces::new([&p, &p, &p], [&nx, &ny, &nz]);
+    assert_eq!(
+        s.check_unit_normals(1e-4),
+        Err(Error::NotUnitNormal {
+            index: 2,
+            length: 2.0
+        })
+    );
+    assert_eq!(
+        Error::NotUnitNormal {
+            index: 2,
+            length: 2.0
+        }
+        .to_string(),
+        "normal 2 has length 2, not 1"
+    );
+    // The first two are unit length; a NaN length is caught too.
+    let ok = Surfaces::new([&p[..2], &p[..2], &p[..2]], [&nx[..2], &ny[..2], &nz[..2]]);
+    assert_eq!(ok.check_unit_normals(1e-6), Ok(()));
+    let nz_nan_only = [1.0f32, 0.8, 1.0, 1.0];
+    let nan = Surfaces::new([&p, &p, &p], [&nx, &ny, &nz_nan_only]);
+    assert!(matches!(
+        nan.check_unit_normals(1e-4),
+        Err(Error::NotUnitNormal { index: 3, .. })
+    ));
+    let short = Surfaces::new([&p, &p, &p], [&nx, &ny[..3], &nz]);
+    assert!(matches!(
+        short.check_unit_normals(1e-4),
+        Err(Error::LengthMismatch { slice: "normal[1]", .. })
+    ));
 }
 
 #[test]
@@ -415,6 +485,11 @@ fn errors_display_and_are_core_errors() {
             expected: 2,
             found: 1,
         },
+        Error::VisibilityLength {
+            light: 3,
+            expected: 2,
+            found: 1,
+        },
     ];
     for e in all {
         is_error(&e);
@@ -423,5 +498,32 @@ fn errors_display_and_are_core_errors() {
     assert_eq!(
         Error::Negative(Param::new("x").of_light(3)).to_string(),
         "lights[3].x is negative"
+    );
+    // Messages a newcomer reads: the index of the light, and plurals that agree.
+    assert_eq!(
+        Error::VisibilityLength {
+            light: 3,
+            expected: 10,
+            found: 9
+        }
+        .to_string(),
+        "visibility[3] has length 9, but there are 10 points"
+    );
+    assert_eq!(
+        Error::VisibilityCount {
+            expected: 1,
+            found: 2
+        }
+        .to_string(),
+        "visibility has 2 slices, but the scene has 1 light"
+    );
+    assert_eq!(
+        Error::LengthMismatch {
+            slice: "position[0]",
+            expected: 10,
+            found: 9
+        }
+        .to_string(),
+        "position[0] has length 9, but the other slices have length 10"
     );
 }

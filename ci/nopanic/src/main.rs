@@ -302,6 +302,7 @@ fn parameters() {
         }
     }
     sink(Spot::from_degrees(v(0.0, 0.0, -1.0), f(90.0), f(0.0)));
+    sink(lights[2].with_smooth_edge_degrees(f(20.0)));
     let e = Exponent::new(f(12.5));
     sink((e.value(), e.half(), e.integer(), Exponent::ZERO));
     sink(Param::new("x").of_light(black_box(3)));
@@ -390,7 +391,6 @@ fn lanes<L: Lane>() {
     sink((p.dot(q), p.length_squared(), p.scale(a), p.scale_add(b, q)));
     sink((p.mul_elem(q), p.mul_elem_add(q, s), Vec3x::select(m, p, q)));
     sink((
-        p.normalize_or_zero(),
         p.normalize_robust(),
         p + q,
         p - q,
@@ -447,6 +447,7 @@ fn batches() {
             ..Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
         };
         sink((surf.len(), surf.is_empty(), surf.validate(count)));
+        sink(surf.check_unit_normals(f(1e-4)));
         let mut o = [[0.0f32; 41]; 6];
         let [o0, o1, o2, o3, o4, o5] = &mut o;
         let mut out = [
@@ -569,6 +570,11 @@ fn errors() {
             found: 3,
         },
         Error::VisibilityCount {
+            expected: 2,
+            found: 1,
+        },
+        Error::VisibilityLength {
+            light: 1,
             expected: 2,
             found: 1,
         },
