@@ -423,7 +423,10 @@ fn normals_that_are_not_unit_length_are_caught_on_request() {
     let short = Surfaces::new([&p, &p, &p], [&nx, &ny[..3], &nz]);
     assert!(matches!(
         short.check_unit_normals(1e-4),
-        Err(Error::LengthMismatch { slice: "normal[1]", .. })
+        Err(Error::LengthMismatch {
+            slice: "normal[1]",
+            ..
+        })
     ));
 }
 

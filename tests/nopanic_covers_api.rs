@@ -11,9 +11,10 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 /// Public functions the no-panic program does not call, and why.
-const EXEMPT: &[(&str, &str)] = &[
-    ("par_shade", "feature `rayon` needs std and threads: not on a microcontroller"),
-];
+const EXEMPT: &[(&str, &str)] = &[(
+    "par_shade",
+    "feature `rayon` needs std and threads: not on a microcontroller",
+)];
 
 /// Source files that are not part of a `no_std` build.
 const STD_ONLY: &[&str] = &["strategies.rs", "approx_impls.rs"];
@@ -78,6 +79,9 @@ fn every_public_function_is_in_the_no_panic_program() {
          call them there, or add them to EXEMPT with a reason"
     );
     for (name, _) in EXEMPT {
-        assert!(names.contains(*name), "EXEMPT names {name}, which is not a public function");
+        assert!(
+            names.contains(*name),
+            "EXEMPT names {name}, which is not a public function"
+        );
     }
 }
