@@ -77,6 +77,9 @@ if want wasm; then
     fi
     if python3 -c 'import wasmtime' >/dev/null 2>&1 && rust_target wasm32-wasip1; then
         export CARGO_TARGET_WASM32_WASIP1_RUNNER="python3 $root/ci/wasi_run.py"
+        # 16 MiB of stack (the default is 1 MiB): proptest's strategy trees are deep in debug
+        # builds, and a wasm stack overflow shows only as "out of bounds memory access".
+        wasm_flags="-C link-arg=-zstack-size=16777216"
         # The runner's exit code is the program's: check that a failure gets through.
         probe=$(mktemp -d)
         printf '(module (import "wasi_snapshot_preview1" "proc_exit" (func $e (param i32)))
@@ -105,12 +108,13 @@ EOF
             if [ $simd = on ]; then
                 echo "-- simd128 on"
                 # Its own target directory: the flags differ, so the artifacts do too.
-                CARGO_TARGET_WASM32_WASIP1_RUSTFLAGS="-C target-feature=+simd128" \
+                CARGO_TARGET_WASM32_WASIP1_RUSTFLAGS="$wasm_flags -C target-feature=+simd128" \
                     cargo test --target wasm32-wasip1 --target-dir target/cross-simd128 \
                     "${tests[@]}" -- --nocapture || failed+=(wasm32-simd128)
             else
                 echo "-- simd128 off"
-                cargo test --target wasm32-wasip1 "${tests[@]}" -- --nocapture || failed+=(wasm32)
+                CARGO_TARGET_WASM32_WASIP1_RUSTFLAGS="$wasm_flags" \
+                    cargo test --target wasm32-wasip1 "${tests[@]}" -- --nocapture || failed+=(wasm32)
             fi
             echo "(wasm32, simd128 $simd: $(($(date +%s) - t0)) s)"
         done
