@@ -31,7 +31,7 @@ export CARGO_PROFILE_DEV_DEBUG=false
 # The test files that run everywhere: the crate's unit tests and every suite but stack.rs (it
 # spawns threads, which wasm32-wasip1 has not) and par.rs (needs the rayon feature: threads).
 tests=(--lib --test determinism --test batch --test reference --test gl --test lecture
-    --test bad_input --test fuzz_corpus)
+    --test bad_input --test fuzz_corpus --test encode --test strategies)
 
 apt_updated=0
 # apt_install PACKAGE... : installs the missing ones; false if that fails.

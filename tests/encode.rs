@@ -76,9 +76,11 @@ const MARGIN: f64 = 5e-4;
 #[test]
 fn nearly_every_f32_in_0_1_is_exact() {
     // Every 97th f32 from 0 to 1 (a stride prime to the mantissa's structure): 11 million
-    // values, every exponent and every part of the mantissa.
+    // values, every exponent and every part of the mantissa; every 389th (2.7 million)
+    // unoptimized, which also runs under emulation in CI.
+    let stride = if cfg!(debug_assertions) { 389 } else { 97 };
     let xs: Vec<f32> = (0..=1.0f32.to_bits())
-        .step_by(97)
+        .step_by(stride)
         .map(f32::from_bits)
         .collect();
     let got = encode_all(&xs);

@@ -68,6 +68,7 @@ fn all() {
     lanes::<f32x8>();
     lanes::<f32x16>();
     batches();
+    encoding();
     errors();
     #[cfg(feature = "canary")]
     canary();
@@ -519,6 +520,25 @@ fn batches() {
         ));
         sink(o);
     }
+}
+
+/// Display output: every encoder and tone curve, lengths the optimizer cannot see.
+fn encoding() {
+    use phong::encode::{self, ToneMap};
+    let data = black_box([0.25f32; 37]);
+    let n = black_box(37usize).min(37);
+    let c: &[f32] = black_box(data.get(..n).unwrap_or(&[]));
+    let mut bytes = [0u8; 37];
+    let mut rgba = [[0u8; 4]; 37];
+    let mut words = [0u32; 37];
+    for tone in black_box([ToneMap::None, ToneMap::Reinhard, ToneMap::AcesFitted]) {
+        sink(encode::srgb8(c, black_box(&mut bytes[..])));
+        sink(encode::srgb8_with(c, tone, black_box(&mut bytes[..])));
+        sink(encode::rgba8([c, c, c], 255, tone, black_box(&mut rgba[..])));
+        sink(encode::xrgb8888([c, c, c], tone, black_box(&mut words[..])));
+    }
+    sink(encode::srgb8_of(f(0.5)));
+    sink((bytes, rgba, words));
 }
 
 /// A fixed-size buffer for `Display` (truncates; never panics).
