@@ -29,9 +29,10 @@ fi
 want() { [[ " ${targets[*]} " == *" $1 "* ]]; }
 export CARGO_PROFILE_DEV_DEBUG=false
 # The test files that run everywhere: the crate's unit tests and every suite but stack.rs (it
-# spawns threads, which wasm32-wasip1 has not) and par.rs (needs the rayon feature: threads).
+# spawns threads, which wasm32-wasip1 has not), par.rs (needs the rayon feature: threads) and
+# strategies.rs (its should_panic tests need unwinding; wasm32-wasip1 aborts).
 tests=(--lib --test determinism --test batch --test reference --test gl --test lecture
-    --test bad_input --test fuzz_corpus --test encode --test strategies)
+    --test bad_input --test fuzz_corpus --test encode)
 
 apt_updated=0
 # apt_install PACKAGE... : installs the missing ones; false if that fails.
