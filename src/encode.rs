@@ -54,10 +54,12 @@ pub enum ToneMap {
     AcesFitted,
 }
 
-/// `255 · srgb(tone(clamp(c)))` for each lane, plus `0.5` (so truncation rounds to nearest).
+/// `255 · srgb(tone(clamp(c)))` for each lane, plus `2²³`: the sum's low mantissa bits are
+/// then the code rounded to nearest (ties to even), which [`code_of`] reads with no
+/// float-to-integer conversion.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn code_plus_half<L: Lane>(c: L, tone: ToneMap) -> L {
+fn code_plus_shift<L: Lane>(c: L, tone: ToneMap) -> L {
     let zero = L::splat(0.0);
     let one = L::splat(1.0);
     // max(NaN, 0) = 0: NaN encodes as 0.
@@ -74,30 +76,71 @@ fn code_plus_half<L: Lane>(c: L, tone: ToneMap) -> L {
         }
     };
     let c = c.min(one);
-    let curve = c
-        .pow(&Exponent::new(1.0 / 2.4))
-        .mul_add(L::splat(1.055), L::splat(-0.055));
+    // The power only where it is used (c > 0.0031308): its base stays normal.
+    let knee = L::splat(0.003_130_8);
+    let curve = root_2_4(c.max(knee)).mul_add(L::splat(1.055), L::splat(-0.055));
     let linear = c * L::splat(12.92);
-    let s = L::select(c.gt(L::splat(0.003_130_8)), curve, linear);
-    s.mul_add(L::splat(255.0), L::splat(0.5))
+    let s = L::select(c.gt(knee), curve, linear);
+    s.mul_add(L::splat(255.0), L::splat(TWO_23))
 }
 
-/// Lanes `at..` of `src` through `code_plus_half`, as codes (at most 16; the rest 0).
+/// `2²³`: added to a value in `[0, 256)`, it rounds it to an integer in the low mantissa bits.
+const TWO_23: f32 = 8_388_608.0;
+
+/// The code in the low byte of `255 · srgb + 2²³` (see [`code_plus_shift`]).
+#[inline(always)]
+fn code_of(v: f32) -> u8 {
+    v.to_bits() as u8
+}
+
+/// `c^(1/2.4)` for `c` in `[0.0031308, 1]`: `libm::powf` for `f32` (the scalar reference), the
+/// polynomial of [`crate::pow`] on SIMD lanes.
+#[inline(always)]
+fn root_2_4<L: Lane>(c: L) -> L {
+    if <L as Lane>::LANES == 1 {
+        c.pow(&Exponent::new(1.0 / 2.4))
+    } else {
+        crate::pow::pow_normal(c, 1.0 / 2.4)
+    }
+}
+
+/// Values per step of the encoders: 16 (one or more lane groups).
+const STEP: usize = 16;
+
+/// Values `at..at + 16` of `src` (zeros past its end) through `code_plus_shift`, as codes.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn codes(src: &[f32], at: usize, tone: ToneMap) -> [u8; 16] {
-    let x = <Fast as Lane>::load(src.get(at..).unwrap_or(&[]));
-    let mut f = [0.0f32; 16];
-    code_plus_half(x, tone).store(&mut f);
-    // In [0.5, 255.5]: the cast truncates (and saturates), which rounds to nearest.
-    f.map(|c| c as u8)
+fn codes(src: &[f32], at: usize, tone: ToneMap) -> [u8; STEP] {
+    let lanes = <Fast as Lane>::LANES;
+    let mut f = [0.0f32; STEP];
+    let mut i = 0;
+    while i < STEP {
+        let x = <Fast as Lane>::load(src.get(at + i..).unwrap_or(&[]));
+        code_plus_shift(x, tone).store(f.get_mut(i..).unwrap_or(&mut []));
+        i += lanes;
+    }
+    // A fixed 16 bit casts, which the compiler vectorizes.
+    f.map(code_of)
+}
+
+/// `dst[at..at + 16]` (or as much of it as there is) from `src`.
+#[inline(always)]
+fn put<T: Copy>(dst: &mut [T], at: usize, src: [T; STEP]) {
+    match dst.get_mut(at..).and_then(<[T]>::first_chunk_mut::<STEP>) {
+        Some(d) => *d = src,
+        None => {
+            for (d, s) in dst.get_mut(at..).unwrap_or(&mut []).iter_mut().zip(src) {
+                *d = s;
+            }
+        }
+    }
 }
 
 /// The scalar form of the curve: `code(c)` for one value (see the module docs), with
 /// `libm::powf`.
 #[must_use]
 pub fn srgb8_of(c: f32) -> u8 {
-    code_plus_half(c, ToneMap::None) as u8
+    code_of(code_plus_shift(c, ToneMap::None))
 }
 
 /// Encodes linear values as 8-bit sRGB codes, `out[i] = code(linear[i])` (the module's curve:
@@ -115,14 +158,10 @@ pub fn srgb8(linear: &[f32], out: &mut [u8]) -> Result<(), Error> {
 /// As [`srgb8`].
 pub fn srgb8_with(linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), Error> {
     same(linear.len(), "out", out.len())?;
-    let step = <Fast as Lane>::LANES;
     let mut at = 0;
     while at < linear.len() {
-        let c = codes(linear, at, tone);
-        for (o, c) in out.get_mut(at..).unwrap_or(&mut []).iter_mut().zip(c) {
-            *o = c;
-        }
-        at = at.saturating_add(step);
+        put(out, at, codes(linear, at, tone));
+        at = at.saturating_add(STEP);
     }
     Ok(())
 }
@@ -134,16 +173,11 @@ pub fn srgb8_with(linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), E
 /// [`Error::LengthMismatch`] (nothing written) if the channels or `out` differ in length.
 pub fn rgba8(rgb: [&[f32]; 3], alpha: u8, tone: ToneMap, out: &mut [[u8; 4]]) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
-    let step = <Fast as Lane>::LANES;
     let mut at = 0;
     while at < n {
         let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        let pixels = out.get_mut(at..).unwrap_or(&mut []);
-        for (i, o) in pixels.iter_mut().take(step).enumerate() {
-            let at = |c: [u8; 16]| c.get(i).copied().unwrap_or(0);
-            *o = [at(r), at(g), at(b), alpha];
-        }
-        at = at.saturating_add(step);
+        put(out, at, core::array::from_fn(|i| [r[i], g[i], b[i], alpha]));
+        at = at.saturating_add(STEP);
     }
     Ok(())
 }
@@ -156,16 +190,17 @@ pub fn rgba8(rgb: [&[f32]; 3], alpha: u8, tone: ToneMap, out: &mut [[u8; 4]]) ->
 /// [`Error::LengthMismatch`] (nothing written) if the channels or `out` differ in length.
 pub fn xrgb8888(rgb: [&[f32]; 3], tone: ToneMap, out: &mut [u32]) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
-    let step = <Fast as Lane>::LANES;
     let mut at = 0;
     while at < n {
         let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        let pixels = out.get_mut(at..).unwrap_or(&mut []);
-        for (i, o) in pixels.iter_mut().take(step).enumerate() {
-            let at = |c: [u8; 16]| u32::from(c.get(i).copied().unwrap_or(0));
-            *o = at(r) << 16 | at(g) << 8 | at(b);
-        }
-        at = at.saturating_add(step);
+        put(
+            out,
+            at,
+            core::array::from_fn(|i| {
+                u32::from(r[i]) << 16 | u32::from(g[i]) << 8 | u32::from(b[i])
+            }),
+        );
+        at = at.saturating_add(STEP);
     }
     Ok(())
 }

@@ -224,3 +224,13 @@ fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     let f = y - k;
     horner(f, &EXP2_Q) * shifted.exp2_from_shifted()
 }
+
+/// `x^n` by the polynomial path for normal `x > 0` only (no split of subnormals, no zero test):
+/// for callers that keep `x` in the normal range themselves ([`crate::encode`]'s
+/// `c^(1/2.4)` for `c >= 0.0031308`). Within the polynomial path's bound.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub(crate) fn pow_normal<T: Lane>(x: T, n: f32) -> T {
+    let (t, e) = x.split_exponent_normal();
+    exp2_log2(t, e, n)
+}
