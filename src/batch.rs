@@ -29,9 +29,9 @@
 //! [`Error`] means nothing was written.
 //!
 //! # Accuracy against `shade_point`
-//! Every lane type computes bit-identical geometry to the scalar path (see [`crate::lanes`]);
-//! the one difference is `pow`, which the SIMD types evaluate with [`crate::pow`]'s polynomial
-//! instead of `libm::powf`. So each output channel differs from [`crate::shade_point`] by at most
+//! Every lane type computes bit-identical geometry to the scalar path, on every target (see
+//! [`crate::lanes`]); the one difference is `pow`, which the SIMD types evaluate with
+//! [`crate::pow`]'s polynomial (whose Horner steps may use FMA) instead of `libm::powf`. So each output channel differs from [`crate::shade_point`] by at most
 //! the `pow` error times the specular (and spot) weights it multiplies:
 //! `|batch - shade_point| <= 2⁻¹⁶ · S` per channel, `S` the sum of the magnitudes of the terms
 //! (for non-negative colors, `S` is the color itself), for normals no longer than 1 (longer

@@ -1,29 +1,18 @@
-//! The few `f32` functions `core` lacks: from `std` with the `std` feature, else from `libm`.
+//! The few `f32` functions `core` lacks, from `libm` always.
+//!
+//! Also with the `std` feature: `std`'s `ln`, `exp` and `cos` call the platform's C library,
+//! whose results differ between targets (glibc, musl, Apple's, the MSVC runtime, wasm's), and the
+//! reference path ([`crate::Attenuation::for_range`], [`crate::Spot::from_degrees`]) must give
+//! the same bits everywhere. `libm` is the same Rust code on every target.
 
-#[cfg(feature = "std")]
-mod imp {
-    pub(crate) fn ln(x: f32) -> f32 {
-        x.ln()
-    }
-    pub(crate) fn exp(x: f32) -> f32 {
-        x.exp()
-    }
-    pub(crate) fn cos(x: f32) -> f32 {
-        x.cos()
-    }
+pub(crate) fn ln(x: f32) -> f32 {
+    libm::logf(x)
 }
 
-#[cfg(not(feature = "std"))]
-mod imp {
-    pub(crate) fn ln(x: f32) -> f32 {
-        libm::logf(x)
-    }
-    pub(crate) fn exp(x: f32) -> f32 {
-        libm::expf(x)
-    }
-    pub(crate) fn cos(x: f32) -> f32 {
-        libm::cosf(x)
-    }
+pub(crate) fn exp(x: f32) -> f32 {
+    libm::expf(x)
 }
 
-pub(crate) use imp::*;
+pub(crate) fn cos(x: f32) -> f32 {
+    libm::cosf(x)
+}

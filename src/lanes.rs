@@ -17,23 +17,43 @@
 //! }
 //! ```
 //!
-//! # Agreement between lane types
+//! # Agreement between lane types, and between targets
 //!
-//! Every operation here except [`Lane::pow`] is IEEE-754 arithmetic with round-to-nearest
-//! (`+ - * /`, `sqrt`, comparisons, selects), and [`Lane::mul_add`] follows one policy for every
-//! lane type in a given build (fused exactly when `wide`'s `f32x4` fuses). So every lane type computes
-//! bit-identical geometry: the same `L`, `V`, `H`, dot products, distances, attenuation factors and,
+//! Every operation here except [`Lane::pow`] and [`Lane::pow_sq`] is IEEE-754 arithmetic with
+//! round-to-nearest (`+ - * /`, `sqrt`, comparisons, selects), and [`Lane::mul_add`] is never
+//! fused: it rounds the product, then the sum, for every lane type on every target, whether or
+//! not the CPU has FMA. Rust never contracts `a * b + c` on its own, and `libm` is the same code
+//! everywhere. So every lane type computes **bit-identical geometry on every target and CPU**
+//! (x86_64 with or without FMA or AVX-512, aarch64, wasm32 with or without `simd128`, Cortex-M):
+//! the same `L`, `V`, `H`, dot products, distances, attenuation factors, normal transforms and,
 //! above all, the same decisions at the model's discontinuities (the `N·L > 0` gate, the spot cone
-//! test, the two-sided facing test). Only `pow` differs: `f32` uses `libm::powf` (or `std` with the
-//! `std` feature), the SIMD types use [`crate::pow`]'s polynomial, whose error bound is stated there.
+//! test, the two-sided facing test).
+//!
+//! Only `pow` differs between lane types: `f32` uses `libm::powf` (also with the `std` feature),
+//! so the scalar reference ([`crate::shade_point`]) gives the same bits for the same inputs
+//! everywhere; the SIMD types use [`crate::pow`]'s polynomial, whose error bound is stated there.
+//! The polynomial's Horner steps are the one place that may fuse (`wide`'s `mul_add`, fused where
+//! the target has FMA), so for a non-integer exponent a SIMD lane's `pow`, and with it the
+//! specular and spot terms, may differ in the last bits between targets and builds, always within
+//! that bound. Integer exponents (squaring) have no multiply-add: the same bits everywhere.
+//! `tests/determinism.rs` checks the reference's bits against a table recorded on x86_64, and
+//! `ci/cross.sh` runs it on aarch64, wasm32 and a Cortex-M4F.
 
 use core::fmt::Debug;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::pow::Exponent;
 
-mod sealed {
-    pub trait Sealed {}
+pub(crate) mod sealed {
+    /// The crate-private part of [`super::Lane`]: not nameable outside the crate, so its methods
+    /// are no part of the public API.
+    pub trait Sealed: Copy {
+        /// `self * b + c` for the `pow` polynomials' Horner steps alone ([`crate::pow`]): `wide`'s
+        /// `mul_add` for the SIMD types (one rounding where the target has a fused multiply-add
+        /// that `wide` uses, two elsewhere), always unfused (`self * b + c`, two roundings) for
+        /// `f32`. The only operation in the crate whose rounding depends on the target.
+        fn poly_mul_add(self, b: Self, c: Self) -> Self;
+    }
 }
 
 /// A lane type: `f32` (one lane) or a `wide` SIMD vector of `f32` lanes.
@@ -81,8 +101,9 @@ pub trait Lane:
     /// Lane `i` (`0.0` if `i >= LANES`).
     fn lane(self, i: usize) -> f32;
 
-    /// `self * b + c`, with one rounding where the build's target has a fused multiply-add that
-    /// `wide` uses (x86 with `fma`, aarch64), two elsewhere; the same choice for every lane type.
+    /// `self * b + c` lane-wise, **unfused**: the product is rounded, then the sum (two
+    /// roundings), for every lane type on every target, with or without FMA. So the geometry is
+    /// bit-identical across lane types and targets (see the module docs).
     fn mul_add(self, b: Self, c: Self) -> Self;
 
     /// `if self > o { self } else { o }` lane-wise (so `max(NaN, o) = o`, `max(-0, +0) = +0`).
@@ -117,14 +138,16 @@ pub trait Lane:
 
     /// `x^n` lane-wise for finite `x >= 0`, with `0^0 = 1` as in IEEE `pow`.
     ///
-    /// `f32` evaluates `libm::powf` (within 1 ulp); the SIMD types evaluate [`crate::pow::pow`],
-    /// whose bound and whose behaviour outside `x >= 0` are stated there.
+    /// `f32` evaluates `libm::powf` (within 1 ulp; `libm`'s, also with the `std` feature, whose
+    /// `powf` would call the platform's C library, which differs between targets); the SIMD types
+    /// evaluate [`crate::pow::pow`], whose bound and whose behaviour outside `x >= 0` are stated
+    /// there.
     fn pow(self, n: &Exponent) -> Self;
 
     /// `y^(n/2)` lane-wise for `y >= 0`: `x^n` given `y = x²`, so a caller that has the square
     /// of a cosine (`(N·H)² = (N·(L+V))² / |L+V|²`) needs no square root.
     ///
-    /// `f32` evaluates `powf(y, n/2)`; the SIMD types [`crate::pow::pow_sq`].
+    /// `f32` evaluates `libm::powf(y, n/2)`; the SIMD types [`crate::pow::pow_sq`].
     fn pow_sq(self, n: &Exponent) -> Self;
 
     /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
@@ -141,7 +164,12 @@ pub trait Lane:
     fn exp2_from_shifted(self) -> Self;
 }
 
-impl sealed::Sealed for f32 {}
+impl sealed::Sealed for f32 {
+    #[inline(always)]
+    fn poly_mul_add(self, b: Self, c: Self) -> Self {
+        self * b + c
+    }
+}
 
 impl Lane for f32 {
     type Mask = bool;
@@ -177,11 +205,9 @@ impl Lane for f32 {
     }
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
-        // The policy of `wide::f32x4::mul_add`, so the scalar path rounds exactly as the SIMD
-        // paths do; the compiler reduces this to one scalar instruction (or two).
-        wide::f32x4::splat(self)
-            .mul_add(wide::f32x4::splat(b), wide::f32x4::splat(c))
-            .as_array()[0]
+        // Never fused (Rust does not contract `a * b + c`): the same two roundings on every
+        // target, CPU and build.
+        self * b + c
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {
@@ -232,25 +258,12 @@ impl Lane for f32 {
     }
     #[inline(always)]
     fn pow(self, n: &Exponent) -> Self {
-        #[cfg(feature = "std")]
-        {
-            f32::powf(self, n.value())
-        }
-        #[cfg(not(feature = "std"))]
-        {
-            libm::powf(self, n.value())
-        }
+        // `libm` also with `std`: `std`'s `powf` is the platform's, and differs between targets.
+        libm::powf(self, n.value())
     }
     #[inline(always)]
     fn pow_sq(self, n: &Exponent) -> Self {
-        #[cfg(feature = "std")]
-        {
-            f32::powf(self, n.half())
-        }
-        #[cfg(not(feature = "std"))]
-        {
-            libm::powf(self, n.half())
-        }
+        libm::powf(self, n.half())
     }
     #[inline(always)]
     fn split_exponent(self) -> (Self, Self) {
@@ -285,7 +298,12 @@ const SHIFT_BITS: u32 = 0x4b40_0000;
 
 macro_rules! wide_lane {
     ($t:ident, $u:ident, $i:ident, $n:literal) => {
-        impl sealed::Sealed for wide::$t {}
+        impl sealed::Sealed for wide::$t {
+            #[inline(always)]
+            fn poly_mul_add(self, b: Self, c: Self) -> Self {
+                wide::$t::mul_add(self, b, c)
+            }
+        }
 
         impl Lane for wide::$t {
             type Mask = wide::$t;
@@ -338,7 +356,8 @@ macro_rules! wide_lane {
             }
             #[inline(always)]
             fn mul_add(self, b: Self, c: Self) -> Self {
-                wide::$t::mul_add(self, b, c)
+                // Unfused, as for `f32` (`wide::$t::mul_add` fuses where the target has FMA).
+                self * b + c
             }
             #[inline(always)]
             fn max(self, o: Self) -> Self {

@@ -81,12 +81,21 @@
 //!   ill-conditioned: `x^n` amplifies a cosine's error `n` times (at `n = 128` a plain
 //!   evaluation is off by up to about 300 ulps of `S`, the best any `f32` evaluation can do).
 //!   `tests/reference.rs` checks this against an `f64` transcription over the whole domain.
-//! - The SIMD lanes compute **bit-identical geometry** (every operation but `pow` is IEEE and
-//!   the same in every lane type: see [`lanes`]), so they make the same decisions at every
-//!   discontinuity (the gate, the cone edge, the facing test) and differ from [`shade_point`]
-//!   only by [`pow`]'s polynomial: at most `2⁻¹⁶ · S` per channel, anywhere in the valid domain
-//!   (15 times inside the `1e-4 · max(1, |c|)` that OpenGL parity asks). `f32` lanes are
-//!   bit-identical to [`shade_point`].
+//! - The reference is **deterministic**: [`shade_point`], [`shade_point_split`], [`reflect`],
+//!   [`half_vector`], [`Attenuation::factor`], [`Attenuation::for_range`] and [`NormalMatrix`]
+//!   with its [`NormalMatrix::transform`] return the same bits for the same inputs on every
+//!   target, build and CPU (x86_64 with or without FMA or AVX-512, aarch64, wasm32 with or without
+//!   `simd128`, Cortex-M): no fused multiply-add, and `libm` (never the platform's C library) for
+//!   `powf`, `logf`, `expf`, `cosf`, also with the `std` feature. `tests/determinism.rs` checks
+//!   a table of bits recorded on x86_64, and CI runs it on aarch64, wasm32 and a Cortex-M4F.
+//! - The SIMD lanes compute **bit-identical geometry** to the reference, on every target (every
+//!   operation but `pow` is IEEE, unfused and the same in every lane type: see [`lanes`]), so they
+//!   make the same decisions at every discontinuity (the gate, the cone edge, the facing test) and
+//!   differ from [`shade_point`] only by [`pow`]'s polynomial: at most `2⁻¹⁶ · S` per channel,
+//!   anywhere in the valid domain (15 times inside the `1e-4 · max(1, |c|)` that OpenGL parity
+//!   asks). That polynomial may use FMA, so for a fractional exponent the SIMD results may differ
+//!   between targets and builds in the last bits, within the same bound. `f32` lanes are
+//!   bit-identical to [`shade_point`], everywhere.
 //! - `ACCURACY.md` has the measured errors of every term and lane type
 //!   (`cargo run --release --example accuracy`).
 //!
@@ -107,7 +116,7 @@
 //!
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
-//! | `std` | no | float functions from `std` instead of `libm` | `std` |
+//! | `std` | no | `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
 //! | `compact` | no | smaller code for microcontrollers: `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower on big CPUs (`BENCHMARKS.md`). On `thumbv7em-none-eabihf`, `batch::shade` with its kernels is about 27 KB instead of 350 KB | |

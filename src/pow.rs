@@ -118,11 +118,14 @@ const EXP2_Q: [f32; 6] = [
 /// `1.5·2^23`: adding it to `|y| < 2^22` rounds `y` to an integer (ties to even).
 const SHIFT: f32 = 12_582_912.0;
 
+/// `c[0] + x (c[1] + x (c[2] + ...))`. The one place in the crate that may fuse: each step is
+/// `poly_mul_add`, `wide`'s `mul_add` for the SIMD types (fused where the target has FMA), and
+/// unfused for `f32`. The polynomials' error bounds hold either way.
 #[inline(always)]
 fn horner<T: Lane>(x: T, c: &[f32]) -> T {
     let mut acc = T::splat(0.0);
     for &k in c.iter().rev() {
-        acc = acc.mul_add(x, T::splat(k));
+        acc = acc.poly_mul_add(x, T::splat(k));
     }
     acc
 }
@@ -130,7 +133,14 @@ fn horner<T: Lane>(x: T, c: &[f32]) -> T {
 /// `x^n` for `x >= 0` by the polynomial path or by squaring, as the module docs describe.
 ///
 /// Generic over every lane type, `f32` included, so the polynomial can be checked one lane at a
-/// time; the SIMD lane types' [`Lane::pow`] is this function.
+/// time; the SIMD lane types' [`Lane::pow`] is this function (`f32`'s is `libm::powf`).
+///
+/// Determinism: for `T = f32` every step rounds the same way on every target (the polynomial's
+/// multiply-adds are unfused), so `pow::<f32>` gives the same bits everywhere. For the SIMD
+/// types the polynomial's multiply-adds are `wide`'s `mul_add`, fused where the target has FMA
+/// (x86 built with `fma`, aarch64, ...), so the non-integer path's result may differ between
+/// targets and builds by a few ulps, within the bound above; the squaring path (integer `n`)
+/// has no multiply-add and gives the same bits everywhere.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[must_use]
@@ -204,7 +214,8 @@ fn pow_poly<T: Lane>(x: T, n: f32) -> T {
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
-    let log2x = t.mul_add(horner(t, &LOG2_P), e);
+    // `e + t·P(t)`: the last Horner step of `log2`, so it may fuse too.
+    let log2x = t.poly_mul_add(horner(t, &LOG2_P), e);
     // Clamp into [-127, 128] with the operand order that keeps NaN.
     let y = T::splat(-127.0).max(log2x * T::splat(n));
     let y = T::splat(128.0).min(y);

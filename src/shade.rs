@@ -532,7 +532,9 @@ pub(crate) fn finish<T: Lane>(
 /// factor. `normal` is used as given (pass a unit normal; OpenGL does not normalize either).
 ///
 /// # Accuracy
-/// The scalar reference: `libm::powf` (or `std`'s), correctly rounded `sqrt` and division.
+/// The scalar reference: `libm::powf` (with or without `std`), correctly rounded `sqrt` and
+/// division, no fused multiply-add: the same bits for the same inputs on every target, build and
+/// CPU (see the crate's accuracy section).
 /// Each channel lies within `2⁻¹⁹ · S` of the model evaluated exactly (in real arithmetic,
 /// from the same `f32` inputs) with every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`)
 /// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`) and every distance
