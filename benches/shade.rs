@@ -150,6 +150,52 @@ fn glam_literal(points: &[Aos], out: &mut [Vec3], shininess: f32) {
     }
 }
 
+/// The workload written plainly with `wide::f32x16`, as a user of `wide` would: structure of
+/// arrays, 16 points at a time, `wide`'s `powf`, the workload's constants folded in, no
+/// generality (no tail: the point count must be a multiple of 16).
+fn wide_f32x16(pts: &Points, out: &mut [Vec<f32>; 3], shininess: f32) {
+    type F = f32x16;
+    let (ka, kd, ks) = K;
+    let ld = |a: &[f32], i: usize| F::from(*a[i..].first_chunk::<16>().unwrap());
+    let [or, og, ob] = out;
+    let zero = F::splat(0.0);
+    for i in (0..pts.p[0].len()).step_by(16) {
+        let (px, py, pz) = (ld(&pts.p[0], i), ld(&pts.p[1], i), ld(&pts.p[2], i));
+        let (nx, ny, nz) = (ld(&pts.n[0], i), ld(&pts.n[1], i), ld(&pts.n[2], i));
+        let (cr, cg, cb) = (ld(&pts.c[0], i), ld(&pts.c[1], i), ld(&pts.c[2], i));
+        let (vx, vy, vz) = (F::splat(EYE.x) - px, F::splat(EYE.y) - py, F::splat(EYE.z) - pz);
+        let inv_v = F::splat(1.0) / (vx * vx + vy * vy + vz * vz).sqrt();
+        let (vx, vy, vz) = (vx * inv_v, vy * inv_v, vz * inv_v);
+        let base = F::splat(0.2 * ka);
+        let (mut r, mut g, mut b) = (
+            F::splat(0.01) + base * cr,
+            F::splat(0.01) + base * cg,
+            F::splat(0.01) + base * cb,
+        );
+        for &(pos, col) in &LIGHTS {
+            let (dx, dy, dz) = (F::splat(pos.x) - px, F::splat(pos.y) - py, F::splat(pos.z) - pz);
+            let dist = (dx * dx + dy * dy + dz * dz).sqrt();
+            let inv = F::splat(1.0) / dist;
+            let (lx, ly, lz) = (dx * inv, dy * inv, dz * inv);
+            let ndl = nx * lx + ny * ly + nz * lz;
+            let att = (F::splat(1.0) / (F::splat(C.0) + F::splat(C.1) * dist + F::splat(C.2) * dist * dist))
+                .min(F::splat(1.0));
+            let (hx, hy, hz) = (lx + vx, ly + vy, lz + vz);
+            let inv_h = F::splat(1.0) / (hx * hx + hy * hy + hz * hz).sqrt();
+            let ndh = ((nx * hx + ny * hy + nz * hz) * inv_h).max(zero);
+            let lit = ndl.simd_gt(zero);
+            let spec = lit.select(ndh.powf_simd(F::splat(shininess)) * F::splat(ks), zero);
+            let dif = ndl.max(zero) * F::splat(kd);
+            r += att * F::splat(col.x) * (dif * cr + spec);
+            g += att * F::splat(col.y) * (dif * cg + spec);
+            b += att * F::splat(col.z) * (dif * cb + spec);
+        }
+        or[i..i + 16].copy_from_slice(&r.to_array());
+        og[i..i + 16].copy_from_slice(&g.to_array());
+        ob[i..i + 16].copy_from_slice(&b.to_array());
+    }
+}
+
 fn out_buffers(n: usize) -> [Vec<f32>; 3] {
     [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
 }
@@ -226,6 +272,57 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
         b.iter(|| glam_literal(black_box(&aos), &mut aos_out, shininess))
     });
     g.finish();
+}
+
+/// The shininess sweep: `batch::shade`, the hand-written `wide::f32x16` kernel and the glam
+/// baseline at every exponent, 16,384 points. Flat `batch::shade` figures across the sweep mean
+/// no subnormal slow path (Intel cores take a microcode assist for every subnormal result).
+fn sweep(c: &mut Criterion) {
+    let count = 16_384;
+    let pts = Points::new(count);
+    let aos: Vec<Aos> = (0..count)
+        .map(|i| Aos {
+            p: Vec3::new(pts.p[0][i], pts.p[1][i], pts.p[2][i]),
+            n: Vec3::new(pts.n[0][i], pts.n[1][i], pts.n[2][i]),
+            c: Vec3::new(pts.c[0][i], pts.c[1][i], pts.c[2][i]),
+        })
+        .collect();
+    let lights = lights();
+    let scene = Scene {
+        ambient: Vec3::splat(0.2),
+        ..Scene::new(&lights, Viewer::Local(EYE))
+    };
+    let s = pts.surfaces();
+    let mut out = out_buffers(count);
+    let mut aos_out = vec![Vec3::ZERO; count];
+    for n in [1.0, 4.0, 16.0, 31.0, 32.0, 64.0, 128.0, 32.5, 100.5] {
+        let m = material(n);
+        // The hand kernel computes the same workload: check it once, so the baseline is honest.
+        {
+            let [r, gg, bb] = &mut out;
+            batch::shade(&scene, &m, &s, [r, gg, bb]).unwrap();
+            let want = out.clone();
+            wide_f32x16(&pts, &mut out, n);
+            for (w, o) in want.iter().flatten().zip(out.iter().flatten()) {
+                assert!((w - o).abs() <= 1e-3 * w.abs().max(1.0), "hand kernel: {o} vs {w}");
+            }
+        }
+        let mut g = c.benchmark_group(format!("sweep/16k/n={n}"));
+        g.throughput(Throughput::Elements((count * lights.len()) as u64));
+        g.bench_function("batch::shade", |b| {
+            b.iter(|| {
+                let [r, gg, bb] = &mut out;
+                batch::shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
+            })
+        });
+        g.bench_function("wide::f32x16 hand kernel", |b| {
+            b.iter(|| wide_f32x16(black_box(&pts), &mut out, n))
+        });
+        g.bench_function("glam AoS loop (baseline)", |b| {
+            b.iter(|| glam_loop(black_box(&aos), &mut aos_out, n))
+        });
+        g.finish();
+    }
 }
 
 fn workload(c: &mut Criterion) {
@@ -405,5 +502,5 @@ fn micro(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, workload, options, micro);
+criterion_group!(benches, sweep, workload, options, micro);
 criterion_main!(benches);

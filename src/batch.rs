@@ -37,7 +37,9 @@
 //! (for non-negative colors, `S` is the color itself), for normals no longer than 1 (longer
 //! ones raise cosines above 1, where `pow`'s error grows with `n · log2 x`). That is at least 15
 //! times tighter than the
-//! `1e-4 · max(1, |color|)` OpenGL parity asks for; `tests/batch.rs` enforces it for every lane
+//! `1e-4 · max(1, |color|)` OpenGL parity asks for. On top of it, the subnormal flush (crate
+//! docs, accuracy section) adds at most `2⁻³² · C`, `C` the terms' magnitudes with every cosine
+//! and `pow` at 1 (and the weight at least 1); `tests/batch.rs` enforces it for every lane
 //! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
 //! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.
 //!

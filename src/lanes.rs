@@ -53,6 +53,13 @@ pub(crate) mod sealed {
         /// that `wide` uses, two elsewhere), always unfused (`self * b + c`, two roundings) for
         /// `f32`. The only operation in the crate whose rounding depends on the target.
         fn poly_mul_add(self, b: Self, c: Self) -> Self;
+
+        /// The SIMD kernels' flush of a tiny weight: `0` where `|self| < 2⁻³²`
+        /// (`TINY_WEIGHT`), `self` elsewhere (NaN kept), for the SIMD types; the
+        /// identity for `f32`, so the scalar reference is untouched. A weight (attenuation, spot
+        /// factor, their product) that is either 0 or at least `2⁻³²` keeps every product the
+        /// kernels form with it in the normal range (see the subnormal notes of `crate::pow`).
+        fn flush_weight(self) -> Self;
     }
 }
 
@@ -169,7 +176,15 @@ impl sealed::Sealed for f32 {
     fn poly_mul_add(self, b: Self, c: Self) -> Self {
         self * b + c
     }
+    #[inline(always)]
+    fn flush_weight(self) -> Self {
+        self
+    }
 }
+
+/// `2⁻³²`: the SIMD kernels flush a light's weight (attenuation, spot factor, their product,
+/// times visibility) below this to 0, so that no product they form with it is subnormal.
+pub(crate) const TINY_WEIGHT: f32 = 2.328_306_4e-10;
 
 impl Lane for f32 {
     type Mask = bool;
@@ -302,6 +317,11 @@ macro_rules! wide_lane {
             #[inline(always)]
             fn poly_mul_add(self, b: Self, c: Self) -> Self {
                 wide::$t::mul_add(self, b, c)
+            }
+            #[inline(always)]
+            fn flush_weight(self) -> Self {
+                let tiny = wide::$t::splat(TINY_WEIGHT).simd_gt(wide::$t::abs(self));
+                tiny.select(wide::$t::splat(0.0), self)
             }
         }
 

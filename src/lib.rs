@@ -96,6 +96,18 @@
 //!   asks). That polynomial may use FMA, so for a fractional exponent the SIMD results may differ
 //!   between targets and builds in the last bits, within the same bound. `f32` lanes are
 //!   bit-identical to [`shade_point`], everywhere.
+//! - **No subnormals on the SIMD lanes**, so no slow path on Intel cores (which take a ~100-cycle
+//!   microcode assist per subnormal result) at any shininess or spot exponent; the caller's
+//!   FTZ/DAZ state is never touched. [`pow`] flushes results below `2⁻⁶⁴` to 0 (a flushed
+//!   result's true value is below `2⁻⁶³`), and the kernels flush a light's weight (attenuation,
+//!   spot factor, their product, times visibility) below `2⁻³²`. The full bound is then
+//!   `|batch - shade_point| <= 2⁻¹⁶ · S + 2⁻³² · C` per channel, `C` the sum over lights of
+//!   `max(1, f_att · spot)` times that light's colors (`|I_a,l ∘ M_a ∘ C_d| + |I_d,l ∘ M_d ∘ C_d|
+//!   + |I_s,l ∘ M_s|`: its terms with every cosine and `pow` at 1). Every product the kernels form
+//!   then stays normal when the nonzero colors, albedo and visibility are at least `2⁻¹²` in
+//!   magnitude and the geometry is not within `2⁻⁵⁸` of grazing (`0 < N·L < 2⁻⁵⁸`); outside that
+//!   (tiny colors, coefficients that make `c1 + c2 d + c3 d²` exceed `2¹²⁶`) results are as
+//!   stated, only slower. The scalar reference flushes nothing.
 //! - `ACCURACY.md` has the measured errors of every term and lane type
 //!   (`cargo run --release --example accuracy`).
 //!

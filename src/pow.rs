@@ -11,16 +11,42 @@
 //!   and evaluates `log2(1 + t) = t·P(t)`, `P` of degree 7; `2^y` splits `y = k + f` (`k` by the
 //!   `1.5·2^23` rounding trick, `|f| <= ½`) and evaluates `2^f = Q(f)`, `Q` of degree 5, then scales
 //!   by `2^k` in the exponent bits. `P` and `Q` are minimax in relative error, fitted by
-//!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. For `x <= 1` the absolute error of
-//!   `x^n` is then at most about `(5.2/e + 3.6 + 2)` ulp of 1, i.e. below `5e-7`; the *relative*
-//!   error grows like `|n·log2 x|·5.2 ulp`, so it is largest for tiny results (`x < 1`, measured
-//!   up to `1.4e-5` relative where the result is far below the absolute bound) and for `x > 1`.
+//!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. With `y = n·log2 x`, the error of
+//!   `log2` is multiplied by `|y|` and `2^y`'s slope `ln 2`, so the relative error of `x^n` is at
+//!   most `(6 + 3.7·|y|)` ulp (`2⁻²⁴`): measured up to `5.2` ulp for `|y| < 1` and `220` ulp for
+//!   `|y| < 64`, checked by `tests/pow.rs`. It depends on `y`, not on `n`: for `x <= 1` the
+//!   result is `2^-|y|`, so the **absolute** error, `2^-|y|·(6 + 3.7·|y|)` ulp of 1, is at most
+//!   6 ulp (`3.6e-7`) for any exponent, and the relative one stays within `2⁻¹⁶` for `|y| <= 67`,
+//!   past which the result is flushed (below `2⁻⁶⁴`, see below). That is what lets shininess go
+//!   past 128.
 //!
-//! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`), `0` where
-//! the result is below `2^-126` (no subnormal results) and `+∞` where it overflows; subnormal `x`
-//! is handled exactly. Negative, infinite and NaN `x` are outside the contract: the crate never
-//! passes one where it matters (a NaN cosine is always gated off), and the result there is
-//! unspecified (squaring keeps NaN; the polynomial path may return a finite value).
+//! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`) and `+∞`
+//! where the result overflows; subnormal `x` is handled. Negative, infinite and NaN `x` are outside
+//! the contract: the crate never passes one where it matters (a NaN cosine is always gated off),
+//! and the result there is unspecified (squaring keeps NaN; the polynomial path may return a
+//! finite value).
+//!
+//! # No subnormals
+//!
+//! Intel cores take a microcode assist (about 100 cycles) for every instruction that produces a
+//! subnormal, so a `pow` whose squarings pass through the subnormal range for small cosines (at
+//! `n = 32`, every `x < 0.065`) is several times slower on them. Here **results below `2⁻⁶⁴` may
+//! be flushed to 0**, and no intermediate is subnormal:
+//!
+//! - squaring: bases `x < t(n) = 2^(-64/n)` are set to 0 before the first product (one compare
+//!   and select), so every intermediate `x^m`, `m <= n`, is at least `x^n >= 2⁻⁶⁵` or 0 (for
+//!   `x <= 1`; above 1 nothing underflows). [`pow_sq`] does the same with `2^(-128/n)` for `y = x²`;
+//! - polynomial: `n·log2 x` is clamped at `-65` (so `2^k·Q(f)` stays normal) and results where
+//!   it is below `-64` are set to 0.
+//!
+//! So every result is `0` or at least `2⁻⁶⁵`, and **a flushed result's true value is below
+//! `2⁻⁶³`**: the absolute error bound of the flush, on top of the relative bounds above. The
+//! scalar reference ([`crate::shade_point`], `Lane::pow` for `f32`) uses `libm::powf` and does not
+//! flush. The kernels ([`crate::batch`]) flush a light's other weights (attenuation, spot factor,
+//! visibility products) below `2⁻³²` the same way on SIMD lanes, so with the `pow` floor
+//! every product they form stays normal (the crate docs' accuracy section has the combined
+//! bound).
+//!
 //! `ACCURACY.md` has the measured errors against an `f64` reference.
 //!
 //! ```
@@ -47,6 +73,11 @@ use crate::lanes::Lane;
 pub struct Exponent {
     value: f32,
     integer: Option<u8>,
+    /// `2^(-64/n)` (`0` for `n = 0`): bases below it have `x^n < 2⁻⁶⁴` and are flushed to 0
+    /// before squaring, so no intermediate leaves the normal range.
+    floor: f32,
+    /// `2^(-128/n)`: the same for [`pow_sq`]'s squared base.
+    floor_sq: f32,
 }
 
 impl Exponent {
@@ -54,6 +85,8 @@ impl Exponent {
     pub const ZERO: Exponent = Exponent {
         value: 0.0,
         integer: Some(0),
+        floor: 0.0,
+        floor_sq: 0.0,
     };
 
     /// Classifies `n` (any `f32`; the crate validates `n` in `[0, 128]` before it gets here).
@@ -68,7 +101,17 @@ impl Exponent {
         } else {
             None
         };
-        Exponent { value: n, integer }
+        let (floor, floor_sq) = if n > 0.0 {
+            (libm::exp2f(-64.0 / n), libm::exp2f(-128.0 / n))
+        } else {
+            (0.0, 0.0)
+        };
+        Exponent {
+            value: n,
+            integer,
+            floor,
+            floor_sq,
+        }
     }
 
     /// The exponent `n`.
@@ -146,7 +189,7 @@ fn horner<T: Lane>(x: T, c: &[f32]) -> T {
 #[must_use]
 pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
     match n.integer {
-        Some(k) => pow_int(x, k),
+        Some(k) => pow_int(flush_below(x, n.floor), k),
         None => pow_poly(x, n.value),
     }
 }
@@ -159,10 +202,19 @@ pub fn pow<T: Lane>(x: T, n: &Exponent) -> T {
 #[must_use]
 pub fn pow_sq<T: Lane>(y: T, n: &Exponent) -> T {
     match n.integer {
-        Some(k) if k % 2 == 0 => pow_int(y, k / 2),
-        Some(k) => pow_int(y, k / 2) * y.sqrt(),
+        Some(k) if k % 2 == 0 => pow_int(flush_below(y, n.floor_sq), k / 2),
+        Some(k) => {
+            let y = flush_below(y, n.floor_sq);
+            pow_int(y, k / 2) * y.sqrt()
+        }
         None => pow_poly(y, n.half()),
     }
+}
+
+/// `0` where `x < floor`, else `x` (NaN kept): one compare and select, before the squarings.
+#[inline(always)]
+fn flush_below<T: Lane>(x: T, floor: f32) -> T {
+    T::select(T::splat(floor).gt(x), T::splat(0.0), x)
 }
 
 /// `x^k` by squaring: `x^0 = 1`. The squarings up to `k`'s lowest set bit are one counted loop
@@ -195,9 +247,9 @@ fn pow_int<T: Lane>(x: T, k: u8) -> T {
 /// `2^(n·log2 x)`, `0` at `x = 0`.
 ///
 /// For `n >= 1` two cases need no code: `x = 0` and subnormal `x` come out of the exponent split
-/// as `log2 x <= -126`, so `n·log2 x` clamps to about `-127` and the result is `0` or below
-/// `2⁻¹²⁵`, within `2⁻¹²⁴` of the true `x^n <= x`. Smaller exponents make tiny bases count
-/// (`(10⁻⁴⁰)^0.01 ≈ 0.4`), so they take the exact split and the explicit zero.
+/// as `log2 x <= -126`, so `n·log2 x` clamps to `-65` and the result is flushed to `0`, within
+/// `2⁻⁶³` of the true `x^n`. Smaller exponents make tiny bases count (`(10⁻⁴⁰)^0.01 ≈ 0.4`), so
+/// they take the exact split and the explicit zero.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn pow_poly<T: Lane>(x: T, n: f32) -> T {
@@ -216,11 +268,14 @@ fn pow_poly<T: Lane>(x: T, n: f32) -> T {
 fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     // `e + t·P(t)`: the last Horner step of `log2`, so it may fuse too.
     let log2x = t.poly_mul_add(horner(t, &LOG2_P), e);
-    // Clamp into [-127, 128] with the operand order that keeps NaN.
-    let y = T::splat(-127.0).max(log2x * T::splat(n));
+    // Clamp into [-65, 128] with the operand order that keeps NaN: from -65 on the product
+    // below stays normal, and every result below 2⁻⁶⁴ is then set to 0.
+    let y = T::splat(-65.0).max(log2x * T::splat(n));
     let y = T::splat(128.0).min(y);
     let shifted = y + T::splat(SHIFT);
     let k = shifted - T::splat(SHIFT);
     let f = y - k;
-    horner(f, &EXP2_Q) * shifted.exp2_from_shifted()
+    let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
+    // Below 2⁻⁶⁴: 0, as the squaring path (the product above is then still normal).
+    T::select(T::splat(-64.0).gt(y), T::splat(0.0), r)
 }

@@ -366,15 +366,18 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         let inv = T::select(d2.gt(T::splat(NEAR2)), T::splat(1.0) / dist, zero);
         let ndl = nd * inv;
         let [c1, c2, c3, max] = light.att;
+        // Every weight is flushed below 2⁻³² on SIMD lanes (`flush_weight`, the identity for
+        // `f32`): far from a light, at a cone's edge, so no product below is subnormal.
         let mut w = if k & key::ATT_POLY != 0 {
-            crate::attenuation::polynomial([c1, c2, c3], max, dist)
+            crate::attenuation::polynomial([c1, c2, c3], max, dist).flush_weight()
         } else if k & key::ATT_WINDOW != 0 {
-            crate::attenuation::windowed(c1, dist)
+            crate::attenuation::windowed(c1, dist).flush_weight()
         } else {
             T::splat(1.0)
         };
         if k & key::CONE != 0 {
-            w = w * cone_factor(light, k, -d.dot(Vec3x::splat(light.cone.0)) * inv);
+            let c = cone_factor(light, k, -d.dot(Vec3x::splat(light.cone.0)) * inv);
+            w = (w * c.flush_weight()).flush_weight();
         }
         let y = if !spec {
             zero
@@ -406,7 +409,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
     }
     let wv = match vis {
-        Some(v) if K & key::FIXED == 0 || K & key::VIS != 0 => w * v,
+        Some(v) if K & key::FIXED == 0 || K & key::VIS != 0 => (w * v).flush_weight(),
         _ => w,
     };
     let diffuse = T::select(lit, ndl, zero);

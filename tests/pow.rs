@@ -1,0 +1,76 @@
+//! `pow`'s subnormal flush: every SIMD result is 0 or normal (at least `2⁻⁶⁵`), a flushed result's
+//! true value is below `2⁻⁶³`, and the other results stay within the bounds of `src/pow.rs`,
+//! against `f64::powf`.
+
+use phong::wide::{f32x4, f32x16};
+use phong::{Exponent, Lane};
+use proptest::prelude::*;
+
+/// `2⁻⁶³`, the flush's absolute bound; `2⁻⁶⁵`, the smallest nonzero result.
+const FLUSH: f64 = 1.0842021724855044e-19;
+const SMALLEST: f32 = 2.7105054e-20;
+
+/// Checks one result of `x^n` against `f64` and the documented bounds (`squaring`: the integer
+/// path; else the polynomial).
+fn check(x: f32, n: f32, got: f32, squaring: bool) -> Result<(), TestCaseError> {
+    let want = f64::from(x).powf(f64::from(n));
+    prop_assert!(!got.is_subnormal(), "{x}^{n} = {got:e} is subnormal");
+    prop_assert!(got == 0.0 || got >= SMALLEST || n == 0.0, "{x}^{n} = {got:e} below 2^-65");
+    if got == 0.0 && want != 0.0 {
+        prop_assert!(want < FLUSH, "{x}^{n}: flushed, but the true value is {want:e}");
+        return Ok(());
+    }
+    let e = (f64::from(got) - want).abs();
+    if e == 0.0 {
+        return Ok(());
+    }
+    if squaring {
+        // Squaring: at most 2n - 1 roundings (plus one more for pow_sq's square root).
+        prop_assert!(e <= want * f64::from(2.0 * n + 1.0) * 2f64.powi(-24), "{x}^{n}: {got} vs {want}");
+    } else {
+        // The polynomial: relative (6 + 3.7 |n log2 x|) ulp (src/pow.rs).
+        let y = f64::from(n) * f64::from(x).log2().abs();
+        let rel = (6.0 + 3.7 * y) * 2f64.powi(-24);
+        prop_assert!(e <= want * rel, "{x}^{n}: {got} vs {want}, error {e:e}");
+    }
+    Ok(())
+}
+
+/// Bases from 0 to 1 (the cosines of unit vectors; the bounds are stated for `x <= 1`), with small, tiny and subnormal ones well represented.
+fn base() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        0.0f32..=1.0,
+        (-149i32..0, 1.0f32..2.0).prop_map(|(e, m)| m * 2f32.powi(e)),
+        Just(0.0),
+        Just(f32::MIN_POSITIVE / 4.0),
+    ]
+}
+
+/// The sweep's exponents and random ones in `[0, 128]`.
+fn exponent() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        prop::sample::select(vec![1.0f32, 2.0, 4.0, 16.0, 31.0, 32.0, 64.0, 127.0, 128.0, 32.5, 100.5, 0.5]),
+        (0u8..=128).prop_map(f32::from),
+        0.0f32..=128.0,
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn simd_pow_is_never_subnormal_and_within_bound(xs in prop::array::uniform16(base()), n in exponent()) {
+        let e = Exponent::new(n);
+        let squaring = e.integer().is_some();
+        let y = phong::pow::pow(f32x16::from(xs), &e);
+        for (i, &x) in xs.iter().enumerate() {
+            check(x, n, y.lane(i), squaring)?;
+        }
+        // pow_sq(y, n) = y^(n/2), against the same `y` (the rounding of x² is the caller's).
+        let sq: [f32; 4] = [xs[0] * xs[0], xs[1] * xs[1], xs[2] * xs[2], xs[3] * xs[3]];
+        let z = phong::pow::pow_sq(f32x4::from(sq), &e);
+        for (i, &y2) in sq.iter().enumerate() {
+            check(y2, n * 0.5, z.lane(i), squaring)?;
+        }
+    }
+}
