@@ -255,6 +255,16 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
         g.bench_function(BenchmarkId::new("shade_lanes", "f32"), |b| {
             b.iter(|| lanes::<f32>(&scene, &m, black_box(&s), &mut out))
         });
+        let shader = phong::Shader::new(&scene, &m).unwrap();
+        g.bench_function("Shader::shade loop", |b| {
+            b.iter(|| {
+                for (i, o) in aos_out.iter_mut().enumerate() {
+                    let a = &aos[i];
+                    *o = black_box(&shader).shade(a.p, a.n, a.c);
+                }
+                black_box(&aos_out);
+            })
+        });
         g.bench_function("shade_point loop", |b| {
             b.iter(|| {
                 for (i, o) in aos_out.iter_mut().enumerate() {

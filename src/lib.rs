@@ -157,7 +157,7 @@
 //! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |
 //! | all-zero coefficients | the same | [`Error::ZeroAttenuation`] |
 //! | range or radius not finite and positive | [`Attenuation::for_range`], [`Attenuation::windowed`] | [`Error::OutOfRange`], [`Error::NotFinite`] |
-//! | shininess or spot exponent outside `[0, 128]` | `validate`, `batch::*` | [`Error::OutOfRange`] |
+//! | shininess or spot exponent outside `[0, 4096]` (`pow::MAX_EXPONENT`; GL's range is `[0, 128]`) | `validate`, `batch::*` | [`Error::OutOfRange`] |
 //! | spot cutoff outside `[0°, 90°]` (`cos_cutoff` outside `[0, 1]`) | [`Spot::from_degrees`], `validate` | [`Error::OutOfRange`] (GL's 180° is `spot: None`) |
 //! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate` | [`Error::EmptySpotEdge`] |
 //! | singular matrix (`|det| <= 2⁻²⁰ Π|columns|`) | [`NormalMatrix::from_mat3`] etc. | [`Error::SingularMatrix`] |
@@ -225,6 +225,7 @@ mod normal;
 pub mod pow;
 mod scene;
 mod shade;
+mod shader;
 #[cfg(feature = "proptest")]
 pub mod strategies;
 mod vec3;
@@ -240,5 +241,6 @@ pub use normal::NormalMatrix;
 pub use pow::Exponent;
 pub use scene::{Scene, Specular, Viewer};
 pub use shade::{shade_point, shade_point_split};
+pub use shader::{MAX_PREPARED_LIGHTS, Shader};
 pub use vec3::Vec3x;
 pub use wide;

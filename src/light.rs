@@ -34,13 +34,13 @@ pub struct Spot {
     /// `cos` of the half-angle of the cone, in `[0, 1]` (GL's `GL_SPOT_CUTOFF` of 0-90°; GL's
     /// 180°, no cone, is `spot: None`).
     pub cos_cutoff: f32,
-    /// The falloff exponent toward the edge, in `[0, 128]` (GL's `GL_SPOT_EXPONENT`).
+    /// The falloff exponent toward the edge, in `[0, 4096]` ([`crate::pow::MAX_EXPONENT`]; GL's `GL_SPOT_EXPONENT` range is `[0, 128]`).
     pub exponent: f32,
 }
 
 impl Spot {
     /// A spot from GL's parameters: `cutoff_degrees` in `[0, 90]` (the half-angle), `exponent` in
-    /// `[0, 128]`.
+    /// `[0, 4096]`.
     ///
     /// # Errors
     /// [`Error::NotFinite`] or [`Error::OutOfRange`] for `cutoff_degrees` or `exponent` (GL's
@@ -67,14 +67,14 @@ impl Spot {
     }
 
     /// Checks the fields: `direction` finite and nonzero, `cos_cutoff` in `[0, 1]`, `exponent` in
-    /// `[0, 128]`.
+    /// `[0, 4096]`.
     ///
     /// # Errors
     /// [`Error::NotFinite`], [`Error::ZeroVector`] or [`Error::OutOfRange`] naming the field.
     pub fn validate(&self) -> Result<(), Error> {
         direction(self.direction, Param::new("spot.direction"))?;
         in_range(self.cos_cutoff, 0.0, 1.0, Param::new("spot.cos_cutoff"))?;
-        in_range(self.exponent, 0.0, 128.0, Param::new("spot.exponent"))?;
+        in_range(self.exponent, 0.0, crate::pow::MAX_EXPONENT, Param::new("spot.exponent"))?;
         Ok(())
     }
 }

@@ -19,7 +19,7 @@ pub struct Material {
     pub diffuse: Vec3,
     /// Specular reflectance `k_s` (white in the lecture, page 19); GL's `GL_SPECULAR`.
     pub specular: Vec3,
-    /// The exponent `n` of the specular lobe, in `[0, 128]` (GL's `GL_SHININESS` range); `0`
+    /// The exponent `n` of the specular lobe, in `[0, MAX_EXPONENT]` (`[0, 4096]`; GL's `GL_SHININESS` range is `[0, 128]`); `0`
     /// gives a flat specular wherever the light reaches (`0^0 = 1`).
     pub shininess: f32,
 }
@@ -48,7 +48,7 @@ impl Material {
         shininess: 0.0,
     };
 
-    /// Checks every field: colors finite, `shininess` finite and in `[0, 128]`.
+    /// Checks every field: colors finite, `shininess` finite and in `[0, 4096]` ([`crate::pow::MAX_EXPONENT`]).
     ///
     /// # Errors
     /// [`Error::NotFinite`] or [`Error::OutOfRange`] naming the field.
@@ -62,7 +62,7 @@ impl Material {
         finite3(self.ambient, Param::new(names[1]))?;
         finite3(self.diffuse, Param::new(names[2]))?;
         finite3(self.specular, Param::new(names[3]))?;
-        in_range(self.shininess, 0.0, 128.0, Param::new(names[4]))?;
+        in_range(self.shininess, 0.0, crate::pow::MAX_EXPONENT, Param::new(names[4]))?;
         Ok(())
     }
 }

@@ -18,7 +18,7 @@
 //!   result is `2^-|y|`, so the **absolute** error, `2^-|y|·(6 + 3.7·|y|)` ulp of 1, is at most
 //!   6 ulp (`3.6e-7`) for any exponent, and the relative one stays within `2⁻¹⁶` for `|y| <= 67`,
 //!   past which the result is flushed (below `2⁻⁶⁴`, see below). That is what lets shininess go
-//!   past 128.
+//!   past 128 (up to [`MAX_EXPONENT`]).
 //!
 //! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`) and `+∞`
 //! where the result overflows; subnormal `x` is handled. Negative, infinite and NaN `x` are outside
@@ -65,6 +65,16 @@
 //! ```
 
 use crate::lanes::Lane;
+
+/// The largest shininess and spot exponent [`crate::Material::validate`] and
+/// [`crate::Scene::validate`] accept: `4096` (OpenGL's range is `[0, 128]`; engines with glossier
+/// "specular power" scales go higher).
+///
+/// Integers up to 128 take the squaring path; everything above takes the polynomial, whose
+/// relative error `(6 + 3.7·|n·log2 x|)` ulp depends on `y = n·log2 x`, not on `n`: within
+/// `2⁻¹⁶` wherever the result is not flushed (`|y| <= 64`), so the batch bound holds at any
+/// exponent up to this cap (`tests/pow.rs`, `tests/batch.rs` check it up to here).
+pub const MAX_EXPONENT: f32 = 4096.0;
 
 /// A shininess (or spot) exponent, classified once for [`Lane::pow`].
 ///

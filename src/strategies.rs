@@ -54,14 +54,17 @@ pub fn signed_color() -> impl Strategy<Value = Vec3> + Clone {
     (-1.0f32..=2.0, -1.0f32..=2.0, -1.0f32..=2.0).prop_map(|(r, g, b)| Vec3::new(r, g, b))
 }
 
-/// Exponents (shininess or spot) in `[0, 128]`: integers (the squaring path) and fractions (the
-/// polynomial path) equally, with the ends `0` and `128` on their own.
+/// Exponents (shininess or spot) in `[0, MAX_EXPONENT]`: integers up to 128 (the squaring path)
+/// and fractions (the polynomial path) equally, exponents above 128 (the polynomial path), with
+/// the ends `0`, `128` and `4096` on their own.
 pub fn exponent() -> impl Strategy<Value = f32> {
     prop_oneof![
         2 => (0u8..=128).prop_map(f32::from),
         2 => 0.0f32..=128.0,
+        1 => 128.0f32..=crate::pow::MAX_EXPONENT,
         1 => Just(0.0f32),
         1 => Just(128.0f32),
+        1 => Just(crate::pow::MAX_EXPONENT),
     ]
 }
 
@@ -343,13 +346,13 @@ pub mod invalid {
     }
 
     /// Materials with exactly one bad field: a non-finite color component, or a shininess that
-    /// is non-finite, negative or above 128.
+    /// is non-finite, negative or above 4096.
     pub fn material() -> impl Strategy<Value = Material> {
         (
             super::material(),
             0usize..5,
             bad_float(),
-            prop_oneof![bad_float(), -1000.0f32..-1e-6, 128.001f32..1e6],
+            prop_oneof![bad_float(), -1000.0f32..-1e-6, 4096.001f32..1e9],
         )
             .prop_map(|(mut m, field, bad, bad_n)| {
                 match field {
@@ -391,7 +394,7 @@ pub mod invalid {
                         exponent: 1.0,
                     });
                     l.spot = Some(Spot {
-                        exponent: 129.0,
+                        exponent: crate::pow::MAX_EXPONENT + 1.0,
                         ..s
                     });
                 }

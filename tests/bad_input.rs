@@ -304,7 +304,7 @@ fn attenuation_coefficients() {
 #[test]
 fn shininess_and_spot_ranges() {
     let lights = [light()];
-    for n in [-0.5f32, 128.5, 1e9] {
+    for n in [-0.5f32, 4096.5, 1e9] {
         let m = Material {
             shininess: n,
             ..material()
@@ -316,7 +316,7 @@ fn shininess_and_spot_ranges() {
                 param: Param::new("material.shininess"),
                 value: n,
                 min: 0.0,
-                max: 128.0
+                max: phong::pow::MAX_EXPONENT
             })
         );
         assert!(untouched);
@@ -341,7 +341,7 @@ fn shininess_and_spot_ranges() {
     };
     assert!(matches!(spot.validate(), Err(Error::OutOfRange { .. })));
     let lights = [light().with_spot(Spot {
-        exponent: 200.0,
+        exponent: 5000.0,
         ..Spot::from_degrees(Vec3::Z, 10.0, 0.0).unwrap()
     })];
     assert!(matches!(

@@ -46,12 +46,14 @@ fn base() -> impl Strategy<Value = f32> {
     ]
 }
 
-/// The sweep's exponents and random ones in `[0, 128]`.
+/// The sweep's exponents and random ones up to `MAX_EXPONENT`.
 fn exponent() -> impl Strategy<Value = f32> {
     prop_oneof![
         prop::sample::select(vec![1.0f32, 2.0, 4.0, 16.0, 31.0, 32.0, 64.0, 127.0, 128.0, 32.5, 100.5, 0.5]),
         (0u8..=128).prop_map(f32::from),
         0.0f32..=128.0,
+        128.0f32..=phong::pow::MAX_EXPONENT,
+        Just(phong::pow::MAX_EXPONENT),
     ]
 }
 

@@ -1,0 +1,130 @@
+//! [`Shader`]: a scene and material prepared once, for callers that shade one point at a time.
+
+use glam::Vec3;
+
+use crate::error::Error;
+use crate::light::Light;
+use crate::material::Material;
+use crate::scene::Scene;
+use crate::shade::{LightPlan, Prepared, Sums, add_light, begin, finish};
+
+/// Lights a [`Shader`] prepares up front; lights past these are prepared at each call.
+pub const MAX_PREPARED_LIGHTS: usize = 16;
+
+/// A scene and a material, validated and prepared once, to shade one point at a time: what a
+/// ray tracer wants at each hit.
+///
+/// [`crate::shade_point`] prepares the scene (the material's exponents, each light's plan) at
+/// every call; a `Shader` does it in [`Shader::new`], so [`Shader::shade`] is only the model's
+/// arithmetic. It also takes per-light visibility ([`Shader::shade_visible`]), the lecture's
+/// semi-local shadow test done by the caller. No allocation: the first
+/// [`MAX_PREPARED_LIGHTS`] lights are prepared into a fixed array inside the `Shader`, and any
+/// further ones are prepared again at each call (same results, slower), borrowing the scene's
+/// light slice for that.
+///
+/// Results are **bit-identical** to [`crate::shade_point`] (and to
+/// [`crate::batch::shade_lanes`]`::<f32>`): the same code on `f32` lanes, with `libm::powf`.
+///
+/// ```
+/// use phong::glam::Vec3;
+/// use phong::{Attenuation, Light, Material, Scene, Shader, Viewer};
+///
+/// let lights = [Light::point(Vec3::new(2.0, 2.0, 2.0), Vec3::ONE, Attenuation::new(1.0, 0.09, 0.032)?)];
+/// let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 5.0)));
+/// let material = Material::from_coefficients(Vec3::new(0.8, 0.2, 0.1), 0.1, 0.7, 0.5, 32.0);
+/// let shader = Shader::new(&scene, &material)?;
+/// let (p, n) = (Vec3::new(0.1, 0.2, 0.0), Vec3::Z);
+/// let c = shader.shade(p, n, Vec3::ONE);
+/// assert_eq!(c, phong::shade_point(&scene, &material, p, n, Vec3::ONE));
+/// // The light half hidden from this point: its diffuse and specular terms halve.
+/// let shadowed = shader.shade_visible(p, n, Vec3::ONE, &[0.5])?;
+/// assert!(shadowed.x < c.x);
+/// # Ok::<(), phong::Error>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Shader<'a> {
+    pre: Prepared,
+    lights: &'a [Light],
+    plans: [LightPlan; MAX_PREPARED_LIGHTS],
+}
+
+impl<'a> Shader<'a> {
+    /// Validates `scene` and `material` ([`Scene::validate`], [`Material::validate`]) and
+    /// prepares them.
+    ///
+    /// # Errors
+    /// The first invalid parameter, as [`Scene::validate`] and [`Material::validate`] report it.
+    pub fn new(scene: &Scene<'a>, material: &Material) -> Result<Self, Error> {
+        scene.validate()?;
+        material.validate()?;
+        let pre = Prepared::new(scene, material);
+        let mut plans = [LightPlan::OFF; MAX_PREPARED_LIGHTS];
+        for (p, l) in plans.iter_mut().zip(scene.lights) {
+            *p = LightPlan::new(l, &pre);
+        }
+        Ok(Shader {
+            pre,
+            lights: scene.lights,
+            plans,
+        })
+    }
+
+    /// The color at `position` with `normal` (used as given) and per-point `albedo` (`C_d`;
+    /// `Vec3::ONE` for none): the crate's equation, every light fully visible. Bit-identical to
+    /// [`crate::shade_point`]`(scene, material, position, normal, albedo)`.
+    #[inline]
+    #[must_use]
+    pub fn shade(&self, position: Vec3, normal: Vec3, albedo: Vec3) -> Vec3 {
+        let (p, s) = self.run(position, normal, albedo, None);
+        p + s
+    }
+
+    /// [`Shader::shade`] with per-light visibility: `visibility[i]` (in `[0, 1]`, computed by
+    /// the caller: a shadow ray, a shadow map) scales light `i`'s diffuse and specular terms,
+    /// not its ambient term, as [`crate::batch::Surfaces::visibility`] does. With every value
+    /// `1` it equals [`Shader::shade`], bit for bit.
+    ///
+    /// # Errors
+    /// [`Error::VisibilityCount`] unless `visibility` has one value per light.
+    #[inline]
+    pub fn shade_visible(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        visibility: &[f32],
+    ) -> Result<Vec3, Error> {
+        if visibility.len() != self.lights.len() {
+            return Err(Error::VisibilityCount {
+                expected: self.lights.len(),
+                found: visibility.len(),
+            });
+        }
+        let (p, s) = self.run(position, normal, albedo, Some(visibility));
+        Ok(p + s)
+    }
+
+    /// [`Shader::shade`] with the specular sum apart, as [`crate::shade_point_split`]:
+    /// `(primary, secondary)`.
+    #[inline]
+    #[must_use]
+    pub fn shade_split(&self, position: Vec3, normal: Vec3, albedo: Vec3) -> (Vec3, Vec3) {
+        self.run(position, normal, albedo, None)
+    }
+
+    #[inline]
+    fn run(&self, position: Vec3, normal: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> (Vec3, Vec3) {
+        let pre = &self.pre;
+        let at = begin::<f32>(pre, position.into(), normal.into());
+        let mut sums = Sums::zero();
+        for (i, light) in self.lights.iter().enumerate() {
+            let v = vis.and_then(|v| v.get(i).copied());
+            match self.plans.get(i) {
+                Some(plan) => add_light::<f32, 0>(pre, plan, &at, v, &mut sums),
+                None => add_light::<f32, 0>(pre, &LightPlan::new(light, pre), &at, v, &mut sums),
+            }
+        }
+        let (p, s) = finish(pre, &at, albedo.into(), &sums);
+        (p.into(), s.into())
+    }
+}

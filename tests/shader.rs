@@ -1,0 +1,70 @@
+//! `Shader` against `shade_point` and the `f32` batch lanes: bit for bit, with and without
+//! visibility, with more lights than it prepares up front; and its errors.
+
+use glam::Vec3;
+use phong::batch;
+use phong::strategies::{scene, surfaces};
+use phong::{Error, Light, Material, Scene, Shader, Viewer};
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn shader_is_bit_identical_to_shade_point_and_f32_lanes((s, b) in scene(0..=20).prop_flat_map(|s| {
+        let k = s.lights.len();
+        (Just(s), surfaces(1..=9, k))
+    })) {
+        let sc = s.scene();
+        let shader = Shader::new(&sc, &s.material).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let n = b.len();
+        let vis = b.visibility_slices();
+        let mut o = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        {
+            let [r, g, bb] = &mut o;
+            batch::shade_lanes::<f32>(&sc, &s.material, &b.surfaces(vis.as_deref()), [r, g, bb]).unwrap();
+        }
+        let ones = vec![1.0f32; sc.lights.len()];
+        for i in 0..n {
+            let (p, nrm, albedo) = b.point(i);
+            let want = phong::shade_point(&sc, &s.material, p, nrm, albedo);
+            let got = shader.shade(p, nrm, albedo);
+            prop_assert_eq!(got.to_array().map(f32::to_bits), want.to_array().map(f32::to_bits));
+            let (sp, ss) = phong::shade_point_split(&sc, &s.material, p, nrm, albedo);
+            let (gp, gs) = shader.shade_split(p, nrm, albedo);
+            prop_assert_eq!((gp.to_array().map(f32::to_bits), gs.to_array().map(f32::to_bits)),
+                (sp.to_array().map(f32::to_bits), ss.to_array().map(f32::to_bits)));
+            let all = shader.shade_visible(p, nrm, albedo, &ones).unwrap();
+            prop_assert_eq!(all.to_array().map(f32::to_bits), want.to_array().map(f32::to_bits));
+            // With the batch's visibility: the f32 batch lanes' result, bit for bit.
+            let v: Vec<f32> = match &vis {
+                Some(v) => v.iter().map(|l| l[i]).collect(),
+                None => ones.clone(),
+            };
+            let gv = shader.shade_visible(p, nrm, albedo, &v).unwrap();
+            let bv = Vec3::new(o[0][i], o[1][i], o[2][i]);
+            prop_assert_eq!(gv.to_array().map(f32::to_bits), bv.to_array().map(f32::to_bits));
+        }
+    }
+}
+
+#[test]
+fn shader_errors() {
+    let lights = [Light::point(Vec3::ONE, Vec3::ONE, phong::Attenuation::NONE); 2];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::Z));
+    let bad = Material {
+        shininess: f32::NAN,
+        ..Material::GL_DEFAULT
+    };
+    assert!(matches!(Shader::new(&scene, &bad), Err(Error::NotFinite { .. })));
+    let too_shiny = Material {
+        shininess: phong::pow::MAX_EXPONENT * 1.5,
+        ..Material::GL_DEFAULT
+    };
+    assert!(matches!(Shader::new(&scene, &too_shiny), Err(Error::OutOfRange { .. })));
+    let shader = Shader::new(&scene, &Material::GL_DEFAULT).unwrap();
+    assert_eq!(
+        shader.shade_visible(Vec3::ZERO, Vec3::Z, Vec3::ONE, &[1.0]),
+        Err(Error::VisibilityCount { expected: 2, found: 1 })
+    );
+}
