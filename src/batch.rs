@@ -43,6 +43,27 @@
 //! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
 //! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.
 //!
+//! # Outputs
+//! Every entry point writes into `[&mut [f32]; 3]` (`[r, g, b]`), so the caller owns the
+//! storage, of any kind. From an owned array of three channels, `each_mut` makes the argument
+//! without naming each channel:
+//!
+//! ```
+//! # use phong::glam::Vec3;
+//! # use phong::batch::{self, Surfaces};
+//! # use phong::{Light, Material, Scene, Viewer};
+//! # let lights = [Light::directional(Vec3::Z, Vec3::ONE)];
+//! # let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+//! # let (p, n) = (vec![0.0f32; 5], vec![1.0f32; 5]);
+//! # let surfaces = Surfaces::new([&p, &p, &p], [&p, &p, &n]);
+//! let mut rgb = [vec![0.0f32; 5], vec![0.0; 5], vec![0.0; 5]];
+//! batch::shade(&scene, &Material::GL_DEFAULT, &surfaces, rgb.each_mut().map(Vec::as_mut_slice))?;
+//! let mut fixed = [[0.0f32; 5]; 3];
+//! batch::shade(&scene, &Material::GL_DEFAULT, &surfaces, fixed.each_mut().map(|c| &mut c[..]))?;
+//! assert_eq!(rgb[1], fixed[1]);
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
 //! # Per-point data
 //! Positions, normals, albedo and visibility are not validated (that would cost a pass over the
 //! input). Lanes are independent: a NaN, an infinity or a zero normal in one point changes only
@@ -50,7 +71,7 @@
 //! whichever lane group or tail it falls in.
 
 use crate::error::Error;
-use crate::lanes::{Fast, Lane, Widest};
+use crate::lanes::{COMPACT, Fast, Lane};
 use crate::light::Light;
 use crate::material::Material;
 use crate::normal::NormalMatrix;
@@ -101,34 +122,42 @@ impl<'a> Surfaces<'a> {
         self.len() == 0
     }
 
-    /// Checks that every slice has length `len()`, and that `visibility` has one slice per light.
+    /// Checks that every slice has the same length, and that `visibility` has one slice per
+    /// light, each of that length. Returns the length.
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] naming the first slice with another length, or
-    /// [`Error::VisibilityCount`].
+    /// [`Error::LengthMismatch`] naming the first slice whose length differs from the one most
+    /// of the others share (so a short `position[0]` is blamed, not the slices that agree), or
+    /// [`Error::VisibilityCount`], or [`Error::VisibilityLength`] naming the light.
     pub fn validate(&self, lights: usize) -> Result<usize, Error> {
-        let n = self.len();
-        let same = |slice: &'static str, s: &[f32]| {
-            if s.len() == n {
-                Ok(())
-            } else {
-                Err(Error::LengthMismatch {
-                    slice,
-                    expected: n,
-                    found: s.len(),
-                })
+        let [p0, p1, p2] = self.position.map(<[f32]>::len);
+        let [n0, n1, n2] = self.normal.map(<[f32]>::len);
+        let geometry = [
+            ("position[0]", p0),
+            ("position[1]", p1),
+            ("position[2]", p2),
+            ("normal[0]", n0),
+            ("normal[1]", n1),
+            ("normal[2]", n2),
+        ];
+        let n = match self.albedo {
+            None => same_length(&geometry)?,
+            Some(a) => {
+                let [a0, a1, a2] = a.map(<[f32]>::len);
+                let [g0, g1, g2, g3, g4, g5] = geometry;
+                same_length(&[
+                    g0,
+                    g1,
+                    g2,
+                    g3,
+                    g4,
+                    g5,
+                    ("albedo[0]", a0),
+                    ("albedo[1]", a1),
+                    ("albedo[2]", a2),
+                ])?
             }
         };
-        same("position[1]", self.position[1])?;
-        same("position[2]", self.position[2])?;
-        same("normal[0]", self.normal[0])?;
-        same("normal[1]", self.normal[1])?;
-        same("normal[2]", self.normal[2])?;
-        if let Some(a) = self.albedo {
-            same("albedo[0]", a[0])?;
-            same("albedo[1]", a[1])?;
-            same("albedo[2]", a[2])?;
-        }
         if let Some(v) = self.visibility {
             if v.len() != lights {
                 return Err(Error::VisibilityCount {
@@ -136,11 +165,52 @@ impl<'a> Surfaces<'a> {
                     found: v.len(),
                 });
             }
-            for s in v {
-                same("visibility[i]", s)?;
+            for (light, s) in v.iter().enumerate() {
+                if s.len() != n {
+                    return Err(Error::VisibilityLength {
+                        light,
+                        expected: n,
+                        found: s.len(),
+                    });
+                }
             }
         }
         Ok(n)
+    }
+
+    /// Checks that every normal is of unit length within `tolerance` (`| |N| - 1 | <=
+    /// tolerance`), for harnesses and debug builds: the kernels use normals as given (as OpenGL
+    /// does without `GL_NORMALIZE`), so a normal of length 2 quietly shades wrong (its cosines
+    /// double, and `pow` raises them above 1). A pass over the normals, which the kernels never
+    /// make themselves; it never panics. In debug builds of your own code:
+    ///
+    /// ```
+    /// # use phong::batch::Surfaces;
+    /// # let (p, n) = ([0.0f32; 2], [0.0f32, 0.6]);
+    /// # let z = [1.0f32, 0.8];
+    /// let surfaces = Surfaces::new([&p, &p, &p], [&n, &p, &z]);
+    /// debug_assert_eq!(surfaces.check_unit_normals(1e-4), Ok(()));
+    /// // For one normal (shade_point), glam has `Vec3::is_normalized`.
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NotUnitNormal`] for the first normal that is not (a NaN length included), or
+    /// [`Error::LengthMismatch`] if the normal slices differ in length.
+    pub fn check_unit_normals(&self, tolerance: f32) -> Result<(), Error> {
+        let [x, y, z] = self.normal;
+        same_length(&[
+            ("normal[0]", x.len()),
+            ("normal[1]", y.len()),
+            ("normal[2]", z.len()),
+        ])?;
+        for (index, ((&x, &y), &z)) in x.iter().zip(y).zip(z).enumerate() {
+            let length = glam::Vec3::new(x, y, z).length();
+            let unit = (length - 1.0).abs() <= tolerance; // false for a NaN length
+            if !unit {
+                return Err(Error::NotUnitNormal { index, length });
+            }
+        }
+        Ok(())
     }
 
     /// Points `start..start + len`, with `visibility` replaced by `vis` (the caller slices it).
@@ -230,6 +300,7 @@ impl Sink for Split<'_> {
     }
 }
 
+/// Checks that the output slices have the points' length `n`.
 fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Result<(), Error> {
     for (s, slice) in out.iter().zip(names) {
         if s.len() != n {
@@ -241,6 +312,27 @@ fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Resul
         }
     }
     Ok(())
+}
+
+/// The length the named slices share: the one most of them have (the first slice's on a tie),
+/// or [`Error::LengthMismatch`] naming the first slice that differs from it. The one length
+/// check of the module: a slice is blamed only when the others outvote it.
+pub(crate) fn same_length(slices: &[(&'static str, usize)]) -> Result<usize, Error> {
+    let votes = |len: usize| slices.iter().filter(|s| s.1 == len).count();
+    let mut best = slices.first().map_or(0, |s| s.1);
+    for &(_, len) in slices {
+        if votes(len) > votes(best) {
+            best = len;
+        }
+    }
+    match slices.iter().find(|s| s.1 != best) {
+        Some(&(slice, found)) => Err(Error::LengthMismatch {
+            slice,
+            expected: best,
+            found,
+        }),
+        None => Ok(best),
+    }
 }
 
 fn check(scene: &Scene, material: &Material, surfaces: &Surfaces) -> Result<usize, Error> {
@@ -409,10 +501,9 @@ fn light_kernel<L: Lane>(
     vis: Option<L>,
     sums: &mut Sums<L>,
 ) {
-    #[cfg(feature = "compact")]
-    add_light::<L, 0>(pre, light, p, vis, sums);
-    #[cfg(not(feature = "compact"))]
-    {
+    if COMPACT {
+        add_light::<L, 0>(pre, light, p, vis, sums);
+    } else {
         use crate::shade::key::*;
         macro_rules! fixed {
             ($($k:expr),*) => {
@@ -503,9 +594,9 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
 fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
     let pre = Prepared::new(scene, material);
     let mut plans = [LightPlan::OFF; CHUNK];
-    // (With the feature `compact`, every scene takes the blocked path below: one copy of the
-    // general kernel.)
-    if !cfg!(feature = "compact") && scene.lights.len() <= CHUNK {
+    // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
+    // kernel.)
+    if !COMPACT && scene.lights.len() <= CHUNK {
         let k = prepare(&pre, scene.lights, &mut plans);
         let plans = plans.get(..k).unwrap_or(&[]);
         use crate::shade::key::*;
@@ -559,26 +650,34 @@ fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: us
 /// [`Error::LengthMismatch`] (nothing written) if the three slices differ in length.
 pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<(), Error> {
     let [x, y, z] = normal;
-    let n = x.len();
-    for (slice, s) in [("normal[1]", &*y), ("normal[2]", &*z)] {
-        if s.len() != n {
-            return Err(Error::LengthMismatch {
-                slice,
-                expected: n,
-                found: s.len(),
-            });
-        }
-    }
-    let lanes = Widest::LANES;
-    for ((x, y), z) in x
-        .chunks_mut(lanes)
-        .zip(y.chunks_mut(lanes))
-        .zip(z.chunks_mut(lanes))
-    {
-        let v = Vec3x::<Widest>::load([&*x, &*y, &*z]);
-        m.transform_lanes(v).store([x, y, z]);
+    let n = same_length(&[
+        ("normal[0]", x.len()),
+        ("normal[1]", y.len()),
+        ("normal[2]", z.len()),
+    ])?;
+    // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
+    // by the chunk length): its bounds need no inlining to be proven, so no panic path is
+    // left at any opt-level.
+    let mut at = 0;
+    while at < n {
+        let v = Vec3x::<Fast>::load([tail(x, at), tail(y, at), tail(z, at)]);
+        m.transform_lanes(v)
+            .store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
+        at = at.saturating_add(<Fast as Lane>::LANES);
     }
     Ok(())
+}
+
+/// `s[at..]`, or empty.
+#[inline(always)]
+fn tail(s: &[f32], at: usize) -> &[f32] {
+    s.get(at..).unwrap_or(&[])
+}
+
+/// `s[at..]`, or empty.
+#[inline(always)]
+fn tail_mut(s: &mut [f32], at: usize) -> &mut [f32] {
+    s.get_mut(at..).unwrap_or(&mut [])
 }
 
 /// Points per task of [`par_shade`]: 4096 points are 144 KiB of input and output, about an L2's
@@ -593,6 +692,7 @@ const PAR_CHUNK: usize = 4096;
 /// # Errors
 /// As [`shade`], before any thread starts.
 #[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
 pub fn par_shade(
     scene: &Scene,
     material: &Material,

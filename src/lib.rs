@@ -66,8 +66,7 @@
 //! let (nx, ny, nz) = ([0.0, 0.0], [0.0, 0.0], [1.0, 1.0]);
 //! let mut out = [[0.0f32; 2]; 3];
 //! let surfaces = phong::batch::Surfaces::new([&px, &py, &pz], [&nx, &ny, &nz]);
-//! let [r, g, b] = &mut out;
-//! phong::batch::shade(&scene, &material, &surfaces, [r, g, b])?;
+//! phong::batch::shade(&scene, &material, &surfaces, out.each_mut().map(|c| &mut c[..]))?;
 //! assert!((out[0][0] - c.x).abs() <= 1e-5 * c.x.max(1.0));
 //! # Ok::<(), phong::Error>(())
 //! ```
@@ -114,7 +113,11 @@
 //! # Choosing a lane type
 //!
 //! [`batch::shade`] picks [`lanes::Widest`] for the build: `f32x16` on x86 (measured fastest
-//! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` elsewhere. Compile with
+//! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` on aarch64 (NEON) and on
+//! wasm32 with `simd128`, and `f32` on targets without SIMD (a Cortex-M4F, RISC-V, wasm32
+//! without `simd128`), where `wide`'s vectors would be scalar copies of every operation: more
+//! code, no speed. There `batch::shade` also keeps only its general kernel (as with the feature
+//! `compact`), and its results are bit-identical to [`shade_point`]. Compile with
 //! `-C target-cpu=native` (or the target features of your deployment) to get AVX2 or AVX-512:
 //! the crate has no run-time dispatch. [`batch::shade_lanes`] takes the lane type explicitly:
 //! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
@@ -131,7 +134,7 @@
 //! | `std` | no | `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
-//! | `compact` | no | smaller code for microcontrollers: `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower on big CPUs (`BENCHMARKS.md`). On `thumbv7em-none-eabihf`, `batch::shade` with its kernels is about 27 KB instead of 350 KB | |
+//! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |
 //! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`] (lane-wise), [`Material`], [`Light`], [`Source`], [`Spot`], [`SpotEdge`], [`Attenuation`] | |
 //!
 //! # Bad input
@@ -152,14 +155,17 @@
 //! | `l + v = 0` | [`half_vector`], the shading | `Vec3::ZERO`: no highlight |
 //! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
 //! | eye at the surface point (closer than `2⁻⁶⁰`) | the shading | `V = 0` |
-//! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice; nothing written |
+//! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice the others outvote; nothing written |
+//! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
+//! | a visibility slice of another length | `batch::*` | [`Error::VisibilityLength`] naming the light; nothing written |
 //! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
 //! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |
 //! | all-zero coefficients | the same | [`Error::ZeroAttenuation`] |
 //! | range or radius not finite and positive | [`Attenuation::for_range`], [`Attenuation::windowed`] | [`Error::OutOfRange`], [`Error::NotFinite`] |
 //! | shininess or spot exponent outside `[0, 4096]` (`pow::MAX_EXPONENT`; GL's range is `[0, 128]`) | `validate`, `batch::*` | [`Error::OutOfRange`] |
 //! | spot cutoff outside `[0°, 90°]` (`cos_cutoff` outside `[0, 1]`) | [`Spot::from_degrees`], `validate` | [`Error::OutOfRange`] (GL's 180° is `spot: None`) |
-//! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate` | [`Error::EmptySpotEdge`] |
+//! | smooth spot edge with `cos_inner <= cos_cutoff` | `validate`, [`Light::with_smooth_edge_degrees`] | [`Error::EmptySpotEdge`] |
+//! | smooth spot edge outside `[0°, 90°]` | [`Light::with_smooth_edge_degrees`] | [`Error::OutOfRange`] |
 //! | singular matrix (`|det| <= 2⁻²⁰ Π|columns|`) | [`NormalMatrix::from_mat3`] etc. | [`Error::SingularMatrix`] |
 //! | non-finite matrix, or cofactors that overflow | the same | [`Error::NonFiniteMatrix`] |
 //! | zero normal | [`NormalMatrix::transform`], [`batch::transform_normals`] | `Vec3::ZERO` |
@@ -191,7 +197,7 @@
 //! | `glLight(GL_SPOT_DIRECTION)` | `(0, 0, -1)` | [`Spot::direction`] |
 //! | `glLight(GL_SPOT_EXPONENT)` | `0` | [`Spot::exponent`] |
 //! | `glLight(GL_SPOT_CUTOFF)` | `180` | `180`: `spot: None`; `0`-`90`: [`Spot::from_degrees`] |
-//! | `glLight(GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION)` | `1, 0, 0` | [`Attenuation::unclamped`]`(k0, k1, k2)` (positional lights only, as in GL) |
+//! | `glLight(GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION)` | `1, 0, 0` | [`Attenuation::unclamped`]`(k0, k1, k2)` (positional lights only, as in GL), **not** [`Attenuation::new`], which is the lecture's form clamped to 1 |
 //! | `glMaterial(GL_AMBIENT)` | `(0.2, 0.2, 0.2)` | [`Material::ambient`] |
 //! | `glMaterial(GL_DIFFUSE)` | `(0.8, 0.8, 0.8)` | [`Material::diffuse`] |
 //! | `glMaterial(GL_AMBIENT_AND_DIFFUSE)` | | both |
@@ -205,6 +211,7 @@
 //! [`Material::GL_DEFAULT`] is GL's default material. Not modelled: alpha (GL takes it from the
 //! diffuse material), and GL's clamping of the lit color to `[0, 1]` (clamp the output yourself).
 #![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -227,6 +234,7 @@ mod scene;
 mod shade;
 mod shader;
 #[cfg(feature = "proptest")]
+#[cfg_attr(docsrs, doc(cfg(feature = "proptest")))]
 pub mod strategies;
 mod vec3;
 
@@ -244,3 +252,8 @@ pub use shade::{shade_point, shade_point_split};
 pub use shader::{MAX_PREPARED_LIGHTS, Shader};
 pub use vec3::Vec3x;
 pub use wide;
+
+/// The README's examples, compiled and run as doctests so that they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+mod readme {}

@@ -75,11 +75,11 @@ impl Prepared {
     /// (but never panicking) results.
     pub(crate) fn new(scene: &Scene, material: &Material) -> Self {
         let front = MaterialPlan::new(material, scene.specular);
-        let back_material = match (scene.two_sided, scene.back) {
+        let back_material = match (scene.two_sided, &scene.back) {
             (true, Some(b)) => b,
-            _ => *material,
+            _ => material,
         };
-        let back = MaterialPlan::new(&back_material, scene.specular);
+        let back = MaterialPlan::new(back_material, scene.specular);
         let has_back = scene.two_sided && back != front;
         let eye = match scene.viewer {
             Viewer::Local(e) => Eye::Local(e),
@@ -540,7 +540,8 @@ pub(crate) fn finish<T: Lane>(
 /// CPU (see the crate's accuracy section).
 /// Each channel lies within `2⁻¹⁹ · S` of the model evaluated exactly (in real arithmetic,
 /// from the same `f32` inputs) with every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`)
-/// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`) and every distance
+/// moved by at most `2⁻¹⁹ · max(1, |N|)` (for `N·H`, times `1 + 4/|L + V|`; for Phong's `R·V`,
+/// which is `2 (N·L)(N·V) - L·V`, `3 · 2⁻¹⁹ · max(1, |N|)²`) and every distance
 /// by at most `2⁻¹⁹` relative; `S` is the sum of the magnitudes of the terms added. That is: a
 /// few ulps of `S`, plus whatever the model itself does with a cosine a few ulps off, which
 /// only matters where it is ill-conditioned (`x^n` near `x = 1` for large `n`, near `x = 0`
