@@ -163,7 +163,11 @@ fn wide_f32x16(pts: &Points, out: &mut [Vec<f32>; 3], shininess: f32) {
         let (px, py, pz) = (ld(&pts.p[0], i), ld(&pts.p[1], i), ld(&pts.p[2], i));
         let (nx, ny, nz) = (ld(&pts.n[0], i), ld(&pts.n[1], i), ld(&pts.n[2], i));
         let (cr, cg, cb) = (ld(&pts.c[0], i), ld(&pts.c[1], i), ld(&pts.c[2], i));
-        let (vx, vy, vz) = (F::splat(EYE.x) - px, F::splat(EYE.y) - py, F::splat(EYE.z) - pz);
+        let (vx, vy, vz) = (
+            F::splat(EYE.x) - px,
+            F::splat(EYE.y) - py,
+            F::splat(EYE.z) - pz,
+        );
         let inv_v = F::splat(1.0) / (vx * vx + vy * vy + vz * vz).sqrt();
         let (vx, vy, vz) = (vx * inv_v, vy * inv_v, vz * inv_v);
         let base = F::splat(0.2 * ka);
@@ -173,12 +177,17 @@ fn wide_f32x16(pts: &Points, out: &mut [Vec<f32>; 3], shininess: f32) {
             F::splat(0.01) + base * cb,
         );
         for &(pos, col) in &LIGHTS {
-            let (dx, dy, dz) = (F::splat(pos.x) - px, F::splat(pos.y) - py, F::splat(pos.z) - pz);
+            let (dx, dy, dz) = (
+                F::splat(pos.x) - px,
+                F::splat(pos.y) - py,
+                F::splat(pos.z) - pz,
+            );
             let dist = (dx * dx + dy * dy + dz * dz).sqrt();
             let inv = F::splat(1.0) / dist;
             let (lx, ly, lz) = (dx * inv, dy * inv, dz * inv);
             let ndl = nx * lx + ny * ly + nz * lz;
-            let att = (F::splat(1.0) / (F::splat(C.0) + F::splat(C.1) * dist + F::splat(C.2) * dist * dist))
+            let att = (F::splat(1.0)
+                / (F::splat(C.0) + F::splat(C.1) * dist + F::splat(C.2) * dist * dist))
                 .min(F::splat(1.0));
             let (hx, hy, hz) = (lx + vx, ly + vy, lz + vz);
             let inv_h = F::splat(1.0) / (hx * hx + hy * hy + hz * hz).sqrt();
@@ -314,7 +323,10 @@ fn sweep(c: &mut Criterion) {
             let want = out.clone();
             wide_f32x16(&pts, &mut out, n);
             for (w, o) in want.iter().flatten().zip(out.iter().flatten()) {
-                assert!((w - o).abs() <= 1e-3 * w.abs().max(1.0), "hand kernel: {o} vs {w}");
+                assert!(
+                    (w - o).abs() <= 1e-3 * w.abs().max(1.0),
+                    "hand kernel: {o} vs {w}"
+                );
             }
         }
         let mut g = c.benchmark_group(format!("sweep/16k/n={n}"));

@@ -68,7 +68,12 @@ impl Spot {
     pub fn validate(&self) -> Result<(), Error> {
         direction(self.direction, Param::new("spot.direction"))?;
         in_range(self.cos_cutoff, 0.0, 1.0, Param::new("spot.cos_cutoff"))?;
-        in_range(self.exponent, 0.0, crate::pow::MAX_EXPONENT, Param::new("spot.exponent"))?;
+        in_range(
+            self.exponent,
+            0.0,
+            crate::pow::MAX_EXPONENT,
+            Param::new("spot.exponent"),
+        )?;
         Ok(())
     }
 }

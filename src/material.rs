@@ -62,7 +62,12 @@ impl Material {
         finite3(self.ambient, Param::new(names[1]))?;
         finite3(self.diffuse, Param::new(names[2]))?;
         finite3(self.specular, Param::new(names[3]))?;
-        in_range(self.shininess, 0.0, crate::pow::MAX_EXPONENT, Param::new(names[4]))?;
+        in_range(
+            self.shininess,
+            0.0,
+            crate::pow::MAX_EXPONENT,
+            Param::new(names[4]),
+        )?;
         Ok(())
     }
 }

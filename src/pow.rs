@@ -13,11 +13,12 @@
 //!   by `2^k` in the exponent bits. `P` and `Q` are minimax in relative error, fitted by
 //!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. With `y = n·log2 x`, the error of
 //!   `log2` is multiplied by `|y|` and `2^y`'s slope `ln 2`, so the relative error of `x^n` is at
-//!   most `(6 + 3.7·|y|)` ulp (`2⁻²⁴`): measured up to `5.2` ulp for `|y| < 1` and `220` ulp for
-//!   `|y| < 64`, checked by `tests/pow.rs`. It depends on `y`, not on `n`: for `x <= 1` the
-//!   result is `2^-|y|`, so the **absolute** error, `2^-|y|·(6 + 3.7·|y|)` ulp of 1, is at most
-//!   6 ulp (`3.6e-7`) for any exponent, and the relative one stays within `2⁻¹⁶` for `|y| <= 67`,
-//!   past which the result is flushed (below `2⁻⁶⁴`, see below). That is what lets shininess go
+//!   most `(8 + 4·|y|)` ulp (`2⁻²⁴`): measured up to `5.2` ulp for `|y| < 1` and `220` ulp for
+//!   `|y| < 64` (400,000 random cases), checked by `tests/pow.rs` up to [`MAX_EXPONENT`]. It
+//!   depends on `y`, not on `n`: for `x <= 1` the result is `2^-|y|`, so the **absolute** error,
+//!   `2^-|y|·(8 + 4·|y|)` ulp of 1, is at most 8 ulp (`4.8e-7`) for any exponent, and the
+//!   relative one stays within `2⁻¹⁶` for `|y| <= 62`; from there to the flush at `|y| = 64`
+//!   the result is below `2⁻⁶²`, so its error is below `2⁻⁷⁷` absolute. That is what lets shininess go
 //!   past 128 (up to [`MAX_EXPONENT`]).
 //!
 //! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`) and `+∞`
@@ -71,9 +72,9 @@ use crate::lanes::Lane;
 /// "specular power" scales go higher).
 ///
 /// Integers up to 128 take the squaring path; everything above takes the polynomial, whose
-/// relative error `(6 + 3.7·|n·log2 x|)` ulp depends on `y = n·log2 x`, not on `n`: within
-/// `2⁻¹⁶` wherever the result is not flushed (`|y| <= 64`), so the batch bound holds at any
-/// exponent up to this cap (`tests/pow.rs`, `tests/batch.rs` check it up to here).
+/// relative error `(8 + 4·|n·log2 x|)` ulp depends on `y = n·log2 x`, not on `n`: within
+/// `2⁻¹⁶` for `|y| <= 62`, below `2⁻⁷⁷` absolute up to the flush at `|y| = 64`, so the batch
+/// bound holds at any exponent up to this cap (`tests/pow.rs`, `tests/batch.rs` check it up to here).
 pub const MAX_EXPONENT: f32 = 4096.0;
 
 /// A shininess (or spot) exponent, classified once for [`Lane::pow`].

@@ -471,7 +471,7 @@ fn new_parameters_are_validated() {
         Err(Error::ZeroVector(p("spot.direction")))
     );
     assert!(matches!(
-        Spot::from_degrees(Vec3::Z, 10.0, 129.0),
+        Spot::from_degrees(Vec3::Z, 10.0, 4097.0),
         Err(Error::OutOfRange { .. })
     ));
     let l = point_light(Vec3::ZERO)

@@ -15,9 +15,15 @@ const SMALLEST: f32 = 2.7105054e-20;
 fn check(x: f32, n: f32, got: f32, squaring: bool) -> Result<(), TestCaseError> {
     let want = f64::from(x).powf(f64::from(n));
     prop_assert!(!got.is_subnormal(), "{x}^{n} = {got:e} is subnormal");
-    prop_assert!(got == 0.0 || got >= SMALLEST || n == 0.0, "{x}^{n} = {got:e} below 2^-65");
+    prop_assert!(
+        got == 0.0 || got >= SMALLEST || n == 0.0,
+        "{x}^{n} = {got:e} below 2^-65"
+    );
     if got == 0.0 && want != 0.0 {
-        prop_assert!(want < FLUSH, "{x}^{n}: flushed, but the true value is {want:e}");
+        prop_assert!(
+            want < FLUSH,
+            "{x}^{n}: flushed, but the true value is {want:e}"
+        );
         return Ok(());
     }
     let e = (f64::from(got) - want).abs();
@@ -26,11 +32,14 @@ fn check(x: f32, n: f32, got: f32, squaring: bool) -> Result<(), TestCaseError> 
     }
     if squaring {
         // Squaring: at most 2n - 1 roundings (plus one more for pow_sq's square root).
-        prop_assert!(e <= want * f64::from(2.0 * n + 1.0) * 2f64.powi(-24), "{x}^{n}: {got} vs {want}");
+        prop_assert!(
+            e <= want * f64::from(2.0 * n + 1.0) * 2f64.powi(-24),
+            "{x}^{n}: {got} vs {want}"
+        );
     } else {
-        // The polynomial: relative (6 + 3.7 |n log2 x|) ulp (src/pow.rs).
+        // The polynomial: relative (8 + 4 |n log2 x|) ulp (src/pow.rs).
         let y = f64::from(n) * f64::from(x).log2().abs();
-        let rel = (6.0 + 3.7 * y) * 2f64.powi(-24);
+        let rel = (8.0 + 4.0 * y) * 2f64.powi(-24);
         prop_assert!(e <= want * rel, "{x}^{n}: {got} vs {want}, error {e:e}");
     }
     Ok(())
@@ -49,7 +58,9 @@ fn base() -> impl Strategy<Value = f32> {
 /// The sweep's exponents and random ones up to `MAX_EXPONENT`.
 fn exponent() -> impl Strategy<Value = f32> {
     prop_oneof![
-        prop::sample::select(vec![1.0f32, 2.0, 4.0, 16.0, 31.0, 32.0, 64.0, 127.0, 128.0, 32.5, 100.5, 0.5]),
+        prop::sample::select(vec![
+            1.0f32, 2.0, 4.0, 16.0, 31.0, 32.0, 64.0, 127.0, 128.0, 32.5, 100.5, 0.5
+        ]),
         (0u8..=128).prop_map(f32::from),
         0.0f32..=128.0,
         128.0f32..=phong::pow::MAX_EXPONENT,

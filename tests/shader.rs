@@ -56,15 +56,24 @@ fn shader_errors() {
         shininess: f32::NAN,
         ..Material::GL_DEFAULT
     };
-    assert!(matches!(Shader::new(&scene, &bad), Err(Error::NotFinite { .. })));
+    assert!(matches!(
+        Shader::new(&scene, &bad),
+        Err(Error::NotFinite { .. })
+    ));
     let too_shiny = Material {
         shininess: phong::pow::MAX_EXPONENT * 1.5,
         ..Material::GL_DEFAULT
     };
-    assert!(matches!(Shader::new(&scene, &too_shiny), Err(Error::OutOfRange { .. })));
+    assert!(matches!(
+        Shader::new(&scene, &too_shiny),
+        Err(Error::OutOfRange { .. })
+    ));
     let shader = Shader::new(&scene, &Material::GL_DEFAULT).unwrap();
     assert_eq!(
         shader.shade_visible(Vec3::ZERO, Vec3::Z, Vec3::ONE, &[1.0]),
-        Err(Error::VisibilityCount { expected: 2, found: 1 })
+        Err(Error::VisibilityCount {
+            expected: 2,
+            found: 1
+        })
     );
 }

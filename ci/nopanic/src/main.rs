@@ -167,6 +167,12 @@ fn size_probe() {
             black_box(&mut z[..]),
         );
         sink(batch::shade(&scene, &m, &surf, [&mut *x, &mut *y, &mut *z]));
+        if let Ok(sh) = phong::Shader::new(&scene, &m) {
+            let (p, q, a) = (v(0.1, 0.2, 0.3), v(0.0, 0.0, 1.0), v(1.0, 1.0, 1.0));
+            sink(sh.shade(p, q, a));
+            sink(sh.shade_split(p, q, a));
+            sink(sh.shade_visible(p, q, a, black_box(&data[0][..3])));
+        }
         if let Ok(nm) = NormalMatrix::from_mat3(mat) {
             sink(nm.transform(v(0.0, 1.0, 0.0)));
             sink(batch::transform_normals(&nm, [x, y, z]));
