@@ -113,7 +113,9 @@ impl Exponent {
             None
         };
         let (floor, floor_sq) = if n > 0.0 {
-            (libm::exp2f(-64.0 / n), libm::exp2f(-128.0 / n))
+            // `powf`, not `exp2f`: the scalar path links `powf` anyway (8 KiB budget on a
+            // Cortex-M4 for `shade_point`, `ci/nopanic.sh`).
+            (libm::powf(2.0, -64.0 / n), libm::powf(2.0, -128.0 / n))
         } else {
             (0.0, 0.0)
         };
