@@ -61,6 +61,26 @@ pub(crate) mod sealed {
         /// factor, their product) that is either 0 or at least `2⁻³²` keeps every product the
         /// kernels form with it in the normal range (see the subnormal notes of `crate::pow`).
         fn flush_weight(self) -> Self;
+
+        /// Lanes from `src[at..at + LANES]`, or all zeros if that is out of range: the load of a
+        /// full lane group, with no partial path.
+        fn load_full(src: &[f32], at: usize) -> Self;
+
+        /// Writes the lanes to `dst[at..at + LANES]`, or nothing if that is out of range.
+        fn store_full(self, dst: &mut [f32], at: usize);
+
+        /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
+        /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
+        /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
+        fn split_exponent(self) -> (Self, Self);
+
+        /// `split_exponent` for normal `x` only (cheaper): a subnormal or zero `x` gives
+        /// `e = -127` and some `t` in `[0, 1)`.
+        fn split_exponent_normal(self) -> (Self, Self);
+
+        /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
+        /// `crate::pow`): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
+        fn exp2_from_shifted(self) -> Self;
     }
 }
 
@@ -98,13 +118,6 @@ pub trait Lane:
 
     /// Writes the lanes to the first `min(LANES, dst.len())` values of `dst`. Never writes past `dst`.
     fn store(self, dst: &mut [f32]);
-
-    /// Lanes from `src[at..at + LANES]`, or all zeros if that is out of range: the load of a
-    /// full lane group, with no partial path.
-    fn load_full(src: &[f32], at: usize) -> Self;
-
-    /// Writes the lanes to `dst[at..at + LANES]`, or nothing if that is out of range.
-    fn store_full(self, dst: &mut [f32], at: usize);
 
     /// Lane `i` (`0.0` if `i >= LANES`).
     fn lane(self, i: usize) -> f32;
@@ -157,19 +170,6 @@ pub trait Lane:
     ///
     /// `f32` evaluates `libm::powf(y, n/2)`; the SIMD types [`crate::pow::pow_sq`].
     fn pow_sq(self, n: &Exponent) -> Self;
-
-    /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
-    /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
-    /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
-    fn split_exponent(self) -> (Self, Self);
-
-    /// [`Lane::split_exponent`] for normal `x` only (cheaper): a subnormal or zero `x` gives
-    /// `e = -127` and some `t` in `[0, 1)`.
-    fn split_exponent_normal(self) -> (Self, Self);
-
-    /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
-    /// [`crate::pow`]): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
-    fn exp2_from_shifted(self) -> Self;
 }
 
 impl sealed::Sealed for f32 {
@@ -180,6 +180,38 @@ impl sealed::Sealed for f32 {
     #[inline(always)]
     fn flush_weight(self) -> Self {
         self
+    }
+    #[inline(always)]
+    fn load_full(src: &[f32], at: usize) -> Self {
+        src.get(at).copied().unwrap_or(0.0)
+    }
+    #[inline(always)]
+    fn store_full(self, dst: &mut [f32], at: usize) {
+        if let Some(d) = dst.get_mut(at) {
+            *d = self;
+        }
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        let small = self < f32::MIN_POSITIVE;
+        let x = if small { self * TWO_23 } else { self };
+        let i = x.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
+        let e = i >> 23;
+        let m = f32::from_bits(x.to_bits().wrapping_sub((e << 23) as u32));
+        let e = e as f32 - if small { 23.0 } else { 0.0 };
+        (m - 1.0, e)
+    }
+    #[inline(always)]
+    fn split_exponent_normal(self) -> (Self, Self) {
+        let i = self.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
+        let e = i >> 23;
+        let m = f32::from_bits(self.to_bits().wrapping_sub((e << 23) as u32));
+        (m - 1.0, e as f32)
+    }
+    #[inline(always)]
+    fn exp2_from_shifted(self) -> Self {
+        let k = self.to_bits().wrapping_sub(SHIFT_BITS) as i32;
+        f32::from_bits(((k + 127) as u32) << 23)
     }
 }
 
@@ -202,16 +234,6 @@ impl Lane for f32 {
     #[inline(always)]
     fn store(self, dst: &mut [f32]) {
         if let Some(d) = dst.first_mut() {
-            *d = self;
-        }
-    }
-    #[inline(always)]
-    fn load_full(src: &[f32], at: usize) -> Self {
-        src.get(at).copied().unwrap_or(0.0)
-    }
-    #[inline(always)]
-    fn store_full(self, dst: &mut [f32], at: usize) {
-        if let Some(d) = dst.get_mut(at) {
             *d = self;
         }
     }
@@ -283,28 +305,6 @@ impl Lane for f32 {
     fn pow_sq(self, n: &Exponent) -> Self {
         libm::powf(self, n.half())
     }
-    #[inline(always)]
-    fn split_exponent(self) -> (Self, Self) {
-        let small = self < f32::MIN_POSITIVE;
-        let x = if small { self * TWO_23 } else { self };
-        let i = x.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
-        let e = i >> 23;
-        let m = f32::from_bits(x.to_bits().wrapping_sub((e << 23) as u32));
-        let e = e as f32 - if small { 23.0 } else { 0.0 };
-        (m - 1.0, e)
-    }
-    #[inline(always)]
-    fn split_exponent_normal(self) -> (Self, Self) {
-        let i = self.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
-        let e = i >> 23;
-        let m = f32::from_bits(self.to_bits().wrapping_sub((e << 23) as u32));
-        (m - 1.0, e as f32)
-    }
-    #[inline(always)]
-    fn exp2_from_shifted(self) -> Self {
-        let k = self.to_bits().wrapping_sub(SHIFT_BITS) as i32;
-        f32::from_bits(((k + 127) as u32) << 23)
-    }
 }
 
 /// `2^23`, to lift subnormals into the normal range.
@@ -325,6 +325,46 @@ macro_rules! wide_lane {
             fn flush_weight(self) -> Self {
                 let tiny = wide::$t::splat(TINY_WEIGHT).simd_gt(wide::$t::abs(self));
                 tiny.select(wide::$t::splat(0.0), self)
+            }
+            #[inline(always)]
+            fn load_full(src: &[f32], at: usize) -> Self {
+                match src.get(at..).and_then(<[f32]>::first_chunk::<$n>) {
+                    Some(a) => wide::$t::from(*a),
+                    None => wide::$t::splat(0.0),
+                }
+            }
+            #[inline(always)]
+            fn store_full(self, dst: &mut [f32], at: usize) {
+                if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<$n>) {
+                    *d = self.to_array();
+                }
+            }
+            #[inline(always)]
+            fn split_exponent(self) -> (Self, Self) {
+                let small = self.simd_lt(wide::$t::splat(f32::MIN_POSITIVE));
+                let x = small.select(self * wide::$t::splat(TWO_23), self);
+                let bits: wide::$i = x.to_bits().cast_signed();
+                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
+                let e: wide::$i = i >> 23_u32;
+                let shifted: wide::$i = e << 23_u32;
+                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
+                let e = e.round_float() - (small & wide::$t::splat(23.0));
+                (m - wide::$t::splat(1.0), e)
+            }
+            #[inline(always)]
+            fn split_exponent_normal(self) -> (Self, Self) {
+                let bits: wide::$i = self.to_bits().cast_signed();
+                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
+                let e: wide::$i = i >> 23_u32;
+                let shifted: wide::$i = e << 23_u32;
+                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
+                (m - wide::$t::splat(1.0), e.round_float())
+            }
+            #[inline(always)]
+            fn exp2_from_shifted(self) -> Self {
+                let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
+                let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
+                wide::$t::from_bits(biased.cast_unsigned())
             }
         }
 
@@ -358,19 +398,6 @@ macro_rules! wide_lane {
                             *d = s;
                         }
                     }
-                }
-            }
-            #[inline(always)]
-            fn load_full(src: &[f32], at: usize) -> Self {
-                match src.get(at..).and_then(<[f32]>::first_chunk::<$n>) {
-                    Some(a) => wide::$t::from(*a),
-                    None => wide::$t::splat(0.0),
-                }
-            }
-            #[inline(always)]
-            fn store_full(self, dst: &mut [f32], at: usize) {
-                if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<$n>) {
-                    *d = self.to_array();
                 }
             }
             #[inline(always)]
@@ -445,33 +472,6 @@ macro_rules! wide_lane {
             #[inline(always)]
             fn pow_sq(self, n: &Exponent) -> Self {
                 crate::pow::pow_sq(self, n)
-            }
-            #[inline(always)]
-            fn split_exponent(self) -> (Self, Self) {
-                let small = self.simd_lt(wide::$t::splat(f32::MIN_POSITIVE));
-                let x = small.select(self * wide::$t::splat(TWO_23), self);
-                let bits: wide::$i = x.to_bits().cast_signed();
-                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
-                let e: wide::$i = i >> 23_u32;
-                let shifted: wide::$i = e << 23_u32;
-                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
-                let e = e.round_float() - (small & wide::$t::splat(23.0));
-                (m - wide::$t::splat(1.0), e)
-            }
-            #[inline(always)]
-            fn split_exponent_normal(self) -> (Self, Self) {
-                let bits: wide::$i = self.to_bits().cast_signed();
-                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
-                let e: wide::$i = i >> 23_u32;
-                let shifted: wide::$i = e << 23_u32;
-                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
-                (m - wide::$t::splat(1.0), e.round_float())
-            }
-            #[inline(always)]
-            fn exp2_from_shifted(self) -> Self {
-                let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
-                let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
-                wide::$t::from_bits(biased.cast_unsigned())
             }
         }
     };

@@ -368,12 +368,11 @@ fn lanes<L: Lane>() {
     let buf = black_box([0.5f32; 32]);
     let src: &[f32] = black_box(&buf[..]);
     let a = L::load(src);
-    let b = L::load_full(src, black_box(3));
+    let b = L::load(src.get(3..).unwrap_or(&[]));
     let c = L::splat(f(0.25));
     let mut out = [0.0f32; 32];
     let dst: &mut [f32] = black_box(&mut out[..]);
     a.store(dst);
-    b.store_full(dst, black_box(5));
     sink(a.lane(black_box(2)));
     sink(a.mul_add(b, c));
     sink((a.max(b), a.min(b), a.sqrt()));
@@ -383,8 +382,6 @@ fn lanes<L: Lane>() {
     let e = Exponent::new(f(7.0));
     let g = Exponent::new(f(7.3));
     sink((a.pow(&e), a.pow_sq(&g)));
-    sink((a.split_exponent(), a.split_exponent_normal()));
-    sink(L::splat(f(1.26e7)).exp2_from_shifted());
     sink((
         pow::pow(a, &e),
         pow::pow(a, &g),
@@ -397,13 +394,7 @@ fn lanes<L: Lane>() {
     let s = Vec3x::<L>::splat(v(0.0, 0.0, 1.0));
     sink((p.dot(q), p.length_squared(), p.scale(a), p.scale_add(b, q)));
     sink((p.mul_elem(q), p.mul_elem_add(q, s), Vec3x::select(m, p, q)));
-    sink((
-        p.normalize_robust(),
-        p + q,
-        p - q,
-        -p,
-        p * a,
-    ));
+    sink((p.normalize_robust(), p + q, p - q, -p, p * a));
     sink((
         p.lane(black_box(1)),
         Vec3x::reflect(p, s),
@@ -540,7 +531,12 @@ fn encoding() {
     for tone in black_box([ToneMap::None, ToneMap::Reinhard, ToneMap::AcesFitted]) {
         sink(encode::srgb8(c, black_box(&mut bytes[..])));
         sink(encode::srgb8_with(c, tone, black_box(&mut bytes[..])));
-        sink(encode::rgba8([c, c, c], 255, tone, black_box(&mut rgba[..])));
+        sink(encode::rgba8(
+            [c, c, c],
+            255,
+            tone,
+            black_box(&mut rgba[..]),
+        ));
         sink(encode::xrgb8888([c, c, c], tone, black_box(&mut words[..])));
     }
     sink(encode::srgb8_of(f(0.5)));
