@@ -505,7 +505,7 @@ fn light_kernel<L: Lane>(
     if COMPACT {
         add_light::<L, 0>(pre, light, p, vis, sums);
     } else {
-        use crate::shade::key::*;
+        use crate::shade::{flags::*, key::*};
         macro_rules! fixed {
             ($($k:expr),*) => {
                 match light.key {
@@ -600,7 +600,7 @@ fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: us
     if !COMPACT && scene.lights.len() <= CHUNK {
         let k = prepare(&pre, scene.lights, &mut plans);
         let plans = plans.get(..k).unwrap_or(&[]);
-        use crate::shade::key::*;
+        use crate::shade::{flags::*, key::*};
         // One kind of light, no visibility, one exponent: a kernel with every test resolved.
         let uniform = plans
             .first()

@@ -234,6 +234,7 @@ mod light;
 mod material;
 mod normal;
 pub mod pow;
+mod prepare;
 mod scene;
 mod shade;
 mod shader;

@@ -1,251 +1,26 @@
 //! The aggregate illumination model, written once for every lane type.
 //!
 //! [`shade_point`] is this code at `T = f32`; [`crate::batch`] runs it at `T = f32x4/8/16`. The
-//! parameters are prepared once into plain scalar plans ([`Prepared`], [`LightPlan`]) that every
-//! path shares, so the scalar and SIMD paths see identical numbers and make identical decisions.
-
-use core::f32::consts::PI;
+//! parameters are prepared once ([`crate::prepare`]) into plain scalar plans that every path
+//! shares, so the scalar and SIMD paths see identical numbers and make identical decisions.
 
 use glam::Vec3;
 
-use crate::attenuation::Kind;
-use crate::geometry::normalize_robust;
 use crate::lanes::Lane;
-use crate::light::{Light, Source, SpotEdge};
 use crate::material::Material;
-use crate::pow::Exponent;
-use crate::scene::{Scene, Specular, Viewer};
+pub(crate) use crate::prepare::{Eye, LightPlan, Prepared, flags, has, key};
+use crate::scene::Scene;
 use crate::vec3::Vec3x;
-
-/// A material ready to shade with.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct MaterialPlan {
-    emissive: Vec3,
-    ambient: Vec3,
-    diffuse: Vec3,
-    /// `material.specular`, times the energy normalization if the model has one.
-    specular: Vec3,
-    exponent: Exponent,
-}
-
-impl MaterialPlan {
-    fn new(m: &Material, model: Specular) -> Self {
-        let norm = match model {
-            Specular::NormalizedBlinnPhong => (m.shininess + 8.0) / (8.0 * PI),
-            Specular::BlinnPhong | Specular::Phong => 1.0,
-        };
-        MaterialPlan {
-            emissive: m.emissive,
-            ambient: m.ambient,
-            diffuse: m.diffuse,
-            specular: m.specular * norm,
-            exponent: Exponent::new(m.shininess),
-        }
-    }
-}
-
-/// The viewer, prepared.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Eye {
-    /// The eye position.
-    Local(Vec3),
-    /// The unit direction toward the viewer.
-    Infinite(Vec3),
-}
-
-/// A scene and material ready to shade with (everything but the lights).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Prepared {
-    front: MaterialPlan,
-    back: MaterialPlan,
-    /// Two-sided with a back material that differs from the front one.
-    has_back: bool,
-    /// ... and whose shininess differs, so back faces need their own `pow`.
-    pub(crate) back_exponent: bool,
-    two_sided: bool,
-    global: Vec3,
-    eye: Eye,
-    phong: bool,
-    /// Some material has a nonzero specular color.
-    specular_on: bool,
-}
-
-impl Prepared {
-    /// Prepares `scene` and `material`. Does not validate: invalid parameters give unspecified
-    /// (but never panicking) results.
-    pub(crate) fn new(scene: &Scene, material: &Material) -> Self {
-        let front = MaterialPlan::new(material, scene.specular);
-        let back_material = match (scene.two_sided, &scene.back) {
-            (true, Some(b)) => b,
-            _ => material,
-        };
-        let back = MaterialPlan::new(back_material, scene.specular);
-        let has_back = scene.two_sided && back != front;
-        let eye = match scene.viewer {
-            Viewer::Local(e) => Eye::Local(e),
-            Viewer::Infinite(v) => Eye::Infinite(normalize_robust(v).unwrap_or(Vec3::ZERO)),
-        };
-        Prepared {
-            front,
-            back,
-            has_back,
-            back_exponent: has_back && back.exponent != front.exponent,
-            two_sided: scene.two_sided,
-            global: scene.ambient,
-            eye,
-            phong: scene.specular == Specular::Phong,
-            specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
-        }
-    }
-}
-
-/// What a light needs from the model, as bits: the light's kernel key. A kernel instantiated
-/// with [`key::FIXED`] and a light's key has every test on these bits resolved at compile time;
-/// with `0` it tests them at run time. Same arithmetic either way.
-pub(crate) mod key {
-    /// A point light (else directional).
-    pub(crate) const POINT: u32 = 1 << 0;
-    /// Polynomial attenuation (point lights).
-    pub(crate) const ATT_POLY: u32 = 1 << 1;
-    /// Windowed attenuation (point lights).
-    pub(crate) const ATT_WINDOW: u32 = 1 << 2;
-    /// A spot cone (point lights: a directional light's cone factor is a constant, folded into
-    /// its colors).
-    pub(crate) const CONE: u32 = 1 << 3;
-    /// ... with a smooth edge.
-    pub(crate) const SMOOTH: u32 = 1 << 4;
-    /// A per-light ambient term.
-    pub(crate) const AMBIENT: u32 = 1 << 5;
-    /// A specular term (light and material specular colors nonzero).
-    pub(crate) const SPECULAR: u32 = 1 << 6;
-    /// Phong's `R·V` (else Blinn-Phong's `N·H`).
-    pub(crate) const PHONG: u32 = 1 << 7;
-    /// A constant `H` (directional light, infinite viewer, Blinn-Phong).
-    pub(crate) const HALF: u32 = 1 << 8;
-    /// Contributes nothing.
-    pub(crate) const OFF: u32 = 1 << 9;
-    /// On a kernel's `K`: visibility may be given (else the kernel ignores it).
-    pub(crate) const VIS: u32 = 1 << 10;
-    /// On a kernel's `K`: back faces may have their own exponent (else the kernel assumes not).
-    pub(crate) const BACK: u32 = 1 << 11;
-    /// On a kernel's `K`: the other bits are fixed.
-    pub(crate) const FIXED: u32 = 1 << 31;
-}
-
-/// A light ready to shade with: plain fields, of which the light's [`key`] says which count.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct LightPlan {
-    pub(crate) key: u32,
-    /// A point light's position, or a directional light's unit `L`.
-    at: Vec3,
-    /// The constant unit `H` (with [`key::HALF`]).
-    h: Vec3,
-    /// Polynomial coefficients `c1, c2, c3` and the clamp; or `1/radius` first.
-    att: [f32; 4],
-    /// The spot's unit axis `S`, `cos_cutoff` and `1 / (cos_inner - cos_cutoff)`.
-    cone: (Vec3, f32, f32),
-    cone_exponent: Exponent,
-    ambient: Vec3,
-    diffuse: Vec3,
-    specular: Vec3,
-}
-
-impl LightPlan {
-    /// A light that contributes nothing (fills unused plan slots).
-    pub(crate) const OFF: LightPlan = LightPlan {
-        key: key::OFF,
-        at: Vec3::ZERO,
-        h: Vec3::ZERO,
-        att: [1.0, 0.0, 0.0, 1.0],
-        cone: (Vec3::ZERO, 0.0, 0.0),
-        cone_exponent: Exponent::ZERO,
-        ambient: Vec3::ZERO,
-        diffuse: Vec3::ZERO,
-        specular: Vec3::ZERO,
-    };
-
-    /// Prepares `light` for `pre`. Does not validate.
-    pub(crate) fn new(light: &Light, pre: &Prepared) -> Self {
-        let mut p = LightPlan {
-            ambient: light.ambient,
-            diffuse: light.diffuse,
-            specular: light.specular,
-            key: 0,
-            ..LightPlan::OFF
-        };
-        let mut k = 0;
-        if let Some(spot) = light.spot {
-            let inv_width = match light.spot_edge {
-                SpotEdge::Hard => 0.0,
-                SpotEdge::Smooth { cos_inner } => {
-                    k |= key::SMOOTH;
-                    1.0 / (cos_inner - spot.cos_cutoff)
-                }
-            };
-            let s = normalize_robust(spot.direction).unwrap_or(Vec3::ZERO);
-            p.cone = (s, spot.cos_cutoff, inv_width);
-            p.cone_exponent = Exponent::new(spot.exponent);
-            k |= key::CONE;
-        }
-        match light.source {
-            Source::Point(pos) => {
-                k |= key::POINT;
-                p.at = pos;
-                match light.attenuation.kind() {
-                    Kind::None => {}
-                    Kind::Polynomial { c, max } => {
-                        k |= key::ATT_POLY;
-                        p.att = [c[0], c[1], c[2], max];
-                    }
-                    Kind::Windowed { inv_radius, .. } => {
-                        k |= key::ATT_WINDOW;
-                        p.att = [inv_radius, 0.0, 0.0, 0.0];
-                    }
-                }
-            }
-            Source::Directional(d) => {
-                let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
-                p.at = l;
-                if let (Eye::Infinite(v), false) = (pre.eye, pre.phong) {
-                    p.h = crate::half_vector(l, v);
-                    k |= key::HALF;
-                }
-                // -L·S is the same everywhere: fold the spot factor into the colors.
-                if k & key::CONE != 0 {
-                    let f = cone_factor(&p, k, -l.dot(p.cone.0));
-                    p.ambient *= f;
-                    p.diffuse *= f;
-                    p.specular *= f;
-                    k &= !(key::CONE | key::SMOOTH);
-                }
-            }
-        }
-        if p.ambient != Vec3::ZERO {
-            k |= key::AMBIENT;
-        }
-        if pre.specular_on && p.specular != Vec3::ZERO {
-            k |= key::SPECULAR;
-            if pre.phong {
-                k |= key::PHONG;
-            }
-        }
-        if p.ambient == Vec3::ZERO && p.diffuse == Vec3::ZERO && p.specular == Vec3::ZERO {
-            k = key::OFF;
-        }
-        p.key = k;
-        p
-    }
-}
 
 /// The spot factor for `c = -L·S`: `max(c, 0)^e` inside the cone (`c >= cos_cutoff`, the edge
 /// inside), 0 outside; times `smoothstep(cos_cutoff, cos_inner, c)` for a smooth edge.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn cone_factor<T: Lane>(p: &LightPlan, k: u32, c: T) -> T {
+pub(crate) fn cone_factor<T: Lane>(p: &LightPlan, k: u32, c: T) -> T {
     let zero = T::splat(0.0);
     let (_, cos_cutoff, inv_width) = p.cone;
     let f = c.max(zero).pow(&p.cone_exponent);
-    if k & key::SMOOTH == 0 {
+    if !has(k, key::SMOOTH) {
         T::select(c.ge(T::splat(cos_cutoff)), f, zero)
     } else {
         let t = ((c - T::splat(cos_cutoff)) * T::splat(inv_width)).max(zero);
@@ -339,7 +114,7 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 /// Highlights must be added in light order (the sums are then the same, bit for bit, as with
 /// [`add_light`]).
 ///
-/// `K` is `0` (test the light's key at run time) or [`key::FIXED`] plus the light's key (tests
+/// `K` is `0` (test the light's key at run time) or [`flags::FIXED`] plus the light's key (tests
 /// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
@@ -349,14 +124,14 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     vis: Option<T>,
     sums: &mut Sums<T>,
 ) -> Option<Highlight<T>> {
-    let k = if K & key::FIXED != 0 { K } else { light.key };
-    if k & key::OFF != 0 {
+    let k = if has(K, flags::FIXED) { K } else { light.key };
+    if has(k, key::OFF) {
         return None;
     }
     let zero = T::splat(0.0);
-    let spec = k & key::SPECULAR != 0;
-    let phong = k & key::PHONG != 0;
-    let (lit, ndl, w, y) = if k & key::POINT != 0 {
+    let spec = has(k, key::SPECULAR);
+    let phong = has(k, key::PHONG);
+    let (lit, ndl, w, y) = if has(k, key::POINT) {
         let d = Vec3x::splat(light.at) - at.p;
         let d2 = d.length_squared();
         let dist = d2.sqrt();
@@ -368,14 +143,14 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         let [c1, c2, c3, max] = light.att;
         // Every weight is flushed below 2⁻³² on SIMD lanes (`flush_weight`, the identity for
         // `f32`): far from a light, at a cone's edge, so no product below is subnormal.
-        let mut w = if k & key::ATT_POLY != 0 {
+        let mut w = if has(k, key::ATT_POLY) {
             crate::attenuation::polynomial([c1, c2, c3], max, dist).flush_weight()
-        } else if k & key::ATT_WINDOW != 0 {
+        } else if has(k, key::ATT_WINDOW) {
             crate::attenuation::windowed(c1, dist).flush_weight()
         } else {
             T::splat(1.0)
         };
-        if k & key::CONE != 0 {
+        if has(k, key::CONE) {
             let c = cone_factor(light, k, -d.dot(Vec3x::splat(light.cone.0)) * inv);
             w = (w * c.flush_weight()).flush_weight();
         }
@@ -398,18 +173,18 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
             zero
         } else if phong {
             squared(phong_cos(at, l, ndl))
-        } else if k & key::HALF != 0 {
+        } else if has(k, key::HALF) {
             squared(at.n.dot(Vec3x::splat(light.h)))
         } else {
             blinn_sq(ndl + at.ndv, (l + at.v).length_squared(), at.n2)
         };
         (ndl.gt(zero), ndl, T::splat(1.0), y)
     };
-    if k & key::AMBIENT != 0 {
+    if has(k, key::AMBIENT) {
         sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
     }
     let wv = match vis {
-        Some(v) if K & key::FIXED == 0 || K & key::VIS != 0 => (w * v).flush_weight(),
+        Some(v) if !has(K, flags::FIXED) || has(K, flags::VIS) => (w * v).flush_weight(),
         _ => w,
     };
     let diffuse = T::select(lit, ndl, zero);
@@ -448,7 +223,7 @@ pub(crate) fn add_highlight<T: Lane, const K: u32>(
     sums: &mut Sums<T>,
 ) {
     let mut s = h.y.pow_sq(&pre.front.exponent);
-    if (K & key::FIXED == 0 || K & key::BACK != 0) && pre.back_exponent {
+    if (!has(K, flags::FIXED) || has(K, flags::BACK)) && pre.back_exponent {
         s = T::select(at.back, h.y.pow_sq(&pre.back.exponent), s);
     }
     sums.specular = Vec3x::splat(h.color).scale_add(h.weight * s, sums.specular);

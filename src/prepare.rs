@@ -1,0 +1,245 @@
+//! The preparation: a scene, a material and each light turned once into the plain scalar plans
+//! ([`Prepared`], [`LightPlan`]) that every path shares, and the light's kernel key that says
+//! which of the model's terms it needs ([`key`], [`flags`]). [`crate::shade`] has the terms.
+
+use core::f32::consts::PI;
+
+use glam::Vec3;
+
+use crate::attenuation::Kind;
+use crate::geometry::normalize_robust;
+use crate::light::{Light, Source, SpotEdge};
+use crate::material::Material;
+use crate::pow::Exponent;
+use crate::scene::{Scene, Specular, Viewer};
+
+/// A material ready to shade with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MaterialPlan {
+    pub(crate) emissive: Vec3,
+    pub(crate) ambient: Vec3,
+    pub(crate) diffuse: Vec3,
+    /// `material.specular`, times the energy normalization if the model has one.
+    pub(crate) specular: Vec3,
+    pub(crate) exponent: Exponent,
+}
+
+impl MaterialPlan {
+    fn new(m: &Material, model: Specular) -> Self {
+        let norm = match model {
+            Specular::NormalizedBlinnPhong => (m.shininess + 8.0) / (8.0 * PI),
+            Specular::BlinnPhong | Specular::Phong => 1.0,
+        };
+        MaterialPlan {
+            emissive: m.emissive,
+            ambient: m.ambient,
+            diffuse: m.diffuse,
+            specular: m.specular * norm,
+            exponent: Exponent::new(m.shininess),
+        }
+    }
+}
+
+/// The viewer, prepared.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Eye {
+    /// The eye position.
+    Local(Vec3),
+    /// The unit direction toward the viewer.
+    Infinite(Vec3),
+}
+
+/// A scene and material ready to shade with (everything but the lights).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Prepared {
+    pub(crate) front: MaterialPlan,
+    pub(crate) back: MaterialPlan,
+    /// Two-sided with a back material that differs from the front one.
+    pub(crate) has_back: bool,
+    /// ... and whose shininess differs, so back faces need their own `pow`.
+    pub(crate) back_exponent: bool,
+    pub(crate) two_sided: bool,
+    pub(crate) global: Vec3,
+    pub(crate) eye: Eye,
+    pub(crate) phong: bool,
+    /// Some material has a nonzero specular color.
+    pub(crate) specular_on: bool,
+}
+
+impl Prepared {
+    /// Prepares `scene` and `material`. Does not validate: invalid parameters give unspecified
+    /// (but never panicking) results.
+    pub(crate) fn new(scene: &Scene, material: &Material) -> Self {
+        let front = MaterialPlan::new(material, scene.specular);
+        let back_material = match (scene.two_sided, &scene.back) {
+            (true, Some(b)) => b,
+            _ => material,
+        };
+        let back = MaterialPlan::new(back_material, scene.specular);
+        let has_back = scene.two_sided && back != front;
+        let eye = match scene.viewer {
+            Viewer::Local(e) => Eye::Local(e),
+            Viewer::Infinite(v) => Eye::Infinite(normalize_robust(v).unwrap_or(Vec3::ZERO)),
+        };
+        Prepared {
+            front,
+            back,
+            has_back,
+            back_exponent: has_back && back.exponent != front.exponent,
+            two_sided: scene.two_sided,
+            global: scene.ambient,
+            eye,
+            phong: scene.specular == Specular::Phong,
+            specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
+        }
+    }
+}
+
+/// What a light needs from the model, as bits: the light's kernel key ([`LightPlan::key`]). A
+/// kernel instantiated with [`flags::FIXED`] and a light's key has every test on these bits
+/// resolved at compile time; with `0` it tests them at run time. Same arithmetic either way.
+pub(crate) mod key {
+    /// A point light (else directional).
+    pub(crate) const POINT: u32 = 1 << 0;
+    /// Polynomial attenuation (point lights).
+    pub(crate) const ATT_POLY: u32 = 1 << 1;
+    /// Windowed attenuation (point lights).
+    pub(crate) const ATT_WINDOW: u32 = 1 << 2;
+    /// A spot cone (point lights: a directional light's cone factor is a constant, folded into
+    /// its colors).
+    pub(crate) const CONE: u32 = 1 << 3;
+    /// ... with a smooth edge.
+    pub(crate) const SMOOTH: u32 = 1 << 4;
+    /// A per-light ambient term.
+    pub(crate) const AMBIENT: u32 = 1 << 5;
+    /// A specular term (light and material specular colors nonzero).
+    pub(crate) const SPECULAR: u32 = 1 << 6;
+    /// Phong's `R·V` (else Blinn-Phong's `N·H`).
+    pub(crate) const PHONG: u32 = 1 << 7;
+    /// A constant `H` (directional light, infinite viewer, Blinn-Phong).
+    pub(crate) const HALF: u32 = 1 << 8;
+    /// Contributes nothing.
+    pub(crate) const OFF: u32 = 1 << 9;
+}
+
+/// A kernel's own flags, on its const parameter `K` beside a light's [`key`] bits (above them):
+/// what the kernel may assume of its inputs.
+pub(crate) mod flags {
+    /// Visibility may be given (else the kernel ignores it).
+    pub(crate) const VIS: u32 = 1 << 10;
+    /// Back faces may have their own exponent (else the kernel assumes not).
+    pub(crate) const BACK: u32 = 1 << 11;
+    /// The [`super::key`] bits of `K` are the light's, fixed at compile time.
+    pub(crate) const FIXED: u32 = 1 << 31;
+}
+
+/// Whether the bit set `k` has `bit`: the one test of a key or of a kernel's flags.
+#[inline(always)]
+pub(crate) const fn has(k: u32, bit: u32) -> bool {
+    k & bit != 0
+}
+
+/// A light ready to shade with: plain fields, of which the light's [`key`] says which count.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LightPlan {
+    pub(crate) key: u32,
+    /// A point light's position, or a directional light's unit `L`.
+    pub(crate) at: Vec3,
+    /// The constant unit `H` (with [`key::HALF`]).
+    pub(crate) h: Vec3,
+    /// Polynomial coefficients `c1, c2, c3` and the clamp; or `1/radius` first.
+    pub(crate) att: [f32; 4],
+    /// The spot's unit axis `S`, `cos_cutoff` and `1 / (cos_inner - cos_cutoff)`.
+    pub(crate) cone: (Vec3, f32, f32),
+    pub(crate) cone_exponent: Exponent,
+    pub(crate) ambient: Vec3,
+    pub(crate) diffuse: Vec3,
+    pub(crate) specular: Vec3,
+}
+
+impl LightPlan {
+    /// A light that contributes nothing (fills unused plan slots).
+    pub(crate) const OFF: LightPlan = LightPlan {
+        key: key::OFF,
+        at: Vec3::ZERO,
+        h: Vec3::ZERO,
+        att: [1.0, 0.0, 0.0, 1.0],
+        cone: (Vec3::ZERO, 0.0, 0.0),
+        cone_exponent: Exponent::ZERO,
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ZERO,
+        specular: Vec3::ZERO,
+    };
+
+    /// Prepares `light` for `pre`. Does not validate.
+    pub(crate) fn new(light: &Light, pre: &Prepared) -> Self {
+        let mut p = LightPlan {
+            ambient: light.ambient,
+            diffuse: light.diffuse,
+            specular: light.specular,
+            key: 0,
+            ..LightPlan::OFF
+        };
+        let mut k = 0;
+        if let Some(spot) = light.spot {
+            let inv_width = match light.spot_edge {
+                SpotEdge::Hard => 0.0,
+                SpotEdge::Smooth { cos_inner } => {
+                    k |= key::SMOOTH;
+                    1.0 / (cos_inner - spot.cos_cutoff)
+                }
+            };
+            let s = normalize_robust(spot.direction).unwrap_or(Vec3::ZERO);
+            p.cone = (s, spot.cos_cutoff, inv_width);
+            p.cone_exponent = Exponent::new(spot.exponent);
+            k |= key::CONE;
+        }
+        match light.source {
+            Source::Point(pos) => {
+                k |= key::POINT;
+                p.at = pos;
+                match light.attenuation.kind() {
+                    Kind::None => {}
+                    Kind::Polynomial { c, max } => {
+                        k |= key::ATT_POLY;
+                        p.att = [c[0], c[1], c[2], max];
+                    }
+                    Kind::Windowed { inv_radius, .. } => {
+                        k |= key::ATT_WINDOW;
+                        p.att = [inv_radius, 0.0, 0.0, 0.0];
+                    }
+                }
+            }
+            Source::Directional(d) => {
+                let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
+                p.at = l;
+                if let (Eye::Infinite(v), false) = (pre.eye, pre.phong) {
+                    p.h = crate::half_vector(l, v);
+                    k |= key::HALF;
+                }
+                // -L·S is the same everywhere: fold the spot factor into the colors.
+                if has(k, key::CONE) {
+                    let f = crate::shade::cone_factor(&p, k, -l.dot(p.cone.0));
+                    p.ambient *= f;
+                    p.diffuse *= f;
+                    p.specular *= f;
+                    k &= !(key::CONE | key::SMOOTH);
+                }
+            }
+        }
+        if p.ambient != Vec3::ZERO {
+            k |= key::AMBIENT;
+        }
+        if pre.specular_on && p.specular != Vec3::ZERO {
+            k |= key::SPECULAR;
+            if pre.phong {
+                k |= key::PHONG;
+            }
+        }
+        if p.ambient == Vec3::ZERO && p.diffuse == Vec3::ZERO && p.specular == Vec3::ZERO {
+            k = key::OFF;
+        }
+        p.key = k;
+        p
+    }
+}
