@@ -60,6 +60,18 @@ impl Points {
         Points { p, n, c }
     }
 
+    /// The same points as an array of structs, for the glam baselines.
+    fn aos(&self) -> Vec<Aos> {
+        let at = |a: &[Vec<f32>; 3], i: usize| Vec3::new(a[0][i], a[1][i], a[2][i]);
+        (0..self.p[0].len())
+            .map(|i| Aos {
+                p: at(&self.p, i),
+                n: at(&self.n, i),
+                c: at(&self.c, i),
+            })
+            .collect()
+    }
+
     fn surfaces(&self) -> Surfaces<'_> {
         fn s(a: &[Vec<f32>; 3]) -> [&[f32]; 3] {
             [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()]
@@ -87,6 +99,14 @@ fn lights() -> Vec<Light> {
         .iter()
         .map(|&(p, c)| Light::point(p, c, att))
         .collect()
+}
+
+/// The workload's scene: its lights, global ambient 0.2, the local viewer at `EYE`.
+fn scene(lights: &[Light]) -> Scene<'_> {
+    Scene {
+        ambient: Vec3::splat(0.2),
+        ..Scene::new(lights, Viewer::Local(EYE))
+    }
 }
 
 fn material(shininess: f32) -> Material {
@@ -216,18 +236,9 @@ fn lanes<L: Lane>(scene: &Scene, m: &Material, s: &Surfaces, out: &mut [Vec<f32>
 
 fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool) {
     let pts = Points::new(count);
-    let aos: Vec<Aos> = (0..count)
-        .map(|i| Aos {
-            p: Vec3::new(pts.p[0][i], pts.p[1][i], pts.p[2][i]),
-            n: Vec3::new(pts.n[0][i], pts.n[1][i], pts.n[2][i]),
-            c: Vec3::new(pts.c[0][i], pts.c[1][i], pts.c[2][i]),
-        })
-        .collect();
+    let aos = pts.aos();
     let lights = lights();
-    let scene = Scene {
-        ambient: Vec3::splat(0.2),
-        ..Scene::new(&lights, Viewer::Local(EYE))
-    };
+    let scene = scene(&lights);
     let m = material(shininess);
     let s = pts.surfaces();
     let mut out = out_buffers(count);
@@ -299,18 +310,9 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
 fn sweep(c: &mut Criterion) {
     let count = 16_384;
     let pts = Points::new(count);
-    let aos: Vec<Aos> = (0..count)
-        .map(|i| Aos {
-            p: Vec3::new(pts.p[0][i], pts.p[1][i], pts.p[2][i]),
-            n: Vec3::new(pts.n[0][i], pts.n[1][i], pts.n[2][i]),
-            c: Vec3::new(pts.c[0][i], pts.c[1][i], pts.c[2][i]),
-        })
-        .collect();
+    let aos = pts.aos();
     let lights = lights();
-    let scene = Scene {
-        ambient: Vec3::splat(0.2),
-        ..Scene::new(&lights, Viewer::Local(EYE))
-    };
+    let scene = scene(&lights);
     let s = pts.surfaces();
     let mut out = out_buffers(count);
     let mut aos_out = vec![Vec3::ZERO; count];
