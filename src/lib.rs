@@ -159,6 +159,8 @@
 //! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
 //! | eye at the surface point (closer than `2⁻⁶⁰`) | the shading | `V = 0` |
 //! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice the others outvote; nothing written |
+//! | `linear` and `out` (or the three channels) of different lengths | [`encode::srgb8`] and the other encoders | [`Error::LengthMismatch`]; nothing written |
+//! | NaN, ±∞ or out-of-range linear values | [`encode::srgb8`] and the other encoders | clamped to `[0, 1]`, NaN to 0 |
 //! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
 //! | a visibility slice of another length | `batch::*` | [`Error::VisibilityLength`] naming the light; nothing written |
 //! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
