@@ -176,7 +176,11 @@ pub fn rgba8(rgb: [&[f32]; 3], alpha: u8, tone: ToneMap, out: &mut [[u8; 4]]) ->
     let mut at = 0;
     while at < n {
         let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        put(out, at, core::array::from_fn(|i| [r[i], g[i], b[i], alpha]));
+        let mut px = [[0u8; 4]; STEP];
+        for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
+            *p = [r, g, b, alpha];
+        }
+        put(out, at, px);
         at = at.saturating_add(STEP);
     }
     Ok(())
@@ -193,13 +197,11 @@ pub fn xrgb8888(rgb: [&[f32]; 3], tone: ToneMap, out: &mut [u32]) -> Result<(), 
     let mut at = 0;
     while at < n {
         let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        put(
-            out,
-            at,
-            core::array::from_fn(|i| {
-                u32::from(r[i]) << 16 | u32::from(g[i]) << 8 | u32::from(b[i])
-            }),
-        );
+        let mut px = [0u32; STEP];
+        for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
+            *p = u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b);
+        }
+        put(out, at, px);
         at = at.saturating_add(STEP);
     }
     Ok(())
