@@ -258,8 +258,13 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
     #[cfg(feature = "rayon")]
     g.bench_function("batch::par_shade", |b| {
         b.iter(|| {
-            let [r, gg, bb] = &mut out;
-            batch::par_shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
+            batch::par_shade(
+                &scene,
+                &m,
+                black_box(&s),
+                out.each_mut().map(|c| &mut c[..]),
+            )
+            .unwrap()
         })
     });
     if all {
@@ -335,8 +340,13 @@ fn sweep(c: &mut Criterion) {
         g.throughput(Throughput::Elements((count * lights.len()) as u64));
         g.bench_function("batch::shade", |b| {
             b.iter(|| {
-                let [r, gg, bb] = &mut out;
-                batch::shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
+                batch::shade(
+                    &scene,
+                    &m,
+                    black_box(&s),
+                    out.each_mut().map(|c| &mut c[..]),
+                )
+                .unwrap()
             })
         });
         g.bench_function("wide::f32x16 hand kernel", |b| {
@@ -480,9 +490,15 @@ fn options(c: &mut Criterion) {
     });
     g.bench_function("separate specular (shade_split)", |b| {
         b.iter(|| {
-            let [r, gg, bb] = &mut out;
             let [r2, g2, b2] = &mut second;
-            batch::shade_split(&scene, &m, black_box(&surf), [r, gg, bb], [r2, g2, b2]).unwrap()
+            batch::shade_split(
+                &scene,
+                &m,
+                black_box(&surf),
+                out.each_mut().map(|c| &mut c[..]),
+                [r2, g2, b2],
+            )
+            .unwrap()
         })
     });
     g.finish();

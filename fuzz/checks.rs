@@ -884,9 +884,8 @@ fn run_split(
     f: &dyn Fn([&mut [f32]; 3], [&mut [f32]; 3]) -> Result<(), Error>,
 ) -> Option<Pair> {
     let (mut p, mut s) = (sentinel(plens), sentinel(slens));
-    let [p0, p1, p2] = &mut p;
     let [s0, s1, s2] = &mut s;
-    let got = f([p0, p1, p2], [s0, s1, s2]);
+    let got = f(p.each_mut().map(|c| &mut c[..]), [s0, s1, s2]);
     match expected {
         Err(e) => {
             assert_eq!(got, Err(e), "{name}: wrong result");

@@ -235,9 +235,8 @@ fn mismatched_lengths_and_visibility_counts() {
     let b = [0.0f32; 3];
     let surf = Surfaces::new([&a, &a, &b], [&a, &a, &a]);
     let mut out = [[42.0f32; 4]; 3];
-    let [r, g, bb] = &mut out;
     assert_eq!(
-        batch::shade(&s, &material(), &surf, [r, g, bb]),
+        batch::shade(&s, &material(), &surf, out.each_mut().map(|c| &mut c[..])),
         Err(Error::LengthMismatch {
             slice: "position[2]",
             expected: 4,

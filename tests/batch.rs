@@ -199,8 +199,7 @@ proptest! {
         let surf = b.surfaces(None);
         let (scene, material) = if which { (bad.scene(), bad.material) } else { (good.scene(), bad_m) };
         prop_assert!(scene.validate().is_err() || material.validate().is_err());
-        let [o0, o1, o2] = &mut out;
-        let r = batch::shade(&scene, &material, &Surfaces { visibility: None, ..surf }, [o0, o1, o2]);
+        let r = batch::shade(&scene, &material, &Surfaces { visibility: None, ..surf }, out.each_mut().map(|c| &mut c[..]));
         prop_assert!(r.is_err());
         prop_assert!(untouched(&out));
     }
@@ -303,9 +302,8 @@ fn mismatched_lengths_write_nothing() {
     }
     // Output slices of the wrong length, for both entry points.
     let mut out = [vec![42.0; 10], vec![42.0; 9], vec![42.0; 10]];
-    let [o0, o1, o2] = &mut out;
     assert_eq!(
-        batch::shade(&scene, &m, &base, [o0, o1, o2]),
+        batch::shade(&scene, &m, &base, out.each_mut().map(|c| &mut c[..])),
         Err(Error::LengthMismatch {
             slice: "out[1]",
             expected: 10,
@@ -315,10 +313,15 @@ fn mismatched_lengths_write_nothing() {
     assert!(untouched(&out));
     let mut p = [vec![42.0; 10], vec![42.0; 10], vec![42.0; 10]];
     let mut s = [vec![42.0; 10], vec![42.0; 10], vec![42.0; 11]];
-    let [p0, p1, p2] = &mut p;
     let [s0, s1, s2] = &mut s;
     assert_eq!(
-        batch::shade_split(&scene, &m, &base, [p0, p1, p2], [s0, s1, s2]),
+        batch::shade_split(
+            &scene,
+            &m,
+            &base,
+            p.each_mut().map(|c| &mut c[..]),
+            [s0, s1, s2]
+        ),
         Err(Error::LengthMismatch {
             slice: "secondary[2]",
             expected: 10,
@@ -353,8 +356,7 @@ fn full_visibility_is_no_visibility() {
     };
     let mut a = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
     let mut b = a.clone();
-    let [a0, a1, a2] = &mut a;
-    batch::shade(&scene, &m, &plain, [a0, a1, a2]).unwrap();
+    batch::shade(&scene, &m, &plain, a.each_mut().map(|c| &mut c[..])).unwrap();
     let [b0, b1, b2] = &mut b;
     batch::shade(&scene, &m, &with, [b0, b1, b2]).unwrap();
     assert_eq!(a, b);
@@ -364,8 +366,7 @@ fn full_visibility_is_no_visibility() {
         visibility: Some(&vis0),
         ..plain
     };
-    let [b0, b1, b2] = &mut b;
-    batch::shade(&scene, &m, &dark, [b0, b1, b2]).unwrap();
+    batch::shade(&scene, &m, &dark, b.each_mut().map(|c| &mut c[..])).unwrap();
     assert!(b.iter().all(|c| c.iter().all(|&x| x == 0.0)));
 }
 
@@ -379,8 +380,7 @@ proptest! {
         let f = |i: usize, k: u32| ((i as u32).wrapping_mul(2654435761).wrapping_add(seed.wrapping_mul(k)) % 2001) as f32 / 1000.0 - 1.0;
         let mut a = [(0..len).map(|i| f(i, 1)).collect::<Vec<_>>(), (0..len).map(|i| f(i, 2)).collect(), (0..len).map(|i| f(i, 3)).collect()];
         let orig = a.clone();
-        let [x, y, z] = &mut a;
-        batch::transform_normals(&nm, [x, y, z]).unwrap();
+        batch::transform_normals(&nm, a.each_mut().map(|c| &mut c[..])).unwrap();
         for i in 0..len {
             let want = nm.transform(Vec3::new(orig[0][i], orig[1][i], orig[2][i]));
             prop_assert_eq!([a[0][i], a[1][i], a[2][i]].map(f32::to_bits), want.to_array().map(f32::to_bits));

@@ -78,8 +78,7 @@ proptest! {
             *z -= 5.0;
         }
         let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        let [o0, o1, o2] = &mut out;
-        batch::shade(&scene, &s.material, &b.surfaces(None), [o0, o1, o2]).unwrap();
+        batch::shade(&scene, &s.material, &b.surfaces(None), out.each_mut().map(|c| &mut c[..])).unwrap();
         for i in 0..n {
             let (p, nn, albedo) = b.point(i);
             let r = common::reference(&scene, &s.material, p, nn, albedo, None, common::tolerance::SCALAR);
@@ -160,9 +159,8 @@ fn spot_cone_inside_outside_and_the_edge() {
     let zero = [0.0f32; 2];
     let nx = [-1.0f32; 2];
     let mut out = [vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]];
-    let [o0, o1, o2] = &mut out;
     let s = Surfaces::new([&xs, &zero, &zs], [&nx, &zero, &zero]);
-    batch::shade(&scene, &m, &s, [o0, o1, o2]).unwrap();
+    batch::shade(&scene, &m, &s, out.each_mut().map(|c| &mut c[..])).unwrap();
     assert_eq!([out[0][0], out[0][1]], [2.0, 0.0]);
 }
 

@@ -21,8 +21,7 @@ proptest! {
         let vis = b.visibility_slices();
         let mut o = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         {
-            let [r, g, bb] = &mut o;
-            batch::shade_lanes::<f32>(&sc, &s.material, &b.surfaces(vis.as_deref()), [r, g, bb]).unwrap();
+            batch::shade_lanes::<f32>(&sc, &s.material, &b.surfaces(vis.as_deref()), o.each_mut().map(|c| &mut c[..])).unwrap();
         }
         let ones = vec![1.0f32; sc.lights.len()];
         for i in 0..n {

@@ -21,8 +21,13 @@ fn shade<L: Lane>() {
     let [x, y, z] = &mut o;
     let s = Surfaces::new([&a, &a, &a], [&a, &a, &a]);
     batch::shade_lanes::<L>(&scene, &Material::GL_DEFAULT, &s, [x, y, z]).unwrap();
-    let [x, y, z] = &mut o;
-    batch::shade(&scene, &Material::GL_DEFAULT, &s, [x, y, z]).unwrap();
+    batch::shade(
+        &scene,
+        &Material::GL_DEFAULT,
+        &s,
+        o.each_mut().map(|c| &mut c[..]),
+    )
+    .unwrap();
     std::hint::black_box(phong::shade_point(
         &scene,
         &Material::GL_DEFAULT,
