@@ -67,13 +67,23 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
             v.as_deref(),
             common::tolerance::SCALAR,
         );
+        // The SIMD kernels' subnormal flush: 2⁻³² C on top of the bounds (0 for f32 lanes).
+        let flush = common::flush_magnitude(&scene, &s.material, albedo).map(|c| {
+            if L::LANES == 1 {
+                0.0
+            } else {
+                c * common::tolerance::FLUSH
+            }
+        });
         if v.is_some() {
             // No scalar path takes visibility: check against the f64 reference, with the
             // scalar bound widened by the SIMD one.
             for c in 0..3 {
                 let tol = common::tolerance::SCALAR + common::tolerance::LANES_IN_U;
+                let mag = r.magnitude[c];
+                let outside = common::excess(got[2][c], r.total()[c], mag) * common::U * mag;
                 prop_assert!(
-                    common::excess(got[2][c], r.total()[c], r.magnitude[c]) <= tol,
+                    outside <= tol * common::U * mag + flush[c],
                     "point {i} channel {c}: {} vs {:?}",
                     got[2][c],
                     r.total()[c]
@@ -98,10 +108,10 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
                     let diff = (f64::from(g) - f64::from(w)).abs();
                     let mag = r.magnitude[c];
                     prop_assert!(
-                        diff <= BOUND * mag,
-                        "point {i} {:?}: {g} vs {w}, diff {diff:e} > 2^-16 S = {:e}",
+                        diff <= BOUND * mag + flush[c],
+                        "point {i} {:?}: {g} vs {w}, diff {diff:e} > 2^-16 S + 2^-32 C = {:e}",
                         (k, c),
-                        BOUND * mag
+                        BOUND * mag + flush[c]
                     );
                     // The tolerance OpenGL parity needs, stated in the issue: 1e-4 max(1, |color|).
                     prop_assert!(diff <= 1e-4 * f64::from(w.abs()).max(1.0));

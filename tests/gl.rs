@@ -82,10 +82,13 @@ proptest! {
         for i in 0..n {
             let (p, nn, albedo) = b.point(i);
             let r = common::reference(&scene, &s.material, p, nn, albedo, None, common::tolerance::SCALAR);
+            let flush = common::flush_magnitude(&scene, &s.material, albedo);
             for c in 0..3 {
-                // 2⁻¹⁹ S + 2⁻¹⁶ S: the scalar bound and the lanes' bound on top of it.
+                // 2⁻¹⁹ S + 2⁻¹⁶ S + 2⁻³² C: the scalar bound, and the lanes' on top of it.
                 let tol = common::tolerance::SCALAR + common::tolerance::LANES_IN_U;
-                prop_assert!(common::excess(out[c][i], r.total()[c], r.magnitude[c]) <= tol);
+                let mag = r.magnitude[c];
+                let outside = common::excess(out[c][i], r.total()[c], mag) * common::U * mag;
+                prop_assert!(outside <= tol * common::U * mag + flush[c] * common::tolerance::FLUSH);
                 let got = f64::from(out[c][i]);
                 let t = 1e-4 * got.abs().max(1.0);
                 prop_assert!(got >= r.total()[c].lo - t && got <= r.total()[c].hi + t);

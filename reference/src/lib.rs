@@ -49,6 +49,47 @@ pub mod tolerance {
     /// [`LANES`] in units of `U · S` (256), to add to [`SCALAR`] where a SIMD result is
     /// checked against the model directly (no scalar path takes visibility).
     pub const LANES_IN_U: f64 = LANES / super::U;
+    /// The SIMD kernels' subnormal flush: a light's weight below `2⁻³²` is 0, which adds at most
+    /// `2⁻³² · C` to [`LANES`]'s bound, `C` from [`super::flush_magnitude`].
+    pub const FLUSH: f64 = 1.0 / 4_294_967_296.0;
+}
+
+/// `C` of the SIMD lanes' flush bound (`phong`'s crate docs, accuracy section), per channel, from
+/// above: the sum over lights of the largest attenuation factor (`1` for the clamped kinds,
+/// windowed and none; `1/c1` unclamped; never below 1) times the light's terms with every
+/// cosine, spot factor and `pow` at 1 (`|I_a,l ∘ M_a ∘ C_d| + |I_d,l ∘ M_d ∘ C_d| + |I_s,l ∘ M_s|`,
+/// the larger of the front and back materials, the specular normalization included).
+pub fn flush_magnitude(scene: &Scene, material: &Material, albedo: Vec3) -> [f64; 3] {
+    let materials = [Some(*material), scene.back].into_iter().flatten();
+    let mut out = [0.0f64; 3];
+    for m in materials {
+        let norm = match scene.specular {
+            Specular::NormalizedBlinnPhong => {
+                (exponent_of(m.shininess) + 8.0) / (8.0 * std::f64::consts::PI)
+            }
+            _ => 1.0,
+        };
+        for c in 0..3 {
+            let f = |v: Vec3| f64::from(v[c]).abs();
+            let a = f(albedo);
+            let mut sum = 0.0;
+            for l in scene.lights {
+                let att = match (l.source, l.attenuation.is_clamped()) {
+                    (Source::Point(_), false) => l
+                        .attenuation
+                        .coefficients()
+                        .map_or(1.0, |k| 1.0 / f64::from(k[0])),
+                    _ => 1.0,
+                };
+                sum += att.max(1.0)
+                    * (f(l.ambient) * f(m.ambient) * a
+                        + f(l.diffuse) * f(m.diffuse) * a
+                        + f(l.specular) * f(m.specular) * norm);
+            }
+            out[c] = out[c].max(sum);
+        }
+    }
+    out
 }
 
 /// A closed interval `[lo, hi]`.
