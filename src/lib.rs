@@ -227,6 +227,7 @@ extern crate std;
 mod approx_impls;
 mod attenuation;
 pub mod batch;
+pub mod cull;
 pub mod encode;
 mod error;
 mod float;

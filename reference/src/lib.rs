@@ -33,6 +33,9 @@
 use phong::glam::{DVec3, Vec3};
 use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
 
+/// `2⁻¹²⁰`: a squared distance at most this is "at the point" (`phong`'s conventions).
+const NEAR2: f64 = 7.523_163_845_262_64e-37;
+
 /// `f32`'s unit roundoff, `2⁻²⁴`.
 pub const U: f64 = 1.0 / 16_777_216.0;
 
@@ -257,7 +260,13 @@ pub fn reference(
         Viewer::Local(e) => d(e) - p,
         Viewer::Infinite(v) => d(v),
     };
-    let v = v_raw.normalize_or_zero();
+    // The crate's rule: an eye closer than 2⁻⁶⁰ (a squared distance of at most 2⁻¹²⁰) is at
+    // the point, V = 0 (an infinite viewer's direction is never that short after validation).
+    let v = if matches!(scene.viewer, Viewer::Local(_)) && v_raw.length_squared() <= NEAR2 {
+        DVec3::ZERO
+    } else {
+        v_raw.normalize_or_zero()
+    };
     let facing = n0.dot(v);
     let sides: &[bool] = if !scene.two_sided {
         &[false]
@@ -332,7 +341,12 @@ fn one_side(
             Source::Point(q) => {
                 let dv = d(q) - p;
                 let dist = dv.length();
-                let l = if dist > 0.0 { dv / dist } else { DVec3::ZERO };
+                // A light closer than 2⁻⁶⁰ is at the point: L = 0 (the crate's rule).
+                let l = if dist * dist > NEAR2 {
+                    dv / dist
+                } else {
+                    DVec3::ZERO
+                };
                 // The factor falls with distance: its range over the distance moved by `s`
                 // (relative). Steep near a window's radius, where that matters.
                 let att = R::new(

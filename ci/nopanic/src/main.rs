@@ -68,6 +68,7 @@ fn all() {
     lanes::<f32x8>();
     lanes::<f32x16>();
     batches();
+    culling();
     encoding();
     errors();
     #[cfg(feature = "canary")]
@@ -517,6 +518,22 @@ fn batches() {
         ));
         sink(o);
     }
+}
+
+/// Light culling: reach, the box and the frustum tests.
+fn culling() {
+    use phong::cull::{self, Frustum};
+    for l in &lights() {
+        sink(cull::reach(l));
+    }
+    sink(cull::sphere_intersects_box(
+        v(0.0, 0.0, 0.0),
+        f(1.0),
+        v(0.5, 0.5, 0.5),
+        v(2.0, 2.0, 2.0),
+    ));
+    let fr = Frustum::from_matrix(black_box(Mat4::IDENTITY));
+    sink(fr.intersects_sphere(v(0.0, 0.0, 0.0), f(0.5)));
 }
 
 /// Display output: every encoder and tone curve, lengths the optimizer cannot see.

@@ -1,0 +1,170 @@
+//! Light culling is conservative: wherever `cull::reach` or a box or frustum test says a light
+//! cannot contribute, the crate's own kernels give exactly zero for it.
+
+use glam::{Mat4, Vec3};
+use phong::batch::{self, Surfaces};
+use phong::cull::{self, Frustum, Reach};
+use phong::{Attenuation, Light, Material, Scene, Viewer};
+use proptest::prelude::*;
+
+/// OpenGL's perspective projection (`gluPerspective`): vertical field of view `fovy` radians,
+/// right-handed, looking down -z, depth to `[-1, 1]`.
+fn perspective(fovy: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
+    let f = 1.0 / (fovy / 2.0).tan();
+    Mat4::from_cols_array(&[
+        f / aspect,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        f,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        (far + near) / (near - far),
+        -1.0,
+        0.0,
+        0.0,
+        2.0 * far * near / (near - far),
+        0.0,
+    ])
+}
+
+/// Shades `points` with only `light` (no global ambient, no emission), on the batch kernels.
+fn lit(light: Light, points: &[Vec3], n: Vec3) -> Vec<Vec3> {
+    let lights = [light.with_ambient(Vec3::splat(0.5))];
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 9.0)));
+    let m = Material::from_coefficients(Vec3::ONE, 0.3, 0.7, 0.5, 8.0);
+    let col = |f: fn(Vec3) -> f32, v: &[Vec3]| v.iter().map(|p| f(*p)).collect::<Vec<f32>>();
+    let (x, y, z) = (
+        col(|p| p.x, points),
+        col(|p| p.y, points),
+        col(|p| p.z, points),
+    );
+    let (nx, ny, nz) = (
+        vec![n.x; points.len()],
+        vec![n.y; points.len()],
+        vec![n.z; points.len()],
+    );
+    let s = Surfaces::new([&x, &y, &z], [&nx, &ny, &nz]);
+    let mut out = [
+        vec![0.0; points.len()],
+        vec![0.0; points.len()],
+        vec![0.0; points.len()],
+    ];
+    batch::shade(&scene, &m, &s, out.each_mut().map(|c| &mut c[..])).unwrap();
+    (0..points.len())
+        .map(|i| Vec3::new(out[0][i], out[1][i], out[2][i]))
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Outside the padded sphere the light adds exactly nothing, on every lane and at the
+    /// sphere's edge too (points a few ulps either side of it).
+    #[test]
+    fn a_windowed_light_is_zero_outside_its_reach(
+        c in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
+        r in 0.1f32..20.0,
+        dirs in proptest::collection::vec(phong::strategies::unit_vector(), 1..40),
+        ulps in -8i32..64,
+    ) {
+        let center = Vec3::new(c.0, c.1, c.2);
+        let light = Light::point(center, Vec3::ONE, Attenuation::windowed(r).unwrap());
+        let Reach::Sphere { center: rc, radius } = cull::reach(&light) else {
+            return Err(TestCaseError::fail("a windowed point light has a sphere"));
+        };
+        prop_assert_eq!(rc, center);
+        prop_assert!(radius >= r);
+        let d = f32::from_bits((radius.to_bits() as i32 + ulps) as u32);
+        let points: Vec<Vec3> = dirs.iter().map(|u| center + *u * d).collect();
+        let out = lit(light, &points, Vec3::Z);
+        for (p, o) in points.iter().zip(&out) {
+            if (*p - center).length() > radius {
+                prop_assert_eq!(*o, Vec3::ZERO, "{:?} at {} of radius {}", p, (*p - center).length(), radius);
+            }
+        }
+    }
+
+    /// A box the sphere test rejects holds no point within the radius.
+    #[test]
+    fn the_box_test_is_conservative(
+        c in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
+        radius in 0.0f32..3.0,
+        lo in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
+        size in (0.0f32..2.0, 0.0f32..2.0, 0.0f32..2.0),
+        t in (0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0),
+    ) {
+        let center = Vec3::new(c.0, c.1, c.2);
+        let min = Vec3::new(lo.0, lo.1, lo.2);
+        let max = min + Vec3::new(size.0, size.1, size.2);
+        // A point of the box, and the box's point nearest the center.
+        let p = min + (max - min) * Vec3::new(t.0, t.1, t.2);
+        let nearest = center.clamp(min, max);
+        let hit = cull::sphere_intersects_box(center, radius, min, max);
+        for q in [p, nearest] {
+            if f64::from((q - center).length()) <= f64::from(radius) {
+                prop_assert!(hit, "{:?} is within {} of {:?} but the box was rejected", q, radius, center);
+            }
+        }
+        // A box beyond the radius, along the diagonal from the center: rejected.
+        let far = center + Vec3::splat(radius + 1.0);
+        prop_assert!(!cull::sphere_intersects_box(center, radius, far, far + Vec3::ONE));
+    }
+
+    /// A sphere that holds a point of the frustum is never rejected by it.
+    #[test]
+    fn the_frustum_test_is_conservative(
+        ndc in (-1.0f32..=1.0, -1.0f32..=1.0, -1.0f32..=1.0),
+        offset in (-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0),
+        radius in 0.0f32..2.0,
+    ) {
+        let proj = perspective(1.0, 16.0 / 9.0, 0.5, 18.0);
+        let view = Mat4::from_translation(-Vec3::new(0.0, 1.0, 5.0));
+        let vp = proj * view;
+        let f = Frustum::from_matrix(vp);
+        // A point inside the frustum: an NDC point taken back to world space.
+        let inside = vp.inverse().project_point3(Vec3::new(ndc.0, ndc.1, ndc.2));
+        let center = inside + Vec3::new(offset.0, offset.1, offset.2).clamp_length_max(radius);
+        prop_assert!(f.intersects_sphere(center, radius), "{:?} r {} holds {:?}", center, radius, inside);
+        // Behind the eye and far outside: rejected.
+        prop_assert!(!f.intersects_sphere(Vec3::new(0.0, 1.0, 50.0), radius));
+    }
+}
+
+#[test]
+fn lights_of_unbounded_reach_are_kept_everywhere() {
+    for light in [
+        Light::point(Vec3::ONE, Vec3::ONE, Attenuation::NONE),
+        Light::point(
+            Vec3::ONE,
+            Vec3::ONE,
+            Attenuation::new(1.0, 0.1, 0.01).unwrap(),
+        ),
+        Light::point(
+            Vec3::ONE,
+            Vec3::ONE,
+            Attenuation::unclamped(1.0, 0.1, 0.01).unwrap(),
+        ),
+        Light::point(Vec3::ONE, Vec3::ONE, Attenuation::for_range(50.0).unwrap()),
+        Light::directional(Vec3::Y, Vec3::ONE),
+        // A windowed directional light: directional lights are never attenuated.
+        Light {
+            attenuation: Attenuation::windowed(1.0).unwrap(),
+            ..Light::directional(Vec3::Y, Vec3::ONE)
+        },
+    ] {
+        assert_eq!(cull::reach(&light), Reach::Everywhere, "{light:?}");
+    }
+    // NaN input culls nothing.
+    assert!(cull::sphere_intersects_box(
+        Vec3::NAN,
+        1.0,
+        Vec3::ZERO,
+        Vec3::ONE
+    ));
+    let f = Frustum::from_matrix(perspective(1.0, 1.0, 0.1, 10.0));
+    assert!(f.intersects_sphere(Vec3::NAN, 1.0));
+}
