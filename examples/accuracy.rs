@@ -10,8 +10,8 @@
 //! the crate sees, so the figures are the crate's own error, not the error of rounding the inputs.
 //!
 //! Error measures, for a computed `g` and a reference `r` (per value, or per component):
-//! - `rel`: `|g - r| / |r|`, over values with `|r| >= 2⁻¹²⁶` (results below `f32`'s normal range
-//!   are flushed to zero by the SIMD `pow`, by contract);
+//! - `rel`: `|g - r| / |r|`, over values with `|r| >= 2⁻⁶³` (the SIMD `pow` flushes results whose
+//!   true value is below that to zero, by contract: no subnormal slow path);
 //! - `ulps`: `|g - r| / ulp(r)`, `ulp(r)` the spacing of `f32` at `|r|`, over the same values;
 //! - `abs/M`: `|g - r| / max(1, M)`, `M` the magnitude of the quantity: `|r|` for scalars and for
 //!   the shade (per channel), `1` for unit vectors;
@@ -30,6 +30,8 @@ use phong::{
 
 /// `f32`'s unit roundoff `2⁻²⁴`.
 const U: f64 = 1.0 / 16_777_216.0;
+/// `2⁻⁶³`: relative errors are measured above this; below it the SIMD `pow` may flush to 0.
+const REL_FLOOR: f64 = 1.084_202_172_485_504_4e-19;
 /// Samples per `pow` exponent (a multiple of 16, the widest lane count).
 const POW_X: usize = 4096;
 /// Fractional exponents tried.
@@ -248,7 +250,7 @@ impl Stat {
         let err = (f64::from(g) - r).abs();
         let err = if err.is_nan() { f64::INFINITY } else { err };
         self.n += 1;
-        if r.abs() >= f64::from(f32::MIN_POSITIVE) {
+        if r.abs() >= REL_FLOOR {
             self.rel = self.rel.max(err / r.abs());
             self.ulps = self.ulps.max(err / ulp(r));
         }
@@ -310,7 +312,7 @@ fn pow_terms<L: Lane>(xs: &[f32], fractions: &[f32], rows: &mut Rows, b: &mut Bo
                 let rs = f64::from(yi).powf(f64::from(n) / 2.0);
                 s.add(gs.lane(i), rs, rs.abs(), None);
                 let err = (f64::from(gp.lane(i)) - r).abs();
-                if integer && r >= f64::from(f32::MIN_POSITIVE) {
+                if integer && r >= REL_FLOOR {
                     int_rel = int_rel.max(err / r);
                 }
                 if !integer {
