@@ -304,15 +304,23 @@ impl Sink for Split<'_> {
 /// Checks that the output slices have the points' length `n`.
 fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Result<(), Error> {
     for (s, slice) in out.iter().zip(names) {
-        if s.len() != n {
-            return Err(Error::LengthMismatch {
-                slice,
-                expected: n,
-                found: s.len(),
-            });
-        }
+        expect_len(n, slice, s.len())?;
     }
     Ok(())
+}
+
+/// `Ok` if `found == expected`, else [`Error::LengthMismatch`] naming `slice`: an output's
+/// length against the input's.
+pub(crate) fn expect_len(expected: usize, slice: &'static str, found: usize) -> Result<(), Error> {
+    if found == expected {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch {
+            slice,
+            expected,
+            found,
+        })
+    }
 }
 
 /// The length the named slices share: the one most of them have (the first slice's on a tie),

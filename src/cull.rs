@@ -5,7 +5,7 @@
 //! Only what is exact is culled: a light is skipped only where its contribution is exactly
 //! zero, so culling never changes a result.
 //!
-//! - A point light with [`Attenuation::windowed`] falloff contributes nothing beyond its radius:
+//! - A point light with [`crate::Attenuation::windowed`] falloff contributes nothing beyond its radius:
 //!   [`reach`] gives its sphere, padded by `2⁻²⁰` relative so that the `f32` evaluation of the
 //!   window (`1 - (d/r)⁴`, rounded) is zero beyond it too.
 //! - Every other light (polynomial or no attenuation, directional) reaches everywhere: its
@@ -27,7 +27,6 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::attenuation::Attenuation;
 use crate::light::{Light, Source};
 
 /// Where a light can contribute.
@@ -53,17 +52,13 @@ const PAD: f32 = 1.0 + 1.0 / 1_048_576.0;
 /// the same attenuation, so it vanishes outside the sphere too.
 #[must_use]
 pub fn reach(light: &Light) -> Reach {
-    match (light.source, attenuation_radius(&light.attenuation)) {
+    match (light.source, light.attenuation.radius()) {
         (Source::Point(center), Some(r)) if center.is_finite() => Reach::Sphere {
             center,
             radius: (r * PAD).min(f32::MAX),
         },
         _ => Reach::Everywhere,
     }
-}
-
-fn attenuation_radius(a: &Attenuation) -> Option<f32> {
-    a.radius()
 }
 
 /// Whether the sphere `(center, radius)` meets the axis-aligned box `[min, max]` (closed):

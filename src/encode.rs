@@ -34,6 +34,7 @@
 //! [`srgb8_of`] is the scalar form (`libm::powf`, exact but for inputs within an ulp of a
 //! boundary).
 
+use crate::batch::expect_len;
 use crate::error::Error;
 use crate::lanes::{Fast, Lane};
 use crate::pow::Exponent;
@@ -157,7 +158,7 @@ pub fn srgb8(linear: &[f32], out: &mut [u8]) -> Result<(), Error> {
 /// # Errors
 /// As [`srgb8`].
 pub fn srgb8_with(linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), Error> {
-    same(linear.len(), "out", out.len())?;
+    expect_len(linear.len(), "out", out.len())?;
     let mut at = 0;
     while at < linear.len() {
         put(out, at, codes(linear, at, tone));
@@ -207,23 +208,10 @@ pub fn xrgb8888(rgb: [&[f32]; 3], tone: ToneMap, out: &mut [u32]) -> Result<(), 
     Ok(())
 }
 
-/// `Ok` if `found == expected`, else the mismatch naming `slice`.
-fn same(expected: usize, slice: &'static str, found: usize) -> Result<(), Error> {
-    if found == expected {
-        Ok(())
-    } else {
-        Err(Error::LengthMismatch {
-            slice,
-            expected,
-            found,
-        })
-    }
-}
-
 /// The channels' common length, which `out` must have too.
 fn channels(rgb: [&[f32]; 3], out: usize) -> Result<usize, Error> {
     let [r, g, b] = rgb.map(<[f32]>::len);
     let n = crate::batch::same_length(&[("rgb[0]", r), ("rgb[1]", g), ("rgb[2]", b)])?;
-    same(n, "out", out)?;
+    expect_len(n, "out", out)?;
     Ok(n)
 }
