@@ -8,6 +8,7 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
+use phong::dispatch::Level;
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Attenuation, Lane, Light, Material, NormalMatrix, Scene, Viewer};
 use std::hint::black_box;
@@ -341,6 +342,18 @@ fn sweep(c: &mut Criterion) {
         g.bench_function("batch::shade", |b| {
             b.iter(|| {
                 batch::shade(
+                    &scene,
+                    &m,
+                    black_box(&s),
+                    out.each_mut().map(|c| &mut c[..]),
+                )
+                .unwrap()
+            })
+        });
+        g.bench_function("batch::shade_with(BASELINE)", |b| {
+            b.iter(|| {
+                batch::shade_with(
+                    Level::BASELINE,
                     &scene,
                     &m,
                     black_box(&s),

@@ -71,6 +71,7 @@
 //! that point's output, and every other point's output is bit-identical to a run without it,
 //! whichever lane group or tail it falls in.
 
+use crate::dispatch::Level;
 use crate::error::Error;
 use crate::lanes::{COMPACT, Fast, Lane};
 use crate::light::Light;
@@ -364,7 +365,27 @@ pub fn shade(
     surfaces: &Surfaces,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    shade_lanes::<Fast>(scene, material, surfaces, out)
+    shade_with(Level::detect_or_baseline(), scene, material, surfaces, out)
+}
+
+/// [`shade`] at the instruction-set level `level` ([`crate::dispatch`]): for `no_std` callers
+/// that detect the CPU themselves, and for comparing levels. The same contract, and within the
+/// same bound, as [`shade`]; at [`Level::BASELINE`], bit-identical to
+/// `shade_lanes::<lanes::Widest>`.
+///
+/// # Errors
+/// As [`shade`].
+pub fn shade_with(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
+    run_at(level, scene, material, surfaces, n, &mut Sum(out));
+    Ok(())
 }
 
 /// [`shade`] on the lane type `L`: `f32`, `wide::f32x4`, `wide::f32x8` or `wide::f32x16`.
@@ -379,7 +400,14 @@ pub fn shade_lanes<L: Lane>(
 ) -> Result<(), Error> {
     let n = check(scene, material, surfaces)?;
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run::<L, _>(scene, material, surfaces, n, &mut Sum(out));
+    run(
+        Plain::<L>::KERNELS,
+        scene,
+        material,
+        surfaces,
+        n,
+        &mut Sum(out),
+    );
     Ok(())
 }
 
@@ -396,7 +424,44 @@ pub fn shade_split(
     primary: [&mut [f32]; 3],
     secondary: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    shade_split_lanes::<Fast>(scene, material, surfaces, primary, secondary)
+    shade_split_with(
+        Level::detect_or_baseline(),
+        scene,
+        material,
+        surfaces,
+        primary,
+        secondary,
+    )
+}
+
+/// [`shade_split`] at the instruction-set level `level`, as [`shade_with`].
+///
+/// # Errors
+/// As [`shade_split`].
+pub fn shade_split_with(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    primary: [&mut [f32]; 3],
+    secondary: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
+    check_out(
+        &secondary,
+        ["secondary[0]", "secondary[1]", "secondary[2]"],
+        n,
+    )?;
+    run_at(
+        level,
+        scene,
+        material,
+        surfaces,
+        n,
+        &mut Split(primary, secondary),
+    );
+    Ok(())
 }
 
 /// [`shade_split`] on the lane type `L`.
@@ -417,7 +482,14 @@ pub fn shade_split_lanes<L: Lane>(
         ["secondary[0]", "secondary[1]", "secondary[2]"],
         n,
     )?;
-    run::<L, _>(scene, material, surfaces, n, &mut Split(primary, secondary));
+    run(
+        Plain::<L>::KERNELS,
+        scene,
+        material,
+        surfaces,
+        n,
+        &mut Split(primary, secondary),
+    );
     Ok(())
 }
 
@@ -536,6 +608,19 @@ fn all_lights<L: Lane, S: Sink, const K: u32>(
     n: usize,
     sink: &mut S,
 ) {
+    all_lights_body::<L, S, K>(pre, plans, s, n, sink);
+}
+
+/// The body of [`all_lights`], inlined into each compilation of it (the baseline's, and the
+/// `#[target_feature]` ones of [`x86`]).
+#[inline(always)]
+fn all_lights_body<L: Lane, S: Sink, const K: u32>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
     // Every slice has length `n` (validated); saying so here, once, lets the compiler drop the
     // bounds checks of the full groups' loads.
     let lens_ok = s.position.iter().chain(&s.normal).all(|c| c.len() == n)
@@ -556,8 +641,73 @@ fn all_lights<L: Lane, S: Sink, const K: u32>(
         at += L::LANES;
     }
     if at < n {
-        group::<L, S, K, false>(pre, plans, &local, at, sink);
+        tail_group::<L, S, K>(pre, plans, &local, at, sink);
     }
+}
+
+/// The most lanes of any lane type.
+const MAX_LANES: usize = 16;
+
+/// The partial lane group at `at` (the last `n - at < L::LANES` points): copied into zero-padded
+/// buffers of a full group, through the full group's kernel (the same values as a partial
+/// load's, so the same results; one compilation of the kernel instead of two), and the real
+/// lanes written back.
+#[cfg_attr(debug_assertions, inline(never))]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn tail_group<L: Lane, S: Sink, const K: u32>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    sink: &mut S,
+) {
+    let lanes = L::LANES.min(MAX_LANES);
+    let pad = |src: &[f32], buf: &mut [f32; MAX_LANES]| {
+        for (d, v) in buf.iter_mut().zip(src.get(at..).unwrap_or(&[])) {
+            *d = *v;
+        }
+    };
+    let mut buf = [[0.0; MAX_LANES]; 9];
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2] = &mut buf;
+    for (src, b) in s
+        .position
+        .iter()
+        .chain(&s.normal)
+        .zip([p0, p1, p2, n0, n1, n2])
+    {
+        pad(src, b);
+    }
+    if let Some(a) = s.albedo {
+        for (src, b) in a.iter().zip([a0, a1, a2]) {
+            pad(src, b);
+        }
+    }
+    let mut vis_buf = [[0.0; MAX_LANES]; CHUNK];
+    let mut vis_refs: [&[f32]; CHUNK] = [&[]; CHUNK];
+    if let Some(v) = s.visibility {
+        for (src, b) in v.iter().zip(vis_buf.iter_mut()) {
+            pad(src, b);
+        }
+    }
+    for (r, b) in vis_refs.iter_mut().zip(&vis_buf) {
+        *r = first(b, lanes);
+    }
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2] = &buf;
+    let cut = |b| first(b, lanes);
+    let padded = Surfaces {
+        position: [cut(p0), cut(p1), cut(p2)],
+        normal: [cut(n0), cut(n1), cut(n2)],
+        albedo: s.albedo.map(|_| [cut(a0), cut(a1), cut(a2)]),
+        visibility: s.visibility.map(|v| vis_refs.get(..v.len()).unwrap_or(&[])),
+    };
+    let (primary, secondary) = eval::<L, K, true>(pre, plans, &padded, 0);
+    sink.put::<L, false>(at, primary, secondary);
+}
+
+/// `b[..lanes]`.
+#[inline(always)]
+fn first(b: &[f32; MAX_LANES], lanes: usize) -> &[f32] {
+    b.get(..lanes).unwrap_or(&[])
 }
 
 /// Lane group `at` through `plans` with the kernel `K` (`FULL`: all its lanes exist).
@@ -570,6 +720,19 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
     at: usize,
     sink: &mut S,
 ) {
+    let (primary, secondary) = eval::<L, K, FULL>(pre, plans, s, at);
+    sink.put::<L, FULL>(at, primary, secondary);
+}
+
+/// The primary and secondary colors of lane group `at` through `plans` with the kernel `K`.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn eval<L: Lane, const K: u32, const FULL: bool>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+) -> (Vec3x<L>, Vec3x<L>) {
     let p = load::<L, FULL>(pre, s, at);
     let mut sums = Sums::zero();
     if K == 0 {
@@ -593,21 +756,27 @@ fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
             add_highlight::<L, K>(pre, &p, h, &mut sums);
         }
     }
-    let (primary, secondary) = finish(pre, &p, albedo::<L, FULL>(s, at), &sums);
-    sink.put::<L, FULL>(at, primary, secondary);
+    finish(pre, &p, albedo::<L, FULL>(s, at), &sums)
 }
 
 /// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),
 /// then the material. Up to [`CHUNK`] lights are prepared once; more are prepared a chunk at a
 /// time for blocks of [`BLOCK`] groups, whose state waits between chunks.
-fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: usize, sink: &mut S) {
+fn run<T: Kernels, S: Sink>(
+    k: T,
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
     let pre = Prepared::new(scene, material);
-    let mut plans = [LightPlan::OFF; CHUNK];
     // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
     // kernel.)
     if !COMPACT && scene.lights.len() <= CHUNK {
-        let k = prepare(&pre, scene.lights, &mut plans);
-        let plans = plans.get(..k).unwrap_or(&[]);
+        let mut plans = [LightPlan::OFF; CHUNK];
+        let count = prepare(&pre, scene.lights, &mut plans);
+        let plans = plans.get(..count).unwrap_or(&[]);
         use crate::shade::{flags::*, key::*};
         // One kind of light, no visibility, one exponent: a kernel with every test resolved.
         let uniform = plans
@@ -618,38 +787,238 @@ fn run<L: Lane, S: Sink>(scene: &Scene, material: &Material, s: &Surfaces, n: us
         macro_rules! uniform {
             ($($k:expr),*) => {
                 match uniform {
-                    $( Some(x) if x == $k => return all_lights::<L, S, { FIXED | $k }>(&pre, plans, s, n, sink), )*
-                    _ => return all_lights::<L, S, 0>(&pre, plans, s, n, sink),
+                    $( Some(x) if x == $k => return k.all_lights::<S, { FIXED | $k }>(&pre, plans, s, n, sink), )*
+                    _ => return k.all_lights::<S, 0>(&pre, plans, s, n, sink),
                 }
             };
         }
         specialized!(uniform);
     }
-    let mut state = [(load::<L, false>(&pre, s, n), Sums::<L>::zero()); BLOCK];
+    k.blocked(scene, &pre, s, n, sink);
+}
+
+/// [`run`] at `level`: the `#[target_feature]` kernels of [`x86`] where the level is above what
+/// the build's own target features give, else the build's [`Fast`] lanes.
+fn run_at<S: Sink>(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if level.isa() > Level::compiled().isa() {
+        if let Some(k) = x86::Avx512::new(level) {
+            return run(k, scene, material, s, n, sink);
+        }
+        if let Some(k) = x86::Avx2::new(level) {
+            return run(k, scene, material, s, n, sink);
+        }
+    }
+    let _ = level;
+    run(Plain::<Fast>::KERNELS, scene, material, s, n, sink);
+}
+
+/// The lanes, and the compilation of the kernels, of one instruction set.
+trait Kernels: Copy {
+    /// The lane type.
+    type L: Lane;
+
+    /// [`all_lights`], compiled for this instruction set.
+    fn all_lights<S: Sink, const K: u32>(
+        self,
+        pre: &Prepared,
+        plans: &[LightPlan],
+        s: &Surfaces,
+        n: usize,
+        sink: &mut S,
+    );
+
+    /// [`blocked`], compiled for this instruction set.
+    fn blocked<S: Sink>(self, scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S);
+}
+
+/// The kernels on the lanes `L`, compiled for the build's target features.
+struct Plain<L>(core::marker::PhantomData<L>);
+
+impl<L> Clone for Plain<L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<L> Copy for Plain<L> {}
+
+impl<L> Plain<L> {
+    const KERNELS: Self = Plain(core::marker::PhantomData);
+}
+
+impl<L: Lane> Kernels for Plain<L> {
+    type L = L;
+
+    #[inline(always)]
+    fn all_lights<S: Sink, const K: u32>(
+        self,
+        pre: &Prepared,
+        plans: &[LightPlan],
+        s: &Surfaces,
+        n: usize,
+        sink: &mut S,
+    ) {
+        all_lights::<L, S, K>(pre, plans, s, n, sink);
+    }
+
+    #[inline(always)]
+    fn blocked<S: Sink>(self, scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S) {
+        blocked::<L, S>(scene, pre, s, n, sink);
+    }
+}
+
+/// Any number of lights, each tested at run time (the general kernel): blocks of [`BLOCK`]
+/// lane groups, through the lights a chunk of [`CHUNK`] at a time.
+#[inline(never)]
+fn blocked<L: Lane, S: Sink>(scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S) {
+    blocked_body::<L, S>(scene, pre, s, n, sink);
+}
+
+/// The body of [`blocked`], inlined into each compilation of it.
+#[inline(always)]
+fn blocked_body<L: Lane, S: Sink>(
+    scene: &Scene,
+    pre: &Prepared,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    let mut plans = [LightPlan::OFF; CHUNK];
+    let mut state = [(load::<L, false>(pre, s, n), Sums::<L>::zero()); BLOCK];
     let mut at = 0;
     while at < n {
         let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
         let block = state.get_mut(..groups).unwrap_or(&mut []);
         for (g, st) in block.iter_mut().enumerate() {
-            *st = (load::<L, false>(&pre, s, at + g * L::LANES), Sums::zero());
+            *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
         }
         for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
-            let k = prepare(&pre, chunk, &mut plans);
+            let k = prepare(pre, chunk, &mut plans);
             for (g, (p, sums)) in block.iter_mut().enumerate() {
                 let o = at + g * L::LANES;
                 for (i, light) in plans.iter().take(k).enumerate() {
                     let vis = visibility::<L, false>(s, c * CHUNK + i, o);
-                    light_kernel(&pre, light, p, vis, sums);
+                    light_kernel(pre, light, p, vis, sums);
                 }
             }
         }
         for (g, (p, sums)) in block.iter().enumerate() {
             let o = at + g * L::LANES;
-            let (primary, secondary) = finish(&pre, p, albedo::<L, false>(s, o), sums);
+            let (primary, secondary) = finish(pre, p, albedo::<L, false>(s, o), sums);
             sink.put::<L, false>(o, primary, secondary);
         }
         at += groups * L::LANES;
     }
+}
+
+/// The kernels compiled for AVX-512 (on [`crate::x86::Z16`] lanes) and for AVX2 + FMA (on
+/// [`crate::x86::Y16`]).
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::{Kernels, Sink, Surfaces, all_lights_body, blocked_body};
+    use crate::dispatch::{Isa, Level};
+    use crate::prepare::{LightPlan, Prepared};
+    use crate::scene::Scene;
+    use crate::x86::{Y16, Z16};
+
+    macro_rules! isa {
+        ($name:ident, $lanes:ty, $isa:expr, $features:literal, $all:ident, $blocked:ident) => {
+            /// The proof that the CPU has this instruction set: made only from a [`Level`] of
+            /// at least it (which is itself that proof, see [`Level`]).
+            #[derive(Clone, Copy)]
+            pub(super) struct $name(());
+
+            impl $name {
+                pub(super) fn new(level: Level) -> Option<Self> {
+                    (level.isa() >= $isa).then_some($name(()))
+                }
+            }
+
+            impl Kernels for $name {
+                type L = $lanes;
+
+                #[inline(always)]
+                fn all_lights<S: Sink, const K: u32>(
+                    self,
+                    pre: &Prepared,
+                    plans: &[LightPlan],
+                    s: &Surfaces,
+                    n: usize,
+                    sink: &mut S,
+                ) {
+                    // SAFETY: `self` exists, so a `Level` of at least this instruction set
+                    // did: the CPU has every feature `$all` is compiled with (`Level`'s
+                    // contract, kept by `Level::detect` and `Level::new_unchecked`'s caller).
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        $all::<S, K>(pre, plans, s, n, sink)
+                    }
+                }
+
+                #[inline(always)]
+                fn blocked<S: Sink>(
+                    self,
+                    scene: &Scene,
+                    pre: &Prepared,
+                    s: &Surfaces,
+                    n: usize,
+                    sink: &mut S,
+                ) {
+                    // SAFETY: as for `all_lights`.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        $blocked::<S>(scene, pre, s, n, sink)
+                    }
+                }
+            }
+
+            #[target_feature(enable = $features)]
+            fn $all<S: Sink, const K: u32>(
+                pre: &Prepared,
+                plans: &[LightPlan],
+                s: &Surfaces,
+                n: usize,
+                sink: &mut S,
+            ) {
+                all_lights_body::<$lanes, S, K>(pre, plans, s, n, sink);
+            }
+
+            #[target_feature(enable = $features)]
+            fn $blocked<S: Sink>(
+                scene: &Scene,
+                pre: &Prepared,
+                s: &Surfaces,
+                n: usize,
+                sink: &mut S,
+            ) {
+                blocked_body::<$lanes, S>(scene, pre, s, n, sink);
+            }
+        };
+    }
+
+    isa!(
+        Avx512,
+        Z16,
+        Isa::Avx512,
+        "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma",
+        avx512_all_lights,
+        avx512_blocked
+    );
+    isa!(
+        Avx2,
+        Y16,
+        Isa::Avx2Fma,
+        "avx2,fma",
+        avx2_all_lights,
+        avx2_blocked
+    );
 }
 
 /// Transforms every normal of a structure-of-arrays array in place: `n ← normalize(M⁻ᵀ n)`
@@ -709,6 +1078,7 @@ pub fn par_shade(
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
     use rayon::prelude::*;
+    let level = Level::detect();
     let n = check(scene, material, surfaces)?;
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
     let [r, g, b] = out;
@@ -724,7 +1094,7 @@ pub fn par_shade(
                     .collect()
             });
             let part = surfaces.range(start, len, vis.as_deref());
-            run::<Fast, _>(scene, material, &part, len, &mut Sum([r, g, b]));
+            run_at(level, scene, material, &part, len, &mut Sum([r, g, b]));
         });
     Ok(())
 }

@@ -308,11 +308,11 @@ impl Lane for f32 {
 }
 
 /// `2^23`, to lift subnormals into the normal range.
-const TWO_23: f32 = 8_388_608.0;
+pub(crate) const TWO_23: f32 = 8_388_608.0;
 /// Bits of `√½` rounded down: offsetting by it puts the mantissa in `[√½, √2)`.
-const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
+pub(crate) const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
 /// Bits of `1.5·2^23`, the shift of [`crate::pow`]'s rounding trick.
-const SHIFT_BITS: u32 = 0x4b40_0000;
+pub(crate) const SHIFT_BITS: u32 = 0x4b40_0000;
 
 macro_rules! wide_lane {
     ($t:ident, $u:ident, $i:ident, $n:literal) => {

@@ -217,7 +217,7 @@
 //! diffuse material), and GL's clamping of the lit color to `[0, 1]` (clamp the output yourself).
 #![no_std]
 #![cfg_attr(docsrs, feature(doc_cfg))]
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 #[cfg(feature = "std")]
@@ -228,6 +228,7 @@ mod approx_impls;
 mod attenuation;
 pub mod batch;
 pub mod cull;
+pub mod dispatch;
 pub mod encode;
 mod error;
 mod float;
@@ -245,6 +246,8 @@ mod shader;
 #[cfg_attr(docsrs, doc(cfg(feature = "proptest")))]
 pub mod strategies;
 mod vec3;
+#[cfg(target_arch = "x86_64")]
+mod x86;
 
 pub use attenuation::Attenuation;
 pub use error::{Error, Param};

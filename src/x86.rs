@@ -1,0 +1,521 @@
+//! The lane types of the run-time dispatched kernels on x86_64 ([`crate::dispatch`]): 16 `f32`
+//! lanes as one AVX-512 register ([`Z16`]) or two AVX registers ([`Y16`]), through
+//! `core::arch`.
+//!
+//! `wide` picks its instructions by `cfg` when the crate is compiled, so inlined into a
+//! `#[target_feature]` function it still emits the baseline's SSE2. These two types are the
+//! same operations spelled with the wider instructions; the kernels are the same generic code
+//! as for every other lane type, compiled once more for each ([`crate::batch`]'s `x86` module).
+//!
+//! Every operation is the IEEE-754 operation of the `f32` and `wide` lanes (`maxps`/`minps`
+//! semantics for `max`/`min`, ordered quiet comparisons, bitwise selects, the same exponent-bit
+//! arithmetic), so the geometry is bit-identical to theirs; only [`Sealed::poly_mul_add`], the
+//! `pow` polynomial's Horner step, is fused (`vfmadd`), as `wide`'s is in a build with FMA.
+//!
+//! # Safety
+//! The only `unsafe` code of the crate is here and in the calls of the `#[target_feature]`
+//! kernels. Each block below is one intrinsic (or an unaligned load or store through a pointer
+//! to a whole `[f32; 16]`, in bounds by its type). The intrinsics need their instruction sets:
+//! AVX-512 F and DQ for [`Z16`], AVX and AVX2 for [`Y16`]. Both types are private to the crate
+//! and named in one place each, as the lane type of the kernels compiled with those features
+//! (`batch::x86`), which run only after a [`crate::dispatch::Level`] of that instruction set
+//! was found (the CPU has it: `Level`'s contract). No value of either type exists anywhere
+//! else, so no intrinsic here runs on a CPU without its instructions.
+
+#![allow(unsafe_code)]
+
+use core::arch::x86_64::*;
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use crate::lanes::sealed::Sealed;
+use crate::lanes::{Lane, SHIFT_BITS, SQRT_HALF_BITS, TINY_WEIGHT, TWO_23};
+use crate::pow::Exponent;
+
+/// 16 lanes in one AVX-512 register.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Z16(__m512);
+
+/// 16 lanes in two AVX registers.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Y16([__m256; 2]);
+
+/// An AVX2 lane mask: all ones or all zeros per lane, as `wide`'s.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct M16([__m256; 2]);
+
+/// `[f32; 16]` from the first 16 values of `src`, zeros where it is shorter.
+#[inline(always)]
+fn padded(src: &[f32]) -> [f32; 16] {
+    match src.first_chunk::<16>() {
+        Some(a) => *a,
+        None => {
+            let mut a = [0.0; 16];
+            for (d, s) in a.iter_mut().zip(src) {
+                *d = *s;
+            }
+            a
+        }
+    }
+}
+
+/// The first `min(16, dst.len())` values of `a` into `dst`.
+#[inline(always)]
+fn unpad(a: [f32; 16], dst: &mut [f32]) {
+    match dst.first_chunk_mut::<16>() {
+        Some(d) => *d = a,
+        None => {
+            for (d, s) in dst.iter_mut().zip(a) {
+                *d = s;
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// AVX-512
+
+impl Z16 {
+    #[inline(always)]
+    fn from_array(a: &[f32; 16]) -> Self {
+        // SAFETY: reads the 16 floats of `a`; AVX-512 F (module docs).
+        Z16(unsafe { _mm512_loadu_ps(a.as_ptr()) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; 16] {
+        let mut a = [0.0; 16];
+        // SAFETY: writes the 16 floats of `a`; AVX-512 F (module docs).
+        unsafe { _mm512_storeu_ps(a.as_mut_ptr(), self.0) };
+        a
+    }
+    #[inline(always)]
+    fn bits(self) -> __m512i {
+        // SAFETY: AVX-512 F (module docs).
+        unsafe { _mm512_castps_si512(self.0) }
+    }
+    #[inline(always)]
+    fn from_bits(i: __m512i) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_castsi512_ps(i) })
+    }
+}
+
+/// `a - b`, `a + b`, `a << 23`, `a >> 23` (arithmetic) on 16 `i32` lanes; AVX-512 F.
+#[inline(always)]
+fn z_sub_i(a: __m512i, b: i32) -> __m512i {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe { _mm512_sub_epi32(a, _mm512_set1_epi32(b)) }
+}
+#[inline(always)]
+fn z_add_i(a: __m512i, b: i32) -> __m512i {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe { _mm512_add_epi32(a, _mm512_set1_epi32(b)) }
+}
+#[inline(always)]
+fn z_shl23(a: __m512i) -> __m512i {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe { _mm512_slli_epi32::<23>(a) }
+}
+#[inline(always)]
+fn z_sar23(a: __m512i) -> __m512i {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe { _mm512_srai_epi32::<23>(a) }
+}
+#[inline(always)]
+fn z_i2f(a: __m512i) -> Z16 {
+    // SAFETY: AVX-512 F (module docs).
+    Z16(unsafe { _mm512_cvtepi32_ps(a) })
+}
+
+macro_rules! z_binop {
+    ($tr:ident, $f:ident, $intr:ident) => {
+        impl $tr for Z16 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                // SAFETY: AVX-512 F (module docs).
+                Z16(unsafe { $intr(self.0, o.0) })
+            }
+        }
+    };
+}
+z_binop!(Add, add, _mm512_add_ps);
+z_binop!(Sub, sub, _mm512_sub_ps);
+z_binop!(Mul, mul, _mm512_mul_ps);
+z_binop!(Div, div, _mm512_div_ps);
+
+impl Neg for Z16 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        // SAFETY: AVX-512 F and DQ (`xorps` on `zmm`) (module docs).
+        Z16(unsafe { _mm512_xor_ps(self.0, _mm512_set1_ps(-0.0)) })
+    }
+}
+
+impl Sealed for Z16 {
+    #[inline(always)]
+    fn poly_mul_add(self, b: Self, c: Self) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_fmadd_ps(self.0, b.0, c.0) })
+    }
+    #[inline(always)]
+    fn flush_weight(self) -> Self {
+        // `TINY > |x| ? 0 : x`, NaN kept, as the `wide` lanes.
+        // SAFETY: AVX-512 F (module docs).
+        let abs = Z16(unsafe { _mm512_abs_ps(self.0) });
+        Z16::select(Z16::splat(TINY_WEIGHT).gt(abs), Z16::splat(0.0), self)
+    }
+    #[inline(always)]
+    fn load_full(src: &[f32], at: usize) -> Self {
+        match src.get(at..).and_then(<[f32]>::first_chunk::<16>) {
+            Some(a) => Z16::from_array(a),
+            None => Z16::splat(0.0),
+        }
+    }
+    #[inline(always)]
+    fn store_full(self, dst: &mut [f32], at: usize) {
+        if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<16>) {
+            // SAFETY: writes the 16 floats of `d`; AVX-512 F (module docs).
+            unsafe { _mm512_storeu_ps(d.as_mut_ptr(), self.0) };
+        }
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        let small = Z16::splat(f32::MIN_POSITIVE).gt(self);
+        let x = Z16::select(small, self * Z16::splat(TWO_23), self);
+        let (t, e) = x.split_exponent_normal();
+        (t, e - Z16::select(small, Z16::splat(23.0), Z16::splat(0.0)))
+    }
+    #[inline(always)]
+    fn split_exponent_normal(self) -> (Self, Self) {
+        let bits = self.bits();
+        let e = z_sar23(z_sub_i(bits, SQRT_HALF_BITS.cast_signed()));
+        // SAFETY: AVX-512 F (module docs).
+        let m = Z16::from_bits(unsafe { _mm512_sub_epi32(bits, z_shl23(e)) });
+        (m - Z16::splat(1.0), z_i2f(e))
+    }
+    #[inline(always)]
+    fn exp2_from_shifted(self) -> Self {
+        let k = z_sub_i(self.bits(), SHIFT_BITS.cast_signed());
+        Z16::from_bits(z_shl23(z_add_i(k, 127)))
+    }
+}
+
+impl Lane for Z16 {
+    type Mask = __mmask16;
+    const LANES: usize = 16;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_set1_ps(x) })
+    }
+    #[inline(always)]
+    fn load(src: &[f32]) -> Self {
+        Z16::from_array(&padded(src))
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32]) {
+        unpad(self.to_array(), dst);
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        self.to_array().get(i).copied().unwrap_or(0.0)
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        // Unfused, as every lane type's.
+        self * b + c
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        // `self > o ? self : o` (`maxps`), as the `wide` lanes on x86.
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_max_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_min_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> __mmask16 {
+        // SAFETY: AVX-512 F (module docs).
+        unsafe { _mm512_cmp_ps_mask::<_CMP_GT_OQ>(self.0, o.0) }
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> __mmask16 {
+        // SAFETY: AVX-512 F (module docs).
+        unsafe { _mm512_cmp_ps_mask::<_CMP_GE_OQ>(self.0, o.0) }
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> __mmask16 {
+        // SAFETY: AVX-512 F (module docs).
+        unsafe { _mm512_cmp_ps_mask::<_CMP_EQ_OQ>(self.0, o.0) }
+    }
+    #[inline(always)]
+    fn select(m: __mmask16, t: Self, f: Self) -> Self {
+        // SAFETY: AVX-512 F (module docs).
+        Z16(unsafe { _mm512_mask_blend_ps(m, f.0, t.0) })
+    }
+    #[inline(always)]
+    fn and(a: __mmask16, b: __mmask16) -> __mmask16 {
+        a & b
+    }
+    #[inline(always)]
+    fn not(m: __mmask16) -> __mmask16 {
+        !m
+    }
+    #[inline(always)]
+    fn any(m: __mmask16) -> bool {
+        m != 0
+    }
+    #[inline(always)]
+    fn pow(self, n: &Exponent) -> Self {
+        crate::pow::pow(self, n)
+    }
+    #[inline(always)]
+    fn pow_sq(self, n: &Exponent) -> Self {
+        crate::pow::pow_sq(self, n)
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// AVX2: each operation on both halves.
+
+/// `f` on both halves.
+#[inline(always)]
+fn y_map(a: [__m256; 2], f: impl Fn(__m256) -> __m256) -> [__m256; 2] {
+    [f(a[0]), f(a[1])]
+}
+
+/// `f` on both halves of two operands.
+#[inline(always)]
+fn y_zip(a: [__m256; 2], b: [__m256; 2], f: impl Fn(__m256, __m256) -> __m256) -> [__m256; 2] {
+    [f(a[0], b[0]), f(a[1], b[1])]
+}
+
+/// The `i32` lanes of `a`, through `f`, back as floats' bits.
+#[inline(always)]
+fn y_int(a: [__m256; 2], f: impl Fn(__m256i) -> __m256i) -> [__m256; 2] {
+    // SAFETY: AVX (module docs).
+    y_map(a, |h| unsafe {
+        _mm256_castsi256_ps(f(_mm256_castps_si256(h)))
+    })
+}
+
+impl Y16 {
+    #[inline(always)]
+    fn from_array(a: &[f32; 16]) -> Self {
+        let (lo, hi) = a.split_at(8);
+        // SAFETY: reads 8 floats of `lo` and 8 of `hi` (each 8 long: `a` is 16); AVX.
+        Y16(unsafe { [_mm256_loadu_ps(lo.as_ptr()), _mm256_loadu_ps(hi.as_ptr())] })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; 16] {
+        let mut a = [0.0; 16];
+        let (lo, hi) = a.split_at_mut(8);
+        // SAFETY: writes 8 floats of `lo` and 8 of `hi` (each 8 long); AVX.
+        unsafe {
+            _mm256_storeu_ps(lo.as_mut_ptr(), self.0[0]);
+            _mm256_storeu_ps(hi.as_mut_ptr(), self.0[1]);
+        }
+        a
+    }
+}
+
+macro_rules! y_binop {
+    ($tr:ident, $f:ident, $intr:ident) => {
+        impl $tr for Y16 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                // SAFETY: AVX (module docs).
+                Y16(y_zip(self.0, o.0, |a, b| unsafe { $intr(a, b) }))
+            }
+        }
+    };
+}
+y_binop!(Add, add, _mm256_add_ps);
+y_binop!(Sub, sub, _mm256_sub_ps);
+y_binop!(Mul, mul, _mm256_mul_ps);
+y_binop!(Div, div, _mm256_div_ps);
+
+impl Neg for Y16 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        // SAFETY: AVX (module docs).
+        Y16(y_map(self.0, |a| unsafe {
+            _mm256_xor_ps(a, _mm256_set1_ps(-0.0))
+        }))
+    }
+}
+
+/// All ones in every lane.
+#[inline(always)]
+fn y_ones() -> __m256 {
+    // SAFETY: AVX (module docs).
+    unsafe { _mm256_castsi256_ps(_mm256_set1_epi32(-1)) }
+}
+
+impl Sealed for Y16 {
+    #[inline(always)]
+    fn poly_mul_add(self, b: Self, c: Self) -> Self {
+        // SAFETY: FMA (module docs: the AVX2 kernels are compiled with it and need it).
+        let f = |i: usize| unsafe { _mm256_fmadd_ps(self.0[i & 1], b.0[i & 1], c.0[i & 1]) };
+        Y16([f(0), f(1)])
+    }
+    #[inline(always)]
+    fn flush_weight(self) -> Self {
+        // SAFETY: AVX (module docs).
+        let abs = Y16(y_map(self.0, |a| unsafe {
+            _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff)))
+        }));
+        Y16::select(Y16::splat(TINY_WEIGHT).gt(abs), Y16::splat(0.0), self)
+    }
+    #[inline(always)]
+    fn load_full(src: &[f32], at: usize) -> Self {
+        match src.get(at..).and_then(<[f32]>::first_chunk::<16>) {
+            Some(a) => Y16::from_array(a),
+            None => Y16::splat(0.0),
+        }
+    }
+    #[inline(always)]
+    fn store_full(self, dst: &mut [f32], at: usize) {
+        if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<16>) {
+            let (lo, hi) = d.split_at_mut(8);
+            // SAFETY: writes 8 floats of `lo` and 8 of `hi` (each 8 long); AVX.
+            unsafe {
+                _mm256_storeu_ps(lo.as_mut_ptr(), self.0[0]);
+                _mm256_storeu_ps(hi.as_mut_ptr(), self.0[1]);
+            }
+        }
+    }
+    #[inline(always)]
+    fn split_exponent(self) -> (Self, Self) {
+        let small = Y16::splat(f32::MIN_POSITIVE).gt(self);
+        let x = Y16::select(small, self * Y16::splat(TWO_23), self);
+        let (t, e) = x.split_exponent_normal();
+        (t, e - Y16::select(small, Y16::splat(23.0), Y16::splat(0.0)))
+    }
+    #[inline(always)]
+    fn split_exponent_normal(self) -> (Self, Self) {
+        // SAFETY (each block): AVX2 integer lanes (module docs).
+        let e = y_int(self.0, |b| unsafe {
+            _mm256_srai_epi32::<23>(_mm256_sub_epi32(
+                b,
+                _mm256_set1_epi32(SQRT_HALF_BITS.cast_signed()),
+            ))
+        });
+        let m = y_zip(self.0, e, |x, e| unsafe {
+            _mm256_castsi256_ps(_mm256_sub_epi32(
+                _mm256_castps_si256(x),
+                _mm256_slli_epi32::<23>(_mm256_castps_si256(e)),
+            ))
+        });
+        let ef = y_map(e, |e| unsafe { _mm256_cvtepi32_ps(_mm256_castps_si256(e)) });
+        (Y16(m) - Y16::splat(1.0), Y16(ef))
+    }
+    #[inline(always)]
+    fn exp2_from_shifted(self) -> Self {
+        // SAFETY: AVX2 integer lanes (module docs).
+        Y16(y_int(self.0, |s| unsafe {
+            let k = _mm256_sub_epi32(s, _mm256_set1_epi32(SHIFT_BITS.cast_signed()));
+            _mm256_slli_epi32::<23>(_mm256_add_epi32(k, _mm256_set1_epi32(127)))
+        }))
+    }
+}
+
+macro_rules! y_cmp {
+    ($f:ident, $imm:ident) => {
+        #[inline(always)]
+        fn $f(self, o: Self) -> M16 {
+            // SAFETY: AVX (module docs).
+            M16(y_zip(self.0, o.0, |a, b| unsafe {
+                _mm256_cmp_ps::<$imm>(a, b)
+            }))
+        }
+    };
+}
+
+impl Lane for Y16 {
+    type Mask = M16;
+    const LANES: usize = 16;
+
+    #[inline(always)]
+    fn splat(x: f32) -> Self {
+        // SAFETY: AVX (module docs).
+        let h = unsafe { _mm256_set1_ps(x) };
+        Y16([h, h])
+    }
+    #[inline(always)]
+    fn load(src: &[f32]) -> Self {
+        Y16::from_array(&padded(src))
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32]) {
+        unpad(self.to_array(), dst);
+    }
+    #[inline(always)]
+    fn lane(self, i: usize) -> f32 {
+        self.to_array().get(i).copied().unwrap_or(0.0)
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, c: Self) -> Self {
+        // Unfused, as every lane type's.
+        self * b + c
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        // SAFETY: AVX (module docs).
+        Y16(y_zip(self.0, o.0, |a, b| unsafe { _mm256_max_ps(a, b) }))
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        // SAFETY: AVX (module docs).
+        Y16(y_zip(self.0, o.0, |a, b| unsafe { _mm256_min_ps(a, b) }))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: AVX (module docs).
+        Y16(y_map(self.0, |a| unsafe { _mm256_sqrt_ps(a) }))
+    }
+    y_cmp!(gt, _CMP_GT_OQ);
+    y_cmp!(ge, _CMP_GE_OQ);
+    y_cmp!(eq, _CMP_EQ_OQ);
+    #[inline(always)]
+    fn select(m: M16, t: Self, f: Self) -> Self {
+        // SAFETY: AVX (module docs).
+        let s = |i: usize| unsafe { _mm256_blendv_ps(f.0[i & 1], t.0[i & 1], m.0[i & 1]) };
+        Y16([s(0), s(1)])
+    }
+    #[inline(always)]
+    fn and(a: M16, b: M16) -> M16 {
+        // SAFETY: AVX (module docs).
+        M16(y_zip(a.0, b.0, |a, b| unsafe { _mm256_and_ps(a, b) }))
+    }
+    #[inline(always)]
+    fn not(m: M16) -> M16 {
+        // SAFETY: AVX (module docs).
+        M16(y_map(m.0, |a| unsafe { _mm256_xor_ps(a, y_ones()) }))
+    }
+    #[inline(always)]
+    fn any(m: M16) -> bool {
+        // SAFETY: AVX (module docs).
+        unsafe { _mm256_movemask_ps(_mm256_or_ps(m.0[0], m.0[1])) != 0 }
+    }
+    #[inline(always)]
+    fn pow(self, n: &Exponent) -> Self {
+        crate::pow::pow(self, n)
+    }
+    #[inline(always)]
+    fn pow_sq(self, n: &Exponent) -> Self {
+        crate::pow::pow_sq(self, n)
+    }
+}
