@@ -7,6 +7,7 @@ mod common;
 
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
+use phong::dispatch::{Isa, Level};
 use phong::strategies::{SceneSpec, SurfaceBatch, invalid, scene, surfaces};
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Error, Lane, NormalMatrix};
@@ -15,10 +16,19 @@ use proptest::prelude::*;
 /// The documented bound between the SIMD lanes and `shade_point`: `2⁻¹⁶ · S` per channel.
 const BOUND: f64 = common::tolerance::LANES;
 
+/// Which entry points [`run`] calls.
+#[derive(Clone, Copy)]
+enum Via {
+    /// `shade_lanes::<L>` / `shade_split_lanes::<L>`.
+    Lanes,
+    /// `batch::shade` / `batch::shade_split`, which choose their own lanes and kernel.
+    Entry,
+    /// `batch::shade_with` / `batch::shade_split_with` at this level, or the CPU's best below it.
+    Level(Isa),
+}
+
 thread_local! {
-    /// Run the entry points that choose their own lanes and kernel (`batch::shade`,
-    /// `batch::shade_split`) instead of `shade_lanes::<L>` / `shade_split_lanes::<L>`.
-    static ENTRY: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    static ENTRY: std::cell::Cell<Via> = const { std::cell::Cell::new(Via::Lanes) };
 }
 
 /// Runs `shade_split_lanes::<L>` and `shade_lanes::<L>` (or, with `ENTRY` set, `shade_split`
@@ -38,12 +48,22 @@ fn run<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<Vec<[Vec3; 3]>, Error
         let [p0, p1, p2] = &mut p;
         let [q0, q1, q2] = &mut q;
         let [t0, t1, t2] = &mut t;
-        if ENTRY.with(|a| a.get()) {
-            batch::shade_split(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
-            batch::shade(&scene, &s.material, &surf, [t0, t1, t2])?;
-        } else {
-            batch::shade_split_lanes::<L>(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
-            batch::shade_lanes::<L>(&scene, &s.material, &surf, [t0, t1, t2])?;
+        match ENTRY.with(|a| a.get()) {
+            Via::Entry => {
+                batch::shade_split(&scene, &s.material, &surf, [p0, p1, p2], [q0, q1, q2])?;
+                batch::shade(&scene, &s.material, &surf, [t0, t1, t2])?;
+            }
+            Via::Level(isa) => {
+                let level = Level::detect().at_most(isa);
+                let m = &s.material;
+                batch::shade_split_with(level, &scene, m, &surf, [p0, p1, p2], [q0, q1, q2])?;
+                batch::shade_with(level, &scene, m, &surf, [t0, t1, t2])?;
+            }
+            Via::Lanes => {
+                let m = &s.material;
+                batch::shade_split_lanes::<L>(&scene, m, &surf, [p0, p1, p2], [q0, q1, q2])?;
+                batch::shade_lanes::<L>(&scene, m, &surf, [t0, t1, t2])?;
+            }
         }
     }
     let at = |a: &[Vec<f32>; 3], i: usize| Vec3::new(a[0][i], a[1][i], a[2][i]);
@@ -123,7 +143,7 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
 }
 
 macro_rules! per_lane {
-    ($name:ident, $lane:ty) => { per_lane!($name, $lane, false); };
+    ($name:ident, $lane:ty) => { per_lane!($name, $lane, Via::Lanes); };
     ($name:ident, $lane:ty, $entry:expr) => {
         mod $name {
             use super::*;
@@ -190,7 +210,19 @@ per_lane!(lanes_f32x4, f32x4);
 per_lane!(lanes_f32x8, f32x8);
 per_lane!(lanes_f32x16, f32x16);
 // `batch::shade` and `batch::shade_split` themselves: the lanes and kernel they choose.
-per_lane!(entry_points, phong::lanes::Widest, true);
+per_lane!(entry_points, phong::lanes::Widest, Via::Entry);
+// Each run-time dispatch level this CPU has (a level it lacks runs the best one below it).
+per_lane!(
+    level_baseline,
+    phong::lanes::Widest,
+    Via::Level(Isa::Baseline)
+);
+per_lane!(
+    level_avx2_fma,
+    phong::lanes::Widest,
+    Via::Level(Isa::Avx2Fma)
+);
+per_lane!(level_avx512, phong::lanes::Widest, Via::Level(Isa::Avx512));
 
 /// Every output slice is left as it was.
 fn untouched(out: &[Vec<f32>; 3]) -> bool {

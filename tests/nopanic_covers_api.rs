@@ -11,10 +11,16 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 /// Public functions the no-panic program does not call, and why.
-const EXEMPT: &[(&str, &str)] = &[(
-    "par_shade",
-    "feature `rayon` needs std and threads: not on a microcontroller",
-)];
+const EXEMPT: &[(&str, &str)] = &[
+    (
+        "par_shade",
+        "feature `rayon` needs std and threads: not on a microcontroller",
+    ),
+    (
+        "detect",
+        "feature `std` (CPU detection): not on a microcontroller (detect_or_baseline is called)",
+    ),
+];
 
 /// Source files that are not part of a `no_std` build.
 const STD_ONLY: &[&str] = &["strategies.rs", "approx_impls.rs"];
@@ -29,7 +35,9 @@ fn public_fns(src: &str) -> Vec<String> {
         let t = line.trim_start();
         let rest = t
             .strip_prefix("pub fn ")
-            .or_else(|| t.strip_prefix("pub const fn "));
+            .or_else(|| t.strip_prefix("pub const fn "))
+            .or_else(|| t.strip_prefix("pub unsafe fn "))
+            .or_else(|| t.strip_prefix("pub const unsafe fn "));
         if let Some(rest) = rest {
             let name: String = rest
                 .chars()

@@ -26,6 +26,7 @@ use core::fmt::Write;
 use core::hint::black_box;
 
 use phong::batch::{self, Surfaces};
+use phong::dispatch::{Isa, Level};
 use phong::glam::{Affine3A, Mat3, Mat4, Vec3};
 use phong::pow::{self, Exponent};
 use phong::wide::{f32x4, f32x8, f32x16};
@@ -499,6 +500,24 @@ fn batches() {
             again!(sec),
         ));
         sink(batch::shade_split_lanes::<f32x16>(
+            &scene,
+            &m,
+            &surf,
+            again!(out),
+            again!(sec),
+        ));
+        // The dispatch levels (on this target every one is the baseline).
+        let isa = [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512][black_box(2usize) % 3];
+        // SAFETY: on thumbv7em `new_unchecked` gives the baseline for any `isa`.
+        let level = if black_box(false) {
+            unsafe { Level::new_unchecked(isa) }
+        } else {
+            Level::detect_or_baseline().at_most(isa)
+        };
+        sink((level.isa(), Level::compiled()));
+        sink(batch::shade_with(level, &scene, &m, &surf, again!(out)));
+        sink(batch::shade_split_with(
+            level,
             &scene,
             &m,
             &surf,
