@@ -353,7 +353,9 @@ fn check(scene: &Scene, material: &Material, surfaces: &Surfaces) -> Result<usiz
 
 /// Shades every point of `surfaces` into `out` (linear RGB, `[r, g, b]`, each of the points'
 /// length): [`crate::shade_point`] for each point, within the bound in the [module docs](self),
-/// on the widest lane type that is fast for the build's target features ([`crate::lanes::Widest`]).
+/// at the best instruction-set level of this CPU ([`Level::detect_or_baseline`]: with `std` on
+/// x86_64, AVX-512 or AVX2 + FMA when the CPU has them; else the build's
+/// [`crate::lanes::Widest`] lanes).
 ///
 /// # Errors
 /// Before anything is written: the scene's or material's first invalid parameter

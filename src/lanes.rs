@@ -37,6 +37,10 @@
 //! the target has FMA), so for a non-integer exponent a SIMD lane's `pow`, and with it the
 //! specular and spot terms, may differ in the last bits between targets and builds, always within
 //! that bound. Integer exponents (squaring) have no multiply-add: the same bits everywhere.
+//! The run-time dispatched kernels of x86_64 ([`crate::dispatch`]: AVX-512, AVX2 + FMA) are one
+//! more pair of lane types, crate-private, with the same operations: their polynomial steps are
+//! fused, everything else gives the `wide` lanes' bits (`tests/dispatch.rs` checks every level
+//! against the baseline bit for bit with integer exponents).
 //! `tests/determinism.rs` checks the reference's bits against a table recorded on x86_64, and
 //! `ci/cross.sh` runs it on aarch64, wasm32 and a Cortex-M4F.
 
@@ -499,8 +503,9 @@ pub(crate) const SIMD: bool = cfg!(any(
 /// than the tests the specialization saves. The same results either way, bit for bit.
 pub(crate) const COMPACT: bool = cfg!(feature = "compact") || !SIMD;
 
-/// The lane width [`crate::batch::shade`] uses in this build, chosen by measurement from the
-/// target features the crate is compiled with (`BENCHMARKS.md`): `f32x16` on x86 with SSE2
+/// The lane width [`crate::batch::shade`] uses in this build at [`crate::dispatch::Level::BASELINE`]
+/// (on x86_64 with `std` it may run a wider instruction set: [`crate::dispatch`]), chosen by
+/// measurement from the target features the crate is compiled with (`BENCHMARKS.md`): `f32x16` on x86 with SSE2
 /// (one AVX-512 register, two AVX ones or four SSE ones: on the machines measured, the widest
 /// was the fastest with every instruction set).
 #[cfg(all(

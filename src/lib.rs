@@ -120,9 +120,14 @@
 //! wasm32 with `simd128`, and `f32` on targets without SIMD (a Cortex-M4F, RISC-V, wasm32
 //! without `simd128`), where `wide`'s vectors would be scalar copies of every operation: more
 //! code, no speed. There `batch::shade` also keeps only its general kernel (as with the feature
-//! `compact`), and its results are bit-identical to [`shade_point`]. Compile with
-//! `-C target-cpu=native` (or the target features of your deployment) to get AVX2 or AVX-512:
-//! the crate has no run-time dispatch. [`batch::shade_lanes`] takes the lane type explicitly:
+//! `compact`), and its results are bit-identical to [`shade_point`].
+//!
+//! On x86_64 with `std` (a default feature), [`batch::shade`] also chooses the instruction set
+//! at run time ([`dispatch`]): once per process it asks the CPU, and runs the kernels compiled
+//! for AVX-512 or for AVX2 + FMA when the CPU has them (no `-C target-cpu=native` needed); a
+//! `no_std` caller that knows the CPU passes a [`dispatch::Level`] to [`batch::shade_with`].
+//! The levels agree bit for bit except in the non-integer `pow`, within its bound.
+//! [`batch::shade_lanes`] takes the lane type explicitly (compiled for the build's features):
 //! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
 //! 128-bit SIMD (SSE, NEON, WASM `simd128`), `f32x8` for AVX2, `f32x16` for AVX-512. Every lane
 //! type gives results within the bound above; the choice is speed and code size only.
@@ -130,11 +135,13 @@
 //! # Features and `no_std`
 //!
 //! The crate is `#![no_std]` and never allocates; nothing in it panics (checked at link time for
-//! `thumbv7em-none-eabihf` by `ci/nopanic`), and it has no `unsafe`.
+//! `thumbv7em-none-eabihf` by `ci/nopanic`). Its only `unsafe` code is the x86_64 SIMD of the
+//! run-time dispatch (`core::arch` intrinsics, reached only after the CPU was found to have
+//! them: `src/x86.rs` states the proof).
 //!
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
-//! | `std` | no | `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets | `std` |
+//! | `std` | **yes** | run-time CPU detection ([`dispatch::Level::detect`]): `batch::shade` runs AVX-512 or AVX2 + FMA kernels on x86_64 CPUs that have them; `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets. Embedded users set `default-features = false`: `no_std`, and `batch::shade` runs the build's own lanes | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
 //! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |

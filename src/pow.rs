@@ -175,8 +175,9 @@ const EXP2_Q: [f32; 6] = [
 const SHIFT: f32 = 12_582_912.0;
 
 /// `c[0] + x (c[1] + x (c[2] + ...))`. The one place in the crate that may fuse: each step is
-/// `poly_mul_add`, `wide`'s `mul_add` for the SIMD types (fused where the target has FMA), and
-/// unfused for `f32`. The polynomials' error bounds hold either way.
+/// `poly_mul_add`, `wide`'s `mul_add` for the SIMD types (fused where the target has FMA;
+/// always fused in the AVX-512 and AVX2 + FMA kernels of [`crate::dispatch`]), and unfused for
+/// `f32`. The polynomials' error bounds hold either way.
 #[inline(always)]
 fn horner<T: Lane>(x: T, c: &[f32]) -> T {
     let mut acc = T::splat(0.0);
