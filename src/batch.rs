@@ -572,12 +572,14 @@ macro_rules! specialized {
     };
 }
 
+pub(crate) use specialized;
+
 /// One light for one lane group, through the kernel specialized for the light's key where
 /// there is one (the common kinds of light; any other goes through the kernel that tests the key
 /// at run time). A branch per light and group, always the same way for the same light.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn light_kernel<L: Lane>(
+pub(crate) fn light_kernel<L: Lane>(
     pre: &Prepared,
     light: &LightPlan,
     p: &At<L>,

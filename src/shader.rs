@@ -2,11 +2,15 @@
 
 use glam::Vec3;
 
+use crate::batch::light_kernel;
 use crate::error::Error;
+use crate::lanes::COMPACT;
 use crate::light::Light;
 use crate::material::Material;
 use crate::scene::Scene;
-use crate::shade::{LightPlan, Prepared, Sums, add_light, begin, finish};
+use crate::shade::{
+    At, Highlight, LightPlan, Prepared, Sums, add_highlight, add_light_deferred, begin, finish,
+};
 
 /// Lights a [`Shader`] prepares up front; lights past these are prepared at each call.
 pub const MAX_PREPARED_LIGHTS: usize = 16;
@@ -46,6 +50,8 @@ pub struct Shader<'a> {
     pre: Prepared,
     lights: &'a [Light],
     plans: [LightPlan; MAX_PREPARED_LIGHTS],
+    /// The lights' one key, where the uniform kernel applies.
+    uniform: Option<u32>,
 }
 
 impl<'a> Shader<'a> {
@@ -62,10 +68,19 @@ impl<'a> Shader<'a> {
         for (p, l) in plans.iter_mut().zip(scene.lights) {
             *p = LightPlan::new(l, &pre);
         }
+        // One kind of light, all prepared, one exponent: the kernel with every test resolved
+        // (as `batch`'s uniform kernels; not on targets without SIMD, where code size rules).
+        let n = scene.lights.len();
+        let uniform = plans
+            .first()
+            .map(|p| p.key)
+            .filter(|&k0| plans.iter().take(n).all(|p| p.key == k0))
+            .filter(|_| !COMPACT && n <= MAX_PREPARED_LIGHTS && !pre.back_exponent);
         Ok(Shader {
             pre,
             lights: scene.lights,
             plans,
+            uniform,
         })
     }
 
@@ -117,14 +132,50 @@ impl<'a> Shader<'a> {
         let pre = &self.pre;
         let at = begin::<f32>(pre, position.into(), normal.into());
         let mut sums = Sums::zero();
+        // (`COMPACT` is a constant: without SIMD the specialized kernels are not compiled.)
+        if let (false, Some(k), None) = (COMPACT, self.uniform, vis) {
+            use crate::shade::{flags::FIXED, key::*};
+            macro_rules! fixed {
+                ($($k:expr),*) => {
+                    match k {
+                        $( x if x == $k => self.uniform_lights::<{ FIXED | $k }>(&at, &mut sums), )*
+                        _ => self.uniform_lights::<0>(&at, &mut sums),
+                    }
+                };
+            }
+            crate::batch::specialized!(fixed);
+            let (p, s) = finish(pre, &at, albedo.into(), &sums);
+            return (p.into(), s.into());
+        }
         for (i, light) in self.lights.iter().enumerate() {
             let v = vis.and_then(|v| v.get(i).copied());
+            // The kernel specialized for the light's kind where there is one (as `batch`'s;
+            // the same bits as the general one, with the tests resolved at compile time).
             match self.plans.get(i) {
-                Some(plan) => add_light::<f32, 0>(pre, plan, &at, v, &mut sums),
-                None => add_light::<f32, 0>(pre, &LightPlan::new(light, pre), &at, v, &mut sums),
+                Some(plan) => light_kernel::<f32>(pre, plan, &at, v, &mut sums),
+                None => light_kernel::<f32>(pre, &LightPlan::new(light, pre), &at, v, &mut sums),
             }
         }
         let (p, s) = finish(pre, &at, albedo.into(), &sums);
         (p.into(), s.into())
+    }
+
+    /// Every light through the kernel `K` (the lights' one key, with every test resolved),
+    /// software-pipelined as `batch`'s: each light's geometry is issued before the previous
+    /// light's `pow`. The same sums, bit for bit, as one light at a time.
+    #[inline(always)]
+    fn uniform_lights<const K: u32>(&self, at: &At<f32>, sums: &mut Sums<f32>) {
+        let pre = &self.pre;
+        let mut pending: Option<Highlight<f32>> = None;
+        for plan in self.plans.iter().take(self.lights.len()) {
+            let next = add_light_deferred::<f32, K>(plan, at, None, sums);
+            if let Some(h) = pending {
+                add_highlight::<f32, K>(pre, at, h, sums);
+            }
+            pending = next;
+        }
+        if let Some(h) = pending {
+            add_highlight::<f32, K>(pre, at, h, sums);
+        }
     }
 }

@@ -45,6 +45,34 @@ proptest! {
             prop_assert_eq!(gv.to_array().map(f32::to_bits), bv.to_array().map(f32::to_bits));
         }
     }
+
+    /// Every light of one kind (the uniform, pipelined kernel): still `shade_point`'s bits.
+    #[test]
+    fn uniform_lights_are_bit_identical_to_shade_point((s, b) in scene(1..=20).prop_map(|mut s| {
+        let first = s.lights[0];
+        for (i, l) in s.lights.iter_mut().enumerate() {
+            // The same kind: positions moved, colors kept (each light keeps its own values).
+            *l = Light { source: first.source, attenuation: first.attenuation, spot: first.spot,
+                spot_edge: first.spot_edge, ..*l };
+            if let phong::Source::Point(p) = &mut l.source {
+                *p += Vec3::splat(i as f32 * 0.25);
+            }
+        }
+        s.back = None;
+        s
+    }).prop_flat_map(|s| {
+        let k = s.lights.len();
+        (Just(s), surfaces(1..=9, k))
+    })) {
+        let sc = s.scene();
+        let shader = Shader::new(&sc, &s.material).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        for i in 0..b.len() {
+            let (p, nrm, albedo) = b.point(i);
+            let want = phong::shade_point(&sc, &s.material, p, nrm, albedo);
+            let got = shader.shade(p, nrm, albedo);
+            prop_assert_eq!(got.to_array().map(f32::to_bits), want.to_array().map(f32::to_bits));
+        }
+    }
 }
 
 #[test]
