@@ -302,7 +302,11 @@ impl Sink for Split<'_> {
 }
 
 /// Checks that the output slices have the points' length `n`.
-fn check_out(out: &[&mut [f32]; 3], names: [&'static str; 3], n: usize) -> Result<(), Error> {
+pub(crate) fn check_out(
+    out: &[&mut [f32]; 3],
+    names: [&'static str; 3],
+    n: usize,
+) -> Result<(), Error> {
     for (s, slice) in out.iter().zip(names) {
         expect_len(n, slice, s.len())?;
     }
@@ -344,7 +348,11 @@ pub(crate) fn same_length(slices: &[(&'static str, usize)]) -> Result<usize, Err
     }
 }
 
-fn check(scene: &Scene, material: &Material, surfaces: &Surfaces) -> Result<usize, Error> {
+pub(crate) fn check(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+) -> Result<usize, Error> {
     scene.validate()?;
     material.validate()?;
     surfaces.validate(scene.lights.len())
@@ -381,6 +389,19 @@ pub fn shade_lanes<L: Lane>(
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
     run::<L, _>(scene, material, surfaces, n, &mut Sum(out));
     Ok(())
+}
+
+/// [`shade`] for a caller that has made its checks ([`check`], [`check_out`]) on the scene,
+/// material and surfaces it passes (`n` points): [`crate::tiles`] shades each tile through
+/// this, so it runs [`shade`]'s kernels, without validating the scene once per tile.
+pub(crate) fn shade_checked(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    n: usize,
+    out: [&mut [f32]; 3],
+) {
+    run::<Fast, _>(scene, material, surfaces, n, &mut Sum(out));
 }
 
 /// [`shade`] with the specular sum apart (OpenGL's separate specular color): `primary` gets

@@ -107,6 +107,30 @@ pub enum Error {
         /// The number of visibility slices.
         found: usize,
     },
+    /// An image's width is 0 ([`crate::tiles`]).
+    ZeroWidth,
+    /// The number of points is not a multiple of the image's width, so the points do not
+    /// make whole rows ([`crate::tiles`]).
+    NotRectangular {
+        /// The number of points.
+        len: usize,
+        /// The width.
+        width: usize,
+    },
+    /// A per-point value lies outside its range `[min, max]` or is NaN or infinite
+    /// ([`crate::batch::Surfaces::with_specular`]'s slices).
+    PointOutOfRange {
+        /// The slice, e.g. `"specular_power"`.
+        slice: &'static str,
+        /// The point.
+        index: usize,
+        /// Its value.
+        value: f32,
+        /// The smallest allowed value.
+        min: f32,
+        /// The largest allowed value.
+        max: f32,
+    },
 }
 
 impl fmt::Display for Error {
@@ -173,6 +197,26 @@ impl fmt::Display for Error {
                     f,
                     "visibility has {found} {slices}, but the scene has {expected} {lights}"
                 )
+            }
+            Error::ZeroWidth => f.write_str("the image width is 0"),
+            Error::NotRectangular { len, width } => write!(
+                f,
+                "{len} points do not make whole rows of width {width} ({len} is not a multiple of {width})"
+            ),
+            Error::PointOutOfRange {
+                slice,
+                index,
+                value,
+                min,
+                max,
+            } => {
+                write!(f, "{slice}[{index}] is ")?;
+                write_f32(f, value)?;
+                f.write_str(", outside [")?;
+                write_f32(f, min)?;
+                f.write_str(", ")?;
+                write_f32(f, max)?;
+                f.write_str("]")
             }
         }
     }

@@ -244,6 +244,7 @@ mod shader;
 #[cfg(feature = "proptest")]
 #[cfg_attr(docsrs, doc(cfg(feature = "proptest")))]
 pub mod strategies;
+pub mod tiles;
 mod vec3;
 
 pub use attenuation::Attenuation;

@@ -69,6 +69,7 @@ fn all() {
     lanes::<f32x16>();
     batches();
     culling();
+    tiled();
     encoding();
     errors();
     #[cfg(feature = "canary")]
@@ -536,6 +537,47 @@ fn culling() {
     sink(fr.intersects_sphere(v(0.0, 0.0, 0.0), f(0.5)));
 }
 
+/// Tiled shading: an image whose width and length the optimizer cannot see, with albedo and
+/// visibility or without, and more lights than a tile's list holds (several passes).
+fn tiled() {
+    use phong::tiles;
+    let base = lights();
+    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
+    let mut many = [base[0]; 70];
+    for (i, l) in many.iter_mut().enumerate() {
+        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), v(1.0, 1.0, 1.0), windowed);
+    }
+    let many = black_box(many);
+    let m = material();
+    let data = black_box([[0.25f32; 45]; 9]);
+    let n = black_box(45usize).min(45);
+    let s = |k: usize| -> &[f32] { black_box(data[k % 9].get(..n).unwrap_or(&[])) };
+    let vis_all = [s(6); 70];
+    for count in [black_box(3usize).min(70), black_box(70usize).min(70)] {
+        let lights = many.get(..count).unwrap_or(&[]);
+        let scene = scene(lights);
+        let vis: &[&[f32]] = black_box(vis_all.get(..count).unwrap_or(&[]));
+        let surf = Surfaces {
+            albedo: if black_box(true) {
+                Some([s(3), s(4), s(5)])
+            } else {
+                None
+            },
+            visibility: if black_box(true) { Some(vis) } else { None },
+            ..Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
+        };
+        let mut o = [[0.0f32; 45]; 3];
+        let [x, y, z] = &mut o;
+        let (x, y, z) = (
+            black_box(&mut x[..]),
+            black_box(&mut y[..]),
+            black_box(&mut z[..]),
+        );
+        sink(tiles::shade(&scene, &m, &surf, black_box(9), [x, y, z]));
+        sink(o);
+    }
+}
+
 /// Display output: every encoder and tone curve, lengths the optimizer cannot see.
 fn encoding() {
     use phong::encode::{self, ToneMap};
@@ -616,6 +658,15 @@ fn errors() {
             light: 1,
             expected: 2,
             found: 1,
+        },
+        Error::ZeroWidth,
+        Error::NotRectangular { len: 7, width: 2 },
+        Error::PointOutOfRange {
+            slice: "specular_power",
+            index: 3,
+            value: f(5000.0),
+            min: 0.0,
+            max: 4096.0,
         },
     ];
     for e in black_box(all) {

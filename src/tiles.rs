@@ -1,0 +1,428 @@
+//! Tiled shading: many local lights over an image of surface points (a deferred renderer's
+//! G-buffer), each tile shaded with only the lights that can reach it.
+//!
+//! ```
+//! use phong::glam::Vec3;
+//! use phong::batch::{self, Surfaces};
+//! use phong::{Attenuation, Light, Material, Scene, Viewer, tiles};
+//!
+//! // A 40 × 3 image of points on the plane z = 0, facing +z, and two small lights far apart.
+//! let (w, h) = (40, 3);
+//! let x: Vec<f32> = (0..w * h).map(|i| (i % w) as f32 * 0.25).collect();
+//! let y: Vec<f32> = (0..w * h).map(|i| (i / w) as f32 * 0.25).collect();
+//! let (zero, one) = (vec![0.0; w * h], vec![1.0; w * h]);
+//! let surfaces = Surfaces::new([&x, &y, &zero], [&zero, &zero, &one]);
+//! let lights = [
+//!     Light::point(Vec3::new(0.5, 0.25, 0.5), Vec3::ONE, Attenuation::windowed(1.0)?),
+//!     Light::point(Vec3::new(9.0, 0.25, 0.5), Vec3::ONE, Attenuation::windowed(1.0)?),
+//! ];
+//! let scene = Scene::new(&lights, Viewer::Local(Vec3::new(5.0, 0.5, 10.0)));
+//! let m = Material::from_coefficients(Vec3::ONE, 0.1, 0.8, 0.3, 16.0);
+//! let mut tiled = [vec![0.0; w * h], vec![0.0; w * h], vec![0.0; w * h]];
+//! tiles::shade(&scene, &m, &surfaces, w, tiled.each_mut().map(|c| &mut c[..]))?;
+//! // The same as every light at every point (here bit for bit: one pass per tile).
+//! let mut all = [vec![0.0; w * h], vec![0.0; w * h], vec![0.0; w * h]];
+//! batch::shade(&scene, &m, &surfaces, all.each_mut().map(|c| &mut c[..]))?;
+//! assert_eq!(tiled, all);
+//! // A length that is not whole rows is an error, and nothing is written.
+//! assert!(tiles::shade(&scene, &m, &surfaces, 7, tiled.each_mut().map(|c| &mut c[..])).is_err());
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! # The algorithm
+//! The image is cut into tiles of [`TILE`] × [`TILE`] points (clipped at the right and bottom
+//! edges). For each tile:
+//!
+//! 1. its points are copied into contiguous buffers on the stack, and bounded by the box
+//!    `[min p, max p]` of their positions;
+//! 2. every light whose [`cull::reach`] sphere misses that box ([`cull::sphere_intersects_box`])
+//!    is skipped; lights of unbounded reach ([`Reach::Everywhere`]) are kept. The survivors
+//!    go, in scene order, into a list of [`MAX_TILE_LIGHTS`] lights on the stack;
+//! 3. the tile is shaded by [`batch::shade`]'s kernels with the survivors. A tile with more
+//!    survivors than the list holds is shaded in several passes of up to [`MAX_TILE_LIGHTS`]
+//!    lights (up to 8 when `visibility` is given, whose slices are copied too); the first pass
+//!    adds the emission and the global ambient term, the others only their lights' terms, and
+//!    the passes' results are added.
+//!
+//! A tile keeps **every** light if any of its points has a non-finite position or normal, or
+//! a normal longer than `√1.01` (outside the domain where a skipped light is exactly zero in
+//! [`batch::shade`] too: there, a far light's `0 · pow(...)` can be `0 · ∞`), so such a point
+//! gets what [`batch::shade`] gives it (NaN, where that is NaN).
+//!
+//! Nothing is allocated: about 34 KiB of buffers live on the stack of the call.
+//!
+//! # Accuracy against `batch::shade`
+//! Culling is exact: a skipped light adds exactly zero to [`batch::shade`]'s sums at every
+//! point of the tile ([`crate::cull`]), and the survivors are summed in scene order. So:
+//!
+//! - where a tile's survivors fit one pass, each output is **bit-identical** to
+//!   [`batch::shade`]'s (a zero's sign aside);
+//! - a tile shaded in `p > 1` passes differs from [`batch::shade`] only by the rounding of the
+//!   material products and the sums of the passes: at most `3 p · 2⁻²⁴ · S` per channel, `S`
+//!   the sum of the magnitudes of the terms.
+//!
+//! So [`shade`] is within [`batch::shade`]'s bound of [`crate::shade_point`]
+//! (`2⁻¹⁶ · S + 2⁻³² · C`, see [`batch`]), plus `3 p · 2⁻²⁴ · S` in multi-pass tiles.
+//! `tests/tiles.rs` checks both statements over random scenes, lights straddling tile edges
+//! and image sizes.
+
+use glam::Vec3;
+
+use crate::batch::{self, Surfaces};
+use crate::cull::{self, Reach};
+use crate::error::Error;
+use crate::light::Light;
+use crate::material::Material;
+use crate::scene::Scene;
+
+/// The side of a tile, in points: tiles are `TILE × TILE` (`16 × 16`, as in ISPC's deferred
+/// shading example; 256 points are 16 groups of the widest lanes).
+pub const TILE: usize = 16;
+
+/// The points of a tile.
+const POINTS: usize = TILE * TILE;
+
+/// The lights one pass over a tile takes: the length of the per-tile light list on the stack.
+pub const MAX_TILE_LIGHTS: usize = 64;
+
+/// The lights one pass takes when `visibility` is given (their slices are copied per tile).
+const VIS_LIGHTS: usize = 8;
+
+/// The largest `|N|²` of a tile that may cull: up to it, `pow` cannot overflow for any
+/// exponent up to [`crate::pow::MAX_EXPONENT`] (Blinn-Phong's `(N·H)² <= |N|²`, Phong's
+/// `(R·V)² <= 1 + 4 (|N|² - 1) |N|²`), so a skipped light is an exact zero.
+const MAX_N2: f32 = 1.01;
+
+/// One column of a tile.
+type Col = [f32; POINTS];
+
+/// The per-call buffers: a tile's points, its light list, its results.
+struct Buffers {
+    position: [Col; 3],
+    normal: [Col; 3],
+    albedo: [Col; 3],
+    visibility: [Col; VIS_LIGHTS],
+    out: [Col; 3],
+    pass: [Col; 3],
+    lights: [Light; MAX_TILE_LIGHTS],
+    index: [usize; MAX_TILE_LIGHTS],
+}
+
+impl Buffers {
+    fn new() -> Self {
+        const Z: Col = [0.0; POINTS];
+        Buffers {
+            position: [Z; 3],
+            normal: [Z; 3],
+            albedo: [Z; 3],
+            visibility: [Z; VIS_LIGHTS],
+            out: [Z; 3],
+            pass: [Z; 3],
+            lights: [Light::directional(Vec3::Z, Vec3::ZERO); MAX_TILE_LIGHTS],
+            index: [0; MAX_TILE_LIGHTS],
+        }
+    }
+}
+
+/// Shades an image of surface points: `surfaces` holds `width × height` points in row-major
+/// order (point `(x, y)` at index `y · width + x`, `height = len / width`), and `out` gets
+/// [`batch::shade`]'s result (linear RGB) for each, within the bound of the [module
+/// docs](self), from only the lights that can reach each tile.
+///
+/// # Errors
+/// Before anything is written: every error of [`batch::shade`] (scene, material, slice
+/// lengths, visibility), then [`Error::ZeroWidth`] for `width == 0` and
+/// [`Error::NotRectangular`] for a length that is not a multiple of `width`.
+pub fn shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let mut out = out;
+    let height = check(scene, material, surfaces, width, &out)?;
+    let mut b = Buffers::new();
+    band(
+        scene, material, surfaces, width, 0, height, &mut out, &mut b,
+    );
+    Ok(())
+}
+
+/// The checks of [`shade`]: returns the height.
+fn check(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: &[&mut [f32]; 3],
+) -> Result<usize, Error> {
+    let n = batch::check(scene, material, surfaces)?;
+    batch::check_out(out, ["out[0]", "out[1]", "out[2]"], n)?;
+    let height = n.checked_div(width).ok_or(Error::ZeroWidth)?;
+    if height.saturating_mul(width) != n {
+        return Err(Error::NotRectangular { len: n, width });
+    }
+    Ok(height)
+}
+
+/// Rows `y0..y0 + rows` of the image, tile by tile. `out` holds those rows only (its index 0
+/// is point `y0 · width`); `surfaces` the whole image.
+#[allow(clippy::too_many_arguments)]
+fn band(
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    width: usize,
+    y0: usize,
+    rows: usize,
+    out: &mut [&mut [f32]; 3],
+    b: &mut Buffers,
+) {
+    let mut ty = 0;
+    while ty < rows {
+        let th = (rows - ty).min(TILE);
+        let mut tx = 0;
+        while tx < width {
+            let tw = (width - tx).min(TILE);
+            let tile = Rect {
+                x: tx,
+                y: y0 + ty,
+                w: tw,
+                h: th,
+            };
+            shade_tile(scene, material, s, width, tile, ty, out, b);
+            tx += tw;
+        }
+        ty += th;
+    }
+}
+
+/// A tile: its first column and row, width and height.
+#[derive(Clone, Copy)]
+struct Rect {
+    x: usize,
+    y: usize,
+    w: usize,
+    h: usize,
+}
+
+/// Copies the tile's points of `src` (the whole image) into `dst` (row after row).
+fn gather(dst: &mut [f32], src: &[f32], width: usize, t: Rect) {
+    for r in 0..t.h {
+        let from = (t.y + r) * width + t.x;
+        let row = src.get(from..from + t.w).unwrap_or(&[]);
+        let to = dst.get_mut(r * t.w..).unwrap_or(&mut []);
+        for (d, s) in to.iter_mut().zip(row) {
+            *d = *s;
+        }
+    }
+}
+
+/// Copies the tile's results `src` (row after row) into `dst`, whose row 0 is image row `y0`.
+fn scatter(dst: &mut [f32], src: &[f32], width: usize, t: Rect, y0: usize) {
+    for r in 0..t.h {
+        let to = (t.y - y0 + r) * width + t.x;
+        let row = dst.get_mut(to..to + t.w).unwrap_or(&mut []);
+        let from = src.get(r * t.w..).unwrap_or(&[]);
+        for (d, s) in row.iter_mut().zip(from) {
+            *d = *s;
+        }
+    }
+}
+
+/// The box of the positions of `n` points, or `None` (keep every light) if a position is not
+/// finite, or a normal is not finite or longer than `√MAX_N2`.
+fn bounds(b: &Buffers, n: usize) -> Option<(Vec3, Vec3)> {
+    let [px, py, pz] = &b.position;
+    let [nx, ny, nz] = &b.normal;
+    let mut lo = Vec3::INFINITY;
+    let mut hi = Vec3::NEG_INFINITY;
+    let mut ok = true;
+    let points = px.iter().zip(py).zip(pz).zip(nx.iter().zip(ny).zip(nz));
+    for (((&x, &y), &z), ((&a, &b), &c)) in points.take(n) {
+        let p = Vec3::new(x, y, z);
+        ok &= p.is_finite() & (a * a + b * b + c * c <= MAX_N2);
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    ok.then_some((lo, hi))
+}
+
+/// Whether `light` may reach the box `bounds` (`None`: keep every light).
+fn keep(light: &Light, bounds: Option<(Vec3, Vec3)>) -> bool {
+    match (bounds, cull::reach(light)) {
+        (Some((lo, hi)), Reach::Sphere { center, radius }) => {
+            cull::sphere_intersects_box(center, radius, lo, hi)
+        }
+        _ => true,
+    }
+}
+
+/// Shades one tile: gather, bound, cull, shade in passes, scatter. `ty` is the tile's first
+/// row within `out`.
+#[allow(clippy::too_many_arguments)]
+fn shade_tile(
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    width: usize,
+    t: Rect,
+    ty: usize,
+    out: &mut [&mut [f32]; 3],
+    b: &mut Buffers,
+) {
+    let n = t.w * t.h;
+    for (d, src) in b.position.iter_mut().zip(s.position) {
+        gather(d, src, width, t);
+    }
+    for (d, src) in b.normal.iter_mut().zip(s.normal) {
+        gather(d, src, width, t);
+    }
+    if let Some(a) = s.albedo {
+        for (d, src) in b.albedo.iter_mut().zip(a) {
+            gather(d, src, width, t);
+        }
+    }
+    let bounds = bounds(b, n);
+    let cap = if s.visibility.is_some() {
+        VIS_LIGHTS
+    } else {
+        MAX_TILE_LIGHTS
+    };
+    let mut k = 0;
+    let mut first = true;
+    for (i, light) in scene.lights.iter().enumerate() {
+        if !keep(light, bounds) {
+            continue;
+        }
+        if let (Some(l), Some(x)) = (b.lights.get_mut(k), b.index.get_mut(k)) {
+            *l = *light;
+            *x = i;
+            k += 1;
+        }
+        if k >= cap {
+            pass(scene, material, s, width, t, n, k, first, b);
+            first = false;
+            k = 0;
+        }
+    }
+    if k > 0 || first {
+        pass(scene, material, s, width, t, n, k, first, b);
+    }
+    let y0 = t.y - ty;
+    for (d, src) in out.iter_mut().zip(&b.out) {
+        scatter(d, src, width, t, y0);
+    }
+}
+
+/// One pass over the tile's `n` gathered points with the first `k` lights of the list: into
+/// `b.out` for the `first` pass (with the emission and the global ambient), added to it for the
+/// others (their lights' terms only).
+#[allow(clippy::too_many_arguments)]
+fn pass(
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    width: usize,
+    t: Rect,
+    n: usize,
+    k: usize,
+    first: bool,
+    b: &mut Buffers,
+) {
+    let lights = b.lights.get(..k).unwrap_or(&[]);
+    // Visibility: the pass's lights' slices, gathered for the tile.
+    let mut vis: [&[f32]; VIS_LIGHTS] = [&[]; VIS_LIGHTS];
+    if let Some(v) = s.visibility {
+        for (d, &i) in b.visibility.iter_mut().zip(b.index.get(..k).unwrap_or(&[])) {
+            gather(d, v.get(i).copied().unwrap_or(&[]), width, t);
+        }
+        for (r, c) in vis.iter_mut().zip(&b.visibility) {
+            *r = c.get(..n).unwrap_or(&[]);
+        }
+    }
+    let tile = Surfaces {
+        position: cut(&b.position, n),
+        normal: cut(&b.normal, n),
+        albedo: s.albedo.map(|_| cut(&b.albedo, n)),
+        visibility: s.visibility.map(|_| vis.get(..k).unwrap_or(&[])),
+    };
+    if first {
+        let scene = Scene { lights, ..*scene };
+        let o = b.out.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+        batch::shade_checked(&scene, material, &tile, n, o);
+    } else {
+        // The lights' terms only: no emission, no global ambient (the first pass has them).
+        let dark = |m: &Material| Material {
+            emissive: Vec3::ZERO,
+            ..*m
+        };
+        let scene = Scene {
+            lights,
+            ambient: Vec3::ZERO,
+            back: scene.back.as_ref().map(dark),
+            ..*scene
+        };
+        let p = b.pass.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+        batch::shade_checked(&scene, &dark(material), &tile, n, p);
+        for (o, p) in b.out.iter_mut().zip(&b.pass) {
+            for (o, p) in o.iter_mut().zip(p).take(n) {
+                *o += *p;
+            }
+        }
+    }
+}
+
+/// The first `n` points of three columns.
+fn cut(c: &[Col; 3], n: usize) -> [&[f32]; 3] {
+    let [x, y, z] = c;
+    [
+        x.get(..n).unwrap_or(&[]),
+        y.get(..n).unwrap_or(&[]),
+        z.get(..n).unwrap_or(&[]),
+    ]
+}
+
+/// [`shade`] across threads (feature `rayon`): bands of [`TILE`] rows of tiles shaded in
+/// parallel on rayon's global pool, each with its own buffers. The same tiles, lights and
+/// passes as [`shade`], so the same results, bit for bit.
+///
+/// # Errors
+/// As [`shade`], before any thread starts.
+#[cfg(feature = "rayon")]
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
+pub fn par_shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let height = check(scene, material, surfaces, width, &out)?;
+    if height == 0 {
+        return Ok(());
+    }
+    let band_len = width * TILE;
+    let [r, g, bl] = out;
+    r.par_chunks_mut(band_len)
+        .zip(g.par_chunks_mut(band_len))
+        .zip(bl.par_chunks_mut(band_len))
+        .enumerate()
+        .for_each(|(i, ((r, g), bl))| {
+            let rows = r.len() / width;
+            let mut b = std::boxed::Box::new(Buffers::new());
+            band(
+                scene,
+                material,
+                surfaces,
+                width,
+                i * TILE,
+                rows,
+                &mut [r, g, bl],
+                &mut b,
+            );
+        });
+    Ok(())
+}

@@ -1,0 +1,405 @@
+//! Tiled shading against brute force (`batch::shade`, every light at every point): bit for bit
+//! where a tile's lights fit one pass, within the documented rounding bound where they take
+//! several; every image size; errors before anything is written.
+
+mod common;
+
+use glam::Vec3;
+use phong::batch::{self, Surfaces};
+use phong::strategies::{SceneSpec, scene, unit_vector};
+use phong::tiles::{self, MAX_TILE_LIGHTS};
+use phong::{Attenuation, Error, Light, Material, Scene, Viewer};
+use proptest::prelude::*;
+
+/// An image's points and per-point data, owned.
+#[derive(Clone, Debug)]
+struct Image {
+    width: usize,
+    position: [Vec<f32>; 3],
+    normal: [Vec<f32>; 3],
+    albedo: Option<[Vec<f32>; 3]>,
+    visibility: Option<Vec<Vec<f32>>>,
+}
+
+impl Image {
+    fn len(&self) -> usize {
+        self.position[0].len()
+    }
+    fn surfaces<'a>(&'a self, vis: Option<&'a [&'a [f32]]>) -> Surfaces<'a> {
+        let s = |a: &'a [Vec<f32>; 3]| [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()];
+        Surfaces {
+            albedo: self.albedo.as_ref().map(s),
+            visibility: vis,
+            ..Surfaces::new(s(&self.position), s(&self.normal))
+        }
+    }
+    fn vis(&self) -> Option<Vec<&[f32]>> {
+        self.visibility
+            .as_ref()
+            .map(|v| v.iter().map(Vec::as_slice).collect())
+    }
+}
+
+/// A `w × h` height field seen from above: point `(x, y)` at `(x·dx, y·dy, -depth)`, depths in
+/// `[0.5, 18]` with jumps (the edges of objects), random unit normals.
+fn image(w: usize, h: usize, lights: usize) -> impl Strategy<Value = Image> {
+    let n = w * h;
+    (
+        0.02f32..0.5,
+        0.02f32..0.5,
+        proptest::collection::vec(0.5f32..18.0, n),
+        proptest::collection::vec(unit_vector(), n),
+        proptest::option::of(proptest::collection::vec(0.0f32..1.0, n)),
+        proptest::option::weighted(
+            0.2,
+            proptest::collection::vec(proptest::collection::vec(0.0f32..=1.0, n), lights),
+        ),
+    )
+        .prop_map(move |(dx, dy, depth, normals, albedo, visibility)| {
+            let col = |f: &dyn Fn(usize) -> f32| (0..n).map(f).collect::<Vec<f32>>();
+            Image {
+                width: w,
+                position: [
+                    col(&|i| (i % w) as f32 * dx),
+                    col(&|i| (i / w) as f32 * dy),
+                    col(&|i| -depth[i]),
+                ],
+                normal: [
+                    col(&|i| normals[i].x),
+                    col(&|i| normals[i].y),
+                    col(&|i| normals[i].z),
+                ],
+                albedo: albedo.map(|a| [a.clone(), col(&|i| 1.0 - a[i]), a]),
+                visibility,
+            }
+        })
+}
+
+/// Windowed point lights of radius `0.05..3` around the image (straddling tile edges: the
+/// image is at most 40 × 0.5 units wide) and across the near plane (`z` from `-19` to `+1`).
+fn windowed() -> impl Strategy<Value = Light> {
+    (
+        -1.0f32..21.0,
+        -1.0f32..21.0,
+        -19.0f32..1.0,
+        0.05f32..3.0,
+        phong::strategies::color(),
+        phong::strategies::color(),
+    )
+        .prop_map(|(x, y, z, r, c, a)| {
+            Light::point(Vec3::new(x, y, z), c, Attenuation::windowed(r).unwrap())
+                .with_ambient(a * 0.1)
+        })
+}
+
+/// A scene of `0..=3` lights of any kind plus `windowed` local ones.
+fn scene_with_local(local: std::ops::Range<usize>) -> impl Strategy<Value = SceneSpec> {
+    (scene(0..=3), proptest::collection::vec(windowed(), local)).prop_map(|(mut s, w)| {
+        s.lights.extend(w);
+        s
+    })
+}
+
+/// `tiles::shade` or `tiles::par_shade`.
+type Tiled = fn(&Scene, &Material, &Surfaces, usize, [&mut [f32]; 3]) -> Result<(), Error>;
+
+fn shade_both(s: &SceneSpec, img: &Image, tiled: Tiled) -> ([Vec<f32>; 3], [Vec<f32>; 3]) {
+    let n = img.len();
+    let vis = img.vis();
+    let surf = img.surfaces(vis.as_deref());
+    let scene = s.scene();
+    let mut t = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+    let mut b = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+    tiled(
+        &scene,
+        &s.material,
+        &surf,
+        img.width,
+        t.each_mut().map(|c| &mut c[..]),
+    )
+    .unwrap();
+    batch::shade(&scene, &s.material, &surf, b.each_mut().map(|c| &mut c[..])).unwrap();
+    (t, b)
+}
+
+/// The tiled result against brute force: equal where one pass suffices for every tile
+/// (`lights <= cap`), else within `(2k + 3p) · 2⁻²⁴ · S`, `k` the lights and `p` the passes.
+fn check(
+    s: &SceneSpec,
+    img: &Image,
+    t: &[Vec<f32>; 3],
+    b: &[Vec<f32>; 3],
+) -> Result<(), TestCaseError> {
+    let cap = if img.visibility.is_some() {
+        8
+    } else {
+        MAX_TILE_LIGHTS
+    };
+    let k = s.lights.len();
+    let passes = k.div_ceil(cap).max(1);
+    let scene = s.scene();
+    for i in 0..img.len() {
+        for c in 0..3 {
+            let (got, want) = (t[c][i], b[c][i]);
+            if passes == 1 {
+                prop_assert!(
+                    got == want || (got.is_nan() && want.is_nan()),
+                    "point {i} channel {c}: tiled {got} vs batch {want}"
+                );
+            } else {
+                let at = |a: &[Vec<f32>; 3]| Vec3::new(a[0][i], a[1][i], a[2][i]);
+                let albedo = img.albedo.as_ref().map_or(Vec3::ONE, at);
+                let v: Option<Vec<f32>> = img
+                    .visibility
+                    .as_ref()
+                    .map(|v| v.iter().map(|l| l[i]).collect());
+                let r = common::reference(
+                    &scene,
+                    &s.material,
+                    at(&img.position),
+                    at(&img.normal),
+                    albedo,
+                    v.as_deref(),
+                    0.0,
+                );
+                let bound = (2 * k + 3 * passes) as f64 * common::U * r.magnitude[c].max(1e-30);
+                let diff = (f64::from(got) - f64::from(want)).abs();
+                prop_assert!(
+                    diff <= bound,
+                    "point {i} channel {c}: tiled {got} vs batch {want}: {diff} > {bound}"
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    /// Random scenes with up to 40 local lights: one pass per tile, so bit for bit.
+    #[test]
+    fn tiled_equals_brute_force(
+        (s, img) in (1usize..40, 1usize..40, scene_with_local(0..40))
+            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+    ) {
+        let (t, b) = shade_both(&s, &img, tiles::shade);
+        check(&s, &img, &t, &b)?;
+    }
+
+    /// More lights than a tile's list holds: several passes, within the rounding bound.
+    #[test]
+    fn many_lights_take_several_passes(
+        (s, img) in (1usize..34, 1usize..34, scene_with_local(60..200))
+            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+    ) {
+        let (t, b) = shade_both(&s, &img, tiles::shade);
+        check(&s, &img, &t, &b)?;
+    }
+}
+
+#[cfg(feature = "rayon")]
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// `par_shade` is `shade`, bit for bit.
+    #[test]
+    fn par_shade_is_shade(
+        (s, img) in (1usize..40, 1usize..70, scene_with_local(0..120))
+            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+    ) {
+        let (t, _) = shade_both(&s, &img, tiles::shade);
+        let (p, _) = shade_both(&s, &img, tiles::par_shade);
+        for c in 0..3 {
+            for i in 0..img.len() {
+                prop_assert_eq!(t[c][i].to_bits(), p[c][i].to_bits());
+            }
+        }
+    }
+}
+
+/// A fixed scene of local lights plus one directional light.
+fn fixed_scene() -> SceneSpec {
+    let mut lights = vec![Light::directional(
+        Vec3::new(0.3, 0.2, 1.0),
+        Vec3::splat(0.2),
+    )];
+    for i in 0..30 {
+        let f = i as f32;
+        lights.push(Light::point(
+            Vec3::new((f * 1.7) % 6.0, (f * 0.9) % 4.0, -1.0 - (f * 0.37) % 3.0),
+            Vec3::new(0.5, 0.4 + 0.01 * f, 0.3),
+            Attenuation::windowed(0.3 + (f * 0.13) % 1.0).unwrap(),
+        ));
+    }
+    SceneSpec {
+        lights,
+        ambient: Vec3::splat(0.05),
+        viewer: Viewer::Local(Vec3::new(2.0, 2.0, 5.0)),
+        specular: phong::Specular::BlinnPhong,
+        two_sided: false,
+        back: None,
+        material: Material {
+            emissive: Vec3::new(0.01, 0.02, 0.03),
+            ..Material::from_coefficients(Vec3::ONE, 0.2, 0.7, 0.4, 24.0)
+        },
+    }
+}
+
+/// A `w × h` plane at `z = -2` facing +z, spanning about 6 × 4 units.
+fn plane(w: usize, h: usize) -> Image {
+    let n = w * h;
+    let col = |f: &dyn Fn(usize) -> f32| (0..n).map(f).collect::<Vec<f32>>();
+    Image {
+        width: w,
+        position: [
+            col(&|i| (i % w) as f32 * 6.0 / w as f32),
+            col(&|i| (i / w) as f32 * 4.0 / h.max(1) as f32),
+            col(&|i| -2.0 - 0.1 * ((i % 7) as f32)),
+        ],
+        normal: [col(&|_| 0.0), col(&|_| 0.0), col(&|_| 1.0)],
+        albedo: None,
+        visibility: None,
+    }
+}
+
+#[test]
+fn every_image_size_works() {
+    let s = fixed_scene();
+    for (w, h) in [
+        (1, 1),
+        (1, 2),
+        (2, 1),
+        (15, 1),
+        (16, 16),
+        (17, 17),
+        (33, 5),
+        (5, 40),
+        (1, 70),
+        (200, 1),
+        (31, 33),
+        (3, 0),
+    ] {
+        let img = plane(w, h);
+        let (t, b) = shade_both(&s, &img, tiles::shade);
+        assert_eq!(t, b, "{w} x {h}");
+    }
+}
+
+#[test]
+fn a_non_finite_point_gets_what_batch_gives_it() {
+    let s = fixed_scene();
+    let mut img = plane(37, 21);
+    img.position[2][3 * 37 + 20] = f32::NAN;
+    img.position[0][17] = f32::INFINITY;
+    img.normal[1][20 * 37 + 36] = f32::NAN;
+    img.normal[0][40] = 3.0; // too long a normal: that tile keeps every light
+    let (t, b) = shade_both(&s, &img, tiles::shade);
+    for c in 0..3 {
+        for i in 0..img.len() {
+            let (x, y) = (t[c][i], b[c][i]);
+            assert!(x == y || (x.is_nan() && y.is_nan()), "{i}: {x} vs {y}");
+        }
+    }
+    assert!(t[0][3 * 37 + 20].is_nan());
+}
+
+#[test]
+fn no_light_or_only_far_ones_leave_emission_and_ambient() {
+    let mut s = fixed_scene();
+    s.lights.clear();
+    let img = plane(20, 20);
+    let (t, b) = shade_both(&s, &img, tiles::shade);
+    assert_eq!(t, b);
+    s.lights.push(Light::point(
+        Vec3::new(0.0, 0.0, 50.0),
+        Vec3::ONE,
+        Attenuation::windowed(1.0).unwrap(),
+    ));
+    let (t, b) = shade_both(&s, &img, tiles::shade);
+    assert_eq!(t, b);
+}
+
+#[test]
+fn bad_input_is_an_error_and_nothing_is_written() {
+    let s = fixed_scene();
+    let scene = s.scene();
+    let img = plane(6, 4);
+    let surf = img.surfaces(None);
+    let run = |width: usize, surf: &Surfaces, scene: &Scene, len: usize| {
+        let mut o = [vec![7.0f32; len], vec![7.0; len], vec![7.0; len]];
+        let r = tiles::shade(
+            scene,
+            &s.material,
+            surf,
+            width,
+            o.each_mut().map(|c| &mut c[..]),
+        );
+        assert!(o.iter().all(|c| c.iter().all(|&x| x == 7.0)));
+        r
+    };
+    assert_eq!(run(0, &surf, &scene, 24), Err(Error::ZeroWidth));
+    assert_eq!(
+        run(5, &surf, &scene, 24),
+        Err(Error::NotRectangular { len: 24, width: 5 })
+    );
+    assert_eq!(
+        run(25, &surf, &scene, 24),
+        Err(Error::NotRectangular { len: 24, width: 25 })
+    );
+    assert!(matches!(
+        run(6, &surf, &scene, 23),
+        Err(Error::LengthMismatch {
+            slice: "out[0]",
+            ..
+        })
+    ));
+    let short = vec![0.0; 23];
+    let bad = Surfaces {
+        normal: [&short, &img.normal[1], &img.normal[2]],
+        ..surf
+    };
+    assert!(matches!(
+        run(6, &bad, &scene, 24),
+        Err(Error::LengthMismatch {
+            slice: "normal[0]",
+            ..
+        })
+    ));
+    let mut lights = s.lights.clone();
+    lights[3].diffuse.x = f32::NAN;
+    let bad_scene = Scene {
+        lights: &lights,
+        ..scene
+    };
+    assert!(matches!(
+        run(6, &surf, &bad_scene, 24),
+        Err(Error::NotFinite(_))
+    ));
+    let vis: Vec<&[f32]> = vec![&short; 2];
+    let bad_vis = Surfaces {
+        visibility: Some(&vis),
+        ..surf
+    };
+    assert!(matches!(
+        run(6, &bad_vis, &scene, 24),
+        Err(Error::VisibilityCount { .. })
+    ));
+    // Empty: any nonzero width.
+    let empty = plane(4, 0);
+    assert_eq!(run(4, &empty.surfaces(None), &scene, 0), Ok(()));
+    assert_eq!(
+        run(0, &empty.surfaces(None), &scene, 0),
+        Err(Error::ZeroWidth)
+    );
+    for e in [
+        Error::ZeroWidth,
+        Error::NotRectangular { len: 24, width: 5 },
+    ] {
+        assert!(!e.to_string().is_empty());
+    }
+    assert_eq!(
+        Error::NotRectangular { len: 24, width: 5 }.to_string(),
+        "24 points do not make whole rows of width 5 (24 is not a multiple of 5)"
+    );
+}
