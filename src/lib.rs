@@ -228,6 +228,7 @@ mod approx_impls;
 mod attenuation;
 pub mod batch;
 pub mod cull;
+pub mod decode;
 pub mod encode;
 mod error;
 mod float;

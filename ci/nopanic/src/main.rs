@@ -70,6 +70,7 @@ fn all() {
     batches();
     culling();
     tiled();
+    decoding();
     encoding();
     errors();
     #[cfg(feature = "canary")]
@@ -576,6 +577,50 @@ fn tiled() {
         sink(tiles::shade(&scene, &m, &surf, black_box(9), [x, y, z]));
         sink(o);
     }
+}
+
+/// G-buffer decoding: every decoder, lengths the optimizer cannot see, and the lane forms.
+fn decoding() {
+    use phong::decode::{self, DepthRange};
+    let n = black_box(37usize).min(37);
+    let bits = black_box([0x3c00u16; 37]);
+    let bytes = black_box([128u8; 37]);
+    let texels = black_box([[1u8, 2, 3, 4]; 37]);
+    let data = black_box([0.25f32; 37]);
+    let c: &[f32] = black_box(data.get(..n).unwrap_or(&[]));
+    let mut o = [[0.0f32; 37]; 3];
+    let [x, y, z] = &mut o;
+    let (x, y, z) = (
+        black_box(&mut x[..]),
+        black_box(&mut y[..]),
+        black_box(&mut z[..]),
+    );
+    sink(decode::f16_to_f32(bits.get(..n).unwrap_or(&[]), &mut *x));
+    sink(decode::unorm8(bytes.get(..n).unwrap_or(&[]), &mut *y));
+    sink(decode::rgba8(
+        texels.get(..n).unwrap_or(&[]),
+        [&mut *x, &mut *y, &mut *z],
+    ));
+    sink(decode::octahedral_normals([c, c], [&mut *x, &mut *y, &mut *z]));
+    sink(decode::sphere_map_normals([c, c], [&mut *x, &mut *y, &mut *z]));
+    let inv = black_box(Mat4::IDENTITY);
+    for range in black_box([DepthRange::MinusOneToOne, DepthRange::ZeroToOne]) {
+        sink(decode::view_positions(
+            inv,
+            range,
+            black_box(5),
+            c,
+            [&mut *x, &mut *y, &mut *z],
+        ));
+    }
+    let (u, w) = (black_box(f32x8::splat(0.5)), black_box(f32x8::splat(-0.25)));
+    sink(decode::octahedral(u, w));
+    sink(decode::sphere_map(u, w));
+    sink(decode::octahedral(f(0.5), f(-0.25)));
+    sink(decode::sphere_map(f(0.5), f(-0.25)));
+    sink(decode::view_position(&inv, Vec3x::new(u, w, u)));
+    sink(decode::view_position(&inv, Vec3x::new(f(0.5), f(0.1), f(0.2))));
+    sink(o);
 }
 
 /// Display output: every encoder and tone curve, lengths the optimizer cannot see.

@@ -1,0 +1,341 @@
+//! The G-buffer decoders against `f64` transcriptions of their formulas.
+
+use glam::{DMat4, DVec4, Mat4, Vec3};
+use phong::decode::{self, DepthRange};
+use phong::wide::{f32x4, f32x8, f32x16};
+use phong::{Error, Lane, Vec3x};
+use proptest::prelude::*;
+
+/// `f32`'s unit roundoff.
+const U: f64 = 1.0 / 16_777_216.0;
+
+/// IEEE binary16, transcribed: sign, 5 exponent bits (bias 15), 10 mantissa bits.
+fn f16_reference(b: u16) -> f64 {
+    let sign = if b & 0x8000 != 0 { -1.0 } else { 1.0 };
+    let e = i32::from((b >> 10) & 0x1f);
+    let m = f64::from(b & 0x3ff);
+    match e {
+        0 => sign * m * 2f64.powi(-24),
+        31 if m == 0.0 => sign * f64::INFINITY,
+        31 => f64::NAN,
+        _ => sign * (1.0 + m / 1024.0) * 2f64.powi(e - 15),
+    }
+}
+
+#[test]
+fn every_f16_decodes_exactly() {
+    let src: Vec<u16> = (0..=u16::MAX).collect();
+    let mut out = vec![0.0f32; src.len()];
+    decode::f16_to_f32(&src, &mut out).unwrap();
+    for (&b, &got) in src.iter().zip(&out) {
+        let want = f16_reference(b);
+        if want.is_nan() {
+            assert!(got.is_nan(), "{b:#06x}");
+        } else {
+            assert_eq!(f64::from(got), want, "{b:#06x}");
+            assert_eq!(got.is_sign_negative(), want.is_sign_negative(), "{b:#06x}");
+        }
+    }
+}
+
+#[test]
+fn every_unorm8_is_the_nearest_f32_of_its_fraction() {
+    let src: Vec<u8> = (0..=255).collect();
+    let mut out = vec![0.0f32; 256];
+    decode::unorm8(&src, &mut out).unwrap();
+    let texels: Vec<[u8; 4]> = src.iter().map(|&b| [b, 255 - b, b / 2, 7]).collect();
+    let mut rgb = [vec![0.0f32; 256], vec![0.0; 256], vec![0.0; 256]];
+    decode::rgba8(&texels, rgb.each_mut().map(|c| &mut c[..])).unwrap();
+    for b in 0..256usize {
+        let exact = |v: u8| f64::from(v) / 255.0;
+        // Nearest: no f32 closer to the exact fraction than the result (half an ulp).
+        let check = |got: f32, v: u8| {
+            let err = (f64::from(got) - exact(v)).abs();
+            assert!(
+                err <= 0.5 * f64::from(got.max(f32::MIN_POSITIVE)) * 2.0 * U,
+                "{v}: {got}"
+            );
+        };
+        check(out[b], b as u8);
+        check(rgb[0][b], texels[b][0]);
+        check(rgb[1][b], texels[b][1]);
+        check(rgb[2][b], texels[b][2]);
+    }
+    assert_eq!((out[0], out[255]), (0.0, 1.0));
+}
+
+/// The octahedral decode in `f64`, as the survey's listing.
+fn octahedral_reference(u: f64, v: f64) -> [f64; 3] {
+    let s = |t: f64| if t >= 0.0 { 1.0 } else { -1.0 };
+    let z = 1.0 - u.abs() - v.abs();
+    let (x, y) = if z < 0.0 {
+        ((1.0 - v.abs()) * s(u), (1.0 - u.abs()) * s(v))
+    } else {
+        (u, v)
+    };
+    let l = (x * x + y * y + z * z).sqrt();
+    [x / l, y / l, z / l]
+}
+
+/// The octahedral encode in `f64`, for round trips.
+fn octahedral_encode(n: [f64; 3]) -> (f64, f64) {
+    let s = |t: f64| if t >= 0.0 { 1.0 } else { -1.0 };
+    let l1 = n[0].abs() + n[1].abs() + n[2].abs();
+    let (u, v) = (n[0] / l1, n[1] / l1);
+    if n[2] < 0.0 {
+        ((1.0 - v.abs()) * s(u), (1.0 - u.abs()) * s(v))
+    } else {
+        (u, v)
+    }
+}
+
+/// The sphere-map decode in `f64`.
+fn sphere_map_reference(u: f64, v: f64) -> [f64; 3] {
+    let (fx, fy) = (4.0 * u - 2.0, 4.0 * v - 2.0);
+    let q = fx * fx + fy * fy;
+    let g = (1.0 - q / 4.0).max(0.0).sqrt();
+    [fx * g, fy * g, 1.0 - q / 2.0]
+}
+
+/// A slice decoder.
+type Slices = fn([&[f32]; 2], [&mut [f32]; 3]) -> Result<(), Error>;
+/// A lane decoder over slices, one per lane type.
+type ByLanes = fn(&[f32], &[f32]) -> Vec<Vec3>;
+
+/// Decodes `u, v` with the slice function and with every lane type, which must agree bit for
+/// bit; returns the slice function's results.
+fn decode_all(u: &[f32], v: &[f32], slices: Slices, lanes: [ByLanes; 4]) -> Vec<Vec3> {
+    let n = u.len();
+    let mut o = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+    slices([u, v], o.each_mut().map(|c| &mut c[..])).unwrap();
+    let got: Vec<Vec3> = (0..n)
+        .map(|i| Vec3::new(o[0][i], o[1][i], o[2][i]))
+        .collect();
+    for f in lanes {
+        let l = f(u, v);
+        for (a, b) in got.iter().zip(&l) {
+            assert_eq!(
+                a.to_array().map(f32::to_bits),
+                b.to_array().map(f32::to_bits)
+            );
+        }
+    }
+    got
+}
+
+fn by_lanes<L: Lane>(u: &[f32], v: &[f32], f: fn(L, L) -> Vec3x<L>) -> Vec<Vec3> {
+    let mut out = Vec::new();
+    for (cu, cv) in u.chunks(L::LANES).zip(v.chunks(L::LANES)) {
+        let r = f(L::load(cu), L::load(cv));
+        out.extend((0..cu.len()).map(|i| r.lane(i)));
+    }
+    out
+}
+
+fn oct_lanes() -> [ByLanes; 4] {
+    [
+        |u, v| by_lanes::<f32>(u, v, decode::octahedral),
+        |u, v| by_lanes::<f32x4>(u, v, decode::octahedral),
+        |u, v| by_lanes::<f32x8>(u, v, decode::octahedral),
+        |u, v| by_lanes::<f32x16>(u, v, decode::octahedral),
+    ]
+}
+
+fn sphere_lanes() -> [ByLanes; 4] {
+    [
+        |u, v| by_lanes::<f32>(u, v, decode::sphere_map),
+        |u, v| by_lanes::<f32x4>(u, v, decode::sphere_map),
+        |u, v| by_lanes::<f32x8>(u, v, decode::sphere_map),
+        |u, v| by_lanes::<f32x16>(u, v, decode::sphere_map),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Within 8 ulps of 1 of the `f64` decode, per component, and of unit length.
+    #[test]
+    fn octahedral_matches_its_formula(uv in proptest::collection::vec((-1.0f32..=1.0, -1.0f32..=1.0), 0..70)) {
+        let (u, v): (Vec<f32>, Vec<f32>) = uv.into_iter().unzip();
+        let got = decode_all(&u, &v, decode::octahedral_normals, oct_lanes());
+        for (i, g) in got.iter().enumerate() {
+            let want = octahedral_reference(f64::from(u[i]), f64::from(v[i]));
+            for c in 0..3 {
+                prop_assert!((f64::from(g[c]) - want[c]).abs() <= 8.0 * U, "{i}: {g} vs {want:?}");
+            }
+        }
+    }
+
+    /// Encoding a unit vector in `f64` and decoding it gives it back.
+    #[test]
+    fn octahedral_round_trips(n in phong::strategies::unit_vector()) {
+        let n64 = [f64::from(n.x), f64::from(n.y), f64::from(n.z)];
+        let (u, v) = octahedral_encode(n64);
+        let got = decode_all(&[u as f32], &[v as f32], decode::octahedral_normals, oct_lanes())[0];
+        prop_assert!((got - n).abs().max_element() <= 1e-6, "{n} -> {got}");
+    }
+
+    /// Within 8 ulps of 1 (plus the clamp's square root near the rim) of the `f64` decode.
+    #[test]
+    fn sphere_map_matches_its_formula(uv in proptest::collection::vec((0.0f32..=1.0, 0.0f32..=1.0), 0..70)) {
+        let (u, v): (Vec<f32>, Vec<f32>) = uv.into_iter().unzip();
+        let got = decode_all(&u, &v, decode::sphere_map_normals, sphere_lanes());
+        for (i, g) in got.iter().enumerate() {
+            let (a, b) = (f64::from(u[i]), f64::from(v[i]));
+            let want = sphere_map_reference(a, b);
+            let q = (4.0 * a - 2.0).powi(2) + (4.0 * b - 2.0).powi(2);
+            // √(1 - q/4) has slope 1/(8 √(1 - q/4)) in q, whose rounding is ~8 U.
+            let rim = 4.0 * (8.0 * U) / (1.0 - q / 4.0).abs().sqrt().max(1e-3);
+            let tol = 16.0 * U + rim.min(0.02);
+            for c in 0..3 {
+                prop_assert!((f64::from(g[c]) - want[c]).abs() <= tol, "{i}: {g} vs {want:?}");
+            }
+        }
+    }
+
+    /// The sphere-map encoder's output decodes to the unit vector (away from `-z`).
+    #[test]
+    fn sphere_map_round_trips(n in phong::strategies::unit_vector().prop_filter("not near -z", |n| n.z > -0.9)) {
+        let f = (8.0 * f64::from(n.z) + 8.0).sqrt();
+        let (u, v) = (f64::from(n.x) / f + 0.5, f64::from(n.y) / f + 0.5);
+        let got = decode_all(&[u as f32], &[v as f32], decode::sphere_map_normals, sphere_lanes())[0];
+        prop_assert!((got - n).abs().max_element() <= 1e-5, "{n} -> {got}");
+    }
+
+    /// View positions against the `f64` product and division, within the rounding of the
+    /// four multiply-adds per row and the division: `4 U Σ|m x|` per row, carried through `/ w`.
+    #[test]
+    fn view_positions_match_the_inverse_projection(
+        w in 1usize..40,
+        h in 1usize..20,
+        fovy in 0.3f32..2.5,
+        aspect in 0.3f32..3.0,
+        near in 0.01f32..1.0,
+        far in 2.0f32..500.0,
+        gl in any::<bool>(),
+        seed in any::<u64>(),
+    ) {
+        let proj = perspective(fovy, aspect, near, far, gl);
+        let inv = proj.inverse();
+        let range = if gl { DepthRange::MinusOneToOne } else { DepthRange::ZeroToOne };
+        let n = w * h;
+        let mut state = seed | 1;
+        let depth: Vec<f32> = (0..n).map(|_| {
+            state ^= state << 13; state ^= state >> 7; state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        }).collect();
+        let mut o = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+        decode::view_positions(inv, range, w, &depth, o.each_mut().map(|c| &mut c[..])).unwrap();
+        let m = inv.as_dmat4();
+        for j in 0..h {
+            for i in 0..w {
+                let k = j * w + i;
+                // The NDC as the function forms them in f32 (each one rounding), then f64.
+                let x = (2 * i + 1) as f32 / w as f32 - 1.0;
+                let y = 1.0 - (2 * j + 1) as f32 / h as f32;
+                let z = if gl { depth[k] * 2.0 - 1.0 } else { depth[k] };
+                let ndc = DVec4::new(f64::from(x), f64::from(y), f64::from(z), 1.0);
+                let p = m * ndc;
+                let mag = |r: usize| {
+                    let row = m.row(r);
+                    (row * ndc).abs().element_sum()
+                };
+                let err = |r: usize| 4.0 * U * mag(r);
+                for c in 0..3 {
+                    let want = p[c] / p.w;
+                    let tol = (err(c) + want.abs() * err(3)) / p.w.abs() + 2.0 * U * want.abs();
+                    let got = f64::from(o[c][k]);
+                    prop_assert!((got - want).abs() <= tol * 1.01, "({i}, {j}) {c}: {got} vs {want} (tol {tol})");
+                }
+            }
+        }
+        let _ = DMat4::IDENTITY;
+    }
+}
+
+/// A right-handed perspective projection looking down -z: OpenGL's (`gluPerspective`, depth
+/// to `[-1, 1]`) or the `[0, 1]` one of Direct3D/Vulkan/wgpu.
+fn perspective(fovy: f32, aspect: f32, near: f32, far: f32, gl: bool) -> Mat4 {
+    let f = 1.0 / (fovy / 2.0).tan();
+    let (a, b) = if gl {
+        ((far + near) / (near - far), 2.0 * far * near / (near - far))
+    } else {
+        (far / (near - far), far * near / (near - far))
+    };
+    Mat4::from_cols_array(&[
+        f / aspect,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        f,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        a,
+        -1.0,
+        0.0,
+        0.0,
+        b,
+        0.0,
+    ])
+}
+
+#[test]
+fn decoders_check_lengths_first() {
+    let mut short = [9.0f32; 2];
+    assert!(matches!(
+        decode::f16_to_f32(&[0; 3], &mut short),
+        Err(Error::LengthMismatch {
+            slice: "out",
+            expected: 3,
+            found: 2
+        })
+    ));
+    assert!(decode::unorm8(&[0; 3], &mut short).is_err());
+    let (mut a, mut b, mut c) = ([9.0f32; 3], [9.0f32; 3], [9.0f32; 2]);
+    assert!(decode::rgba8(&[[0; 4]; 3], [&mut a, &mut b, &mut c]).is_err());
+    assert!(matches!(
+        decode::octahedral_normals([&[0.0; 3], &[0.0; 2]], [&mut a, &mut b, &mut c]),
+        Err(Error::LengthMismatch { .. })
+    ));
+    assert!(decode::octahedral_normals([&[0.0; 3], &[0.0; 3]], [&mut a, &mut b, &mut c]).is_err());
+    assert!(decode::sphere_map_normals([&[0.0; 3], &[0.0; 3]], [&mut a, &mut b, &mut c]).is_err());
+    let inv = Mat4::IDENTITY;
+    let r = DepthRange::ZeroToOne;
+    assert_eq!(
+        decode::view_positions(inv, r, 0, &[0.5; 3], [&mut a, &mut b, &mut c]),
+        Err(Error::ZeroWidth)
+    );
+    assert_eq!(
+        decode::view_positions(inv, r, 2, &[0.5; 3], [&mut a, &mut b, &mut c]),
+        Err(Error::NotRectangular { len: 3, width: 2 })
+    );
+    assert!(decode::view_positions(inv, r, 3, &[0.5; 3], [&mut a, &mut b, &mut c]).is_err());
+    assert!(
+        [&short[..], &a, &b, &c]
+            .iter()
+            .all(|s| s.iter().all(|&x| x == 9.0)),
+        "nothing written"
+    );
+    // Empty inputs are fine.
+    assert_eq!(
+        decode::view_positions(inv, r, 5, &[], [&mut [], &mut [], &mut []]),
+        Ok(())
+    );
+}
+
+#[test]
+fn a_nan_spoils_only_its_own_pixel() {
+    let u = [0.3f32, f32::NAN, -0.2, 0.9, 0.1];
+    let v = [0.1f32, 0.2, f32::NAN, -0.9, 0.0];
+    let mut o = [[0.0f32; 5]; 3];
+    decode::octahedral_normals([&u, &v], o.each_mut().map(|c| &mut c[..])).unwrap();
+    for i in [0, 3, 4] {
+        let want = octahedral_reference(f64::from(u[i]), f64::from(v[i]));
+        for c in 0..3 {
+            assert!((f64::from(o[c][i]) - want[c]).abs() <= 8.0 * U);
+        }
+    }
+}
