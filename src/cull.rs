@@ -45,7 +45,7 @@ pub enum Reach {
 
 /// `1 + 2⁻²⁰`: the padding of a window's radius (the `f32` window is zero from `d >= r (1 +
 /// 2⁻²²)` on; the rest is margin).
-const PAD: f32 = 1.0 + 1.0 / 1_048_576.0;
+pub(crate) const PAD: f32 = 1.0 + 1.0 / 1_048_576.0;
 
 /// The region `light` can contribute to: a sphere for a point light with windowed falloff
 /// (`radius · (1 + 2⁻²⁰)`), [`Reach::Everywhere`] otherwise. Its per-light ambient term is under

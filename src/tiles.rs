@@ -30,8 +30,8 @@
 //! ```
 //!
 //! # The algorithm
-//! The image is cut into tiles of [`TILE`] × [`TILE`] points (clipped at the right and bottom
-//! edges). For each tile:
+//! The image is cut into tiles of [`TILE_WIDTH`] × [`TILE_HEIGHT`] points (clipped at the right
+//! and bottom edges). For each tile:
 //!
 //! 1. its points are copied into contiguous buffers on the stack, and bounded by the box
 //!    `[min p, max p]` of their positions;
@@ -49,7 +49,10 @@
 //! [`batch::shade`] too: there, a far light's `0 · pow(...)` can be `0 · ∞`), so such a point
 //! gets what [`batch::shade`] gives it (NaN, where that is NaN).
 //!
-//! Nothing is allocated: about 34 KiB of buffers live on the stack of the call.
+//! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
+//! the stack; more lights are tested one by one), and tested against a tile's box a lane group
+//! at a time, with the operations of [`cull::sphere_intersects_box`] (so the same answers).
+//! Nothing is allocated: about 40 KiB of buffers live on the stack of the call.
 //!
 //! # Accuracy against `batch::shade`
 //! Culling is exact: a skipped light adds exactly zero to [`batch::shade`]'s sums at every
@@ -71,16 +74,23 @@ use glam::Vec3;
 use crate::batch::{self, Surfaces};
 use crate::cull::{self, Reach};
 use crate::error::Error;
+use crate::lanes::{Fast, Lane};
 use crate::light::Light;
 use crate::material::Material;
 use crate::scene::Scene;
 
-/// The side of a tile, in points: tiles are `TILE × TILE` (`16 × 16`, as in ISPC's deferred
-/// shading example; 256 points are 16 groups of the widest lanes).
-pub const TILE: usize = 16;
+/// The width of a tile, in points: tiles are `TILE_WIDTH × TILE_HEIGHT` = `32 × 4`. Of the
+/// shapes measured on `examples/deferred.rs`'s frame (1024 lights; `BENCHMARKS.md`), from
+/// `16 × 16` (ISPC's) and `32 × 32` down to `64 × 2` and `16 × 4`, it was the fastest: small
+/// enough that few lights reach a tile's box (21 per point against 23.5 for `16 × 16`), large
+/// enough (128 points, 8 groups of 16 lanes) to amortize the per-tile culling and preparation;
+/// and wide and short, so each tile reads few rows of the image.
+pub const TILE_WIDTH: usize = 32;
+/// The height of a tile, in points (see [`TILE_WIDTH`]).
+pub const TILE_HEIGHT: usize = 4;
 
 /// The points of a tile.
-const POINTS: usize = TILE * TILE;
+const POINTS: usize = TILE_WIDTH * TILE_HEIGHT;
 
 /// The lights one pass over a tile takes: the length of the per-tile light list on the stack.
 pub const MAX_TILE_LIGHTS: usize = 64;
@@ -143,8 +153,9 @@ pub fn shade(
     let mut out = out;
     let height = check(scene, material, surfaces, width, &out)?;
     let mut b = Buffers::new();
+    let sphere = Spheres::new(scene.lights);
     band(
-        scene, material, surfaces, width, 0, height, &mut out, &mut b,
+        scene, material, surfaces, width, 0, height, &mut out, &mut b, &sphere,
     );
     Ok(())
 }
@@ -178,20 +189,21 @@ fn band(
     rows: usize,
     out: &mut [&mut [f32]; 3],
     b: &mut Buffers,
+    sphere: &Spheres,
 ) {
     let mut ty = 0;
     while ty < rows {
-        let th = (rows - ty).min(TILE);
+        let th = (rows - ty).min(TILE_HEIGHT);
         let mut tx = 0;
         while tx < width {
-            let tw = (width - tx).min(TILE);
+            let tw = (width - tx).min(TILE_WIDTH);
             let tile = Rect {
                 x: tx,
                 y: y0 + ty,
                 w: tw,
                 h: th,
             };
-            shade_tile(scene, material, s, width, tile, ty, out, b);
+            shade_tile(scene, material, s, width, tile, ty, out, b, sphere);
             tx += tw;
         }
         ty += th;
@@ -249,6 +261,58 @@ fn bounds(b: &Buffers, n: usize) -> Option<(Vec3, Vec3)> {
     ok.then_some((lo, hi))
 }
 
+/// The lights' reach, for the first [`CACHED`] lights of a scene, as lanes load it: centers and
+/// `radius² · (1 + 2⁻²⁰)`, the limit of [`cull::sphere_intersects_box`] (`+∞` for a light that
+/// reaches everywhere).
+struct Spheres {
+    x: [f32; CACHED],
+    y: [f32; CACHED],
+    z: [f32; CACHED],
+    limit: [f32; CACHED],
+    len: usize,
+}
+
+/// The lights whose reach [`Spheres`] caches (16 KiB); the lights past them are tested one at a
+/// time, as they come.
+const CACHED: usize = 1024;
+
+impl Spheres {
+    fn new(lights: &[Light]) -> Self {
+        let mut s = Spheres {
+            x: [0.0; CACHED],
+            y: [0.0; CACHED],
+            z: [0.0; CACHED],
+            limit: [0.0; CACHED],
+            len: lights.len().min(CACHED),
+        };
+        let slots = s.x.iter_mut().zip(&mut s.y).zip(&mut s.z).zip(&mut s.limit);
+        for ((((x, y), z), limit), light) in slots.zip(lights) {
+            (*x, *y, *z, *limit) = match cull::reach(light) {
+                Reach::Sphere { center, radius } => {
+                    (center.x, center.y, center.z, radius * radius * cull::PAD)
+                }
+                Reach::Everywhere => (0.0, 0.0, 0.0, f32::INFINITY),
+            };
+        }
+        s
+    }
+
+    /// [`cull::sphere_intersects_box`] for lights `at..at + L::LANES` and the box `[lo, hi]`,
+    /// the same operations in the same order (so the same answers): the squared distance
+    /// `Σ max(lo - c, 0, c - hi)²` is not above the limit.
+    #[inline(always)]
+    fn meets<L: Lane>(&self, at: usize, lo: Vec3, hi: Vec3) -> L::Mask {
+        let z = L::splat(0.0);
+        let load = |s: &[f32]| L::load(s.get(at..).unwrap_or(&[]));
+        let axis = |c: L, lo: f32, hi: f32| (L::splat(lo) - c).max(z) + (c - L::splat(hi)).max(z);
+        let dx = axis(load(&self.x), lo.x, hi.x);
+        let dy = axis(load(&self.y), lo.y, hi.y);
+        let dz = axis(load(&self.z), lo.z, hi.z);
+        let d2 = dx * dx + dy * dy + dz * dz;
+        L::not(d2.gt(load(&self.limit)))
+    }
+}
+
 /// Whether `light` may reach the box `bounds` (`None`: keep every light).
 fn keep(light: &Light, bounds: Option<(Vec3, Vec3)>) -> bool {
     match (bounds, cull::reach(light)) {
@@ -271,6 +335,7 @@ fn shade_tile(
     ty: usize,
     out: &mut [&mut [f32]; 3],
     b: &mut Buffers,
+    sphere: &Spheres,
 ) {
     let n = t.w * t.h;
     for (d, src) in b.position.iter_mut().zip(s.position) {
@@ -292,11 +357,10 @@ fn shade_tile(
     };
     let mut k = 0;
     let mut first = true;
-    for (i, light) in scene.lights.iter().enumerate() {
-        if !keep(light, bounds) {
-            continue;
-        }
-        if let (Some(l), Some(x)) = (b.lights.get_mut(k), b.index.get_mut(k)) {
+    let mut take = |i: usize, b: &mut Buffers| {
+        if let (Some(l), Some(x), Some(light)) =
+            (b.lights.get_mut(k), b.index.get_mut(k), scene.lights.get(i))
+        {
             *l = *light;
             *x = i;
             k += 1;
@@ -305,6 +369,31 @@ fn shade_tile(
             pass(scene, material, s, width, t, n, k, first, b);
             first = false;
             k = 0;
+        }
+    };
+    // The cached spheres, a lane group at a time; the lights past the cache one by one.
+    let cached = sphere.len.min(scene.lights.len());
+    match bounds {
+        None => (0..cached).for_each(|i| take(i, b)),
+        Some((lo, hi)) => {
+            let mut i = 0;
+            while i < cached {
+                let meets = sphere.meets::<Fast>(i, lo, hi);
+                if Fast::any(meets) {
+                    let m = Fast::select(meets, Fast::splat(1.0), Fast::splat(0.0));
+                    for lane in 0..<Fast as Lane>::LANES {
+                        if m.lane(lane) != 0.0 && i + lane < cached {
+                            take(i + lane, b);
+                        }
+                    }
+                }
+                i += <Fast as Lane>::LANES;
+            }
+        }
+    }
+    for (i, light) in scene.lights.iter().enumerate().skip(cached) {
+        if keep(light, bounds) {
+            take(i, b);
         }
     }
     if k > 0 || first {
@@ -384,7 +473,7 @@ fn cut(c: &[Col; 3], n: usize) -> [&[f32]; 3] {
     ]
 }
 
-/// [`shade`] across threads (feature `rayon`): bands of [`TILE`] rows of tiles shaded in
+/// [`shade`] across threads (feature `rayon`): bands of [`TILE_HEIGHT`] rows (one row of tiles) shaded in
 /// parallel on rayon's global pool, each with its own buffers. The same tiles, lights and
 /// passes as [`shade`], so the same results, bit for bit.
 ///
@@ -404,7 +493,8 @@ pub fn par_shade(
     if height == 0 {
         return Ok(());
     }
-    let band_len = width * TILE;
+    let band_len = width * TILE_HEIGHT;
+    let sphere = std::boxed::Box::new(Spheres::new(scene.lights));
     let [r, g, bl] = out;
     r.par_chunks_mut(band_len)
         .zip(g.par_chunks_mut(band_len))
@@ -418,11 +508,59 @@ pub fn par_shade(
                 material,
                 surfaces,
                 width,
-                i * TILE,
+                i * TILE_HEIGHT,
                 rows,
                 &mut [r, g, bl],
                 &mut b,
+                &sphere,
             );
         });
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Attenuation;
+
+    /// The lane test gives [`cull::sphere_intersects_box`]'s answer for every light, boxes
+    /// that touch the spheres included.
+    #[test]
+    fn the_lane_test_is_the_scalar_test() {
+        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
+        };
+        let mut lights = [Light::directional(Vec3::Z, Vec3::ONE); 40];
+        for (i, l) in lights.iter_mut().enumerate().skip(3) {
+            let c = Vec3::new(next(), next(), next());
+            let r = (next() + 4.0) * 0.3 + 0.01;
+            *l = Light::point(c, Vec3::ONE, Attenuation::windowed(r).unwrap());
+            if i % 7 == 0 {
+                *l = Light::point(c, Vec3::ONE, Attenuation::NONE);
+            }
+        }
+        let s = Spheres::new(&lights);
+        for _ in 0..2000 {
+            let a = Vec3::new(next(), next(), next());
+            let b = a + Vec3::new(next(), next(), next()).abs() * 0.5;
+            let mut at = 0;
+            while at < lights.len() {
+                let m16 = s.meets::<Fast>(at, a, b);
+                let m = Fast::select(m16, Fast::splat(1.0), Fast::splat(0.0));
+                for lane in 0..<Fast as Lane>::LANES {
+                    let Some(light) = lights.get(at + lane) else {
+                        break;
+                    };
+                    let want = keep(light, Some((a, b)));
+                    assert_eq!(m.lane(lane) != 0.0, want, "light {}", at + lane);
+                    assert_eq!(s.meets::<f32>(at + lane, a, b), want);
+                }
+                at += <Fast as Lane>::LANES;
+            }
+        }
+    }
 }

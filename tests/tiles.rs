@@ -278,6 +278,8 @@ fn every_image_size_works() {
         (1, 70),
         (200, 1),
         (31, 33),
+        (65, 9),
+        (64, 8),
         (3, 0),
     ] {
         let img = plane(w, h);

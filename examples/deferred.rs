@@ -1,0 +1,161 @@
+//! Deferred shading on the CPU: a procedural scene (spheres on a ground plane) ray-cast into a
+//! 1280 × 720 G-buffer as a GPU would store it (octahedral normals as two f16, RGBA8 albedo,
+//! an f32 depth buffer), decoded with `phong::decode`, shaded with 1024 colored point lights
+//! of windowed reach (radius 0.5 to 2, in a scene about 18 units deep) by `tiles::shade`, and
+//! encoded to 8-bit sRGB with `phong::encode`.
+//!
+//! ```text
+//! cargo run --release --example deferred [-- OUT.png [FRAMES] [--brute]]
+//! ```
+//!
+//! Writes `OUT.png` (default `target/deferred.png`), prints the time per frame (the mean of
+//! `FRAMES` frames, default 5, of decode + shade + encode, and of the shading alone) and how
+//! many light-point evaluations the culling saved. `--brute` also times `batch::shade` over
+//! every light at every point and prints the largest difference.
+
+use std::time::Instant;
+
+use glam::Vec3;
+use phong::batch;
+use phong::cull::{self, Reach};
+use phong::encode::{self, ToneMap};
+use phong::{Light, Material, Scene, Viewer, tiles};
+
+#[path = "gbuffer/mod.rs"]
+mod gbuffer;
+
+use gbuffer::{Decoded, H, W};
+
+/// The light-point evaluations tiled shading makes: per tile (16 × 16, as `tiles`), its
+/// points times the lights whose reach meets the box of its points.
+fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> u64 {
+    let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
+    let mut total = 0u64;
+    for ty in (0..H).step_by(th) {
+        for tx in (0..W).step_by(tw) {
+            let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
+            let mut count = 0u64;
+            for y in ty..(ty + th).min(H) {
+                for x in tx..(tx + tw).min(W) {
+                    let k = y * W + x;
+                    let p = Vec3::new(pos[0][k], pos[1][k], pos[2][k]);
+                    lo = lo.min(p);
+                    hi = hi.max(p);
+                    count += 1;
+                }
+            }
+            let kept = lights
+                .iter()
+                .filter(|l| match cull::reach(l) {
+                    Reach::Sphere { center, radius } => {
+                        cull::sphere_intersects_box(center, radius, lo, hi)
+                    }
+                    Reach::Everywhere => true,
+                })
+                .count() as u64;
+            total += count * kept;
+        }
+    }
+    total
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let brute = args.iter().any(|a| a == "--brute");
+    let mut plain = args.iter().filter(|a| !a.starts_with("--"));
+    let out_path = plain
+        .next()
+        .cloned()
+        .unwrap_or_else(|| "target/deferred.png".into());
+    let frames: usize = plain.next().map_or(Ok(5), |s| s.parse())?;
+
+    let t0 = Instant::now();
+    let g = gbuffer::gbuffer();
+    println!(
+        "G-buffer {W}x{H} (f16 octahedral normals, RGBA8 albedo, f32 depth), ray-cast in {:.1} ms",
+        t0.elapsed().as_secs_f64() * 1e3
+    );
+    let inv = gbuffer::projection().inverse();
+    let lights = gbuffer::lights();
+    let scene = Scene {
+        ambient: Vec3::splat(0.02),
+        ..Scene::new(&lights, Viewer::Local(Vec3::ZERO))
+    };
+    let material = Material::from_coefficients(Vec3::ONE, 0.5, 0.9, 0.35, 32.0);
+
+    let n = W * H;
+    let mut d = Decoded::new();
+    let mut color = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+    let mut pixels = vec![[0u8; 4]; n];
+    let (mut total, mut shading) = (0.0f64, 0.0f64);
+    for _ in 0..frames.max(1) {
+        let start = Instant::now();
+        d.decode(&g, inv)?;
+        let s = Instant::now();
+        tiles::shade(
+            &scene,
+            &material,
+            &d.surfaces(),
+            W,
+            color.each_mut().map(|c| &mut c[..]),
+        )?;
+        shading += s.elapsed().as_secs_f64();
+        encode::rgba8(
+            [&color[0], &color[1], &color[2]],
+            255,
+            ToneMap::Reinhard,
+            &mut pixels,
+        )?;
+        total += start.elapsed().as_secs_f64();
+    }
+    let f = frames.max(1) as f64;
+    println!(
+        "{} lights: {:.1} ms per frame (decode + tiles::shade + sRGB encode), {:.1} ms of it tiles::shade ({frames} frames)",
+        lights.len(),
+        total / f * 1e3,
+        shading / f * 1e3
+    );
+
+    let tiled = evaluations(&d.position, &lights);
+    let all = (n * lights.len()) as u64;
+    println!(
+        "light-point evaluations: {tiled} of {all} ({:.2}%): culling saved {} ({:.1} lights per point on average, {:.0}x fewer)",
+        100.0 * tiled as f64 / all as f64,
+        all - tiled,
+        tiled as f64 / n as f64,
+        all as f64 / tiled as f64
+    );
+
+    if brute {
+        let mut every = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+        let s = Instant::now();
+        batch::shade(
+            &scene,
+            &material,
+            &d.surfaces(),
+            every.each_mut().map(|c| &mut c[..]),
+        )?;
+        let brute_s = s.elapsed().as_secs_f64();
+        let diff = (0..3)
+            .flat_map(|c| (0..n).map(move |i| (c, i)))
+            .map(|(c, i)| (color[c][i] - every[c][i]).abs())
+            .fold(0.0f32, f32::max);
+        println!(
+            "batch::shade over every light: {:.1} ms ({:.1}x tiles::shade); largest difference {diff:e}",
+            brute_s * 1e3,
+            brute_s / (shading / f)
+        );
+    }
+
+    let bytes: Vec<u8> = pixels.iter().flat_map(|p| [p[0], p[1], p[2]]).collect();
+    if let Some(dir) = std::path::Path::new(&out_path).parent() {
+        std::fs::create_dir_all(dir).ok();
+    }
+    let file = std::io::BufWriter::new(std::fs::File::create(&out_path)?);
+    let mut encoder = png::Encoder::new(file, W as u32, H as u32);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.write_header()?.write_image_data(&bytes)?;
+    println!("wrote {out_path}");
+    Ok(())
+}
