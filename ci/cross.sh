@@ -32,7 +32,7 @@ export CARGO_PROFILE_DEV_DEBUG=false
 # spawns threads, which wasm32-wasip1 has not), par.rs (needs the rayon feature: threads) and
 # strategies.rs (its should_panic tests need unwinding; wasm32-wasip1 aborts).
 tests=(--lib --test determinism --test batch --test reference --test gl --test lecture
-    --test bad_input --test fuzz_corpus --test encode --test cull --test tiles --test decode)
+    --test bad_input --test fuzz_corpus --test encode --test cull --test tiles --test decode --test specular)
 
 apt_updated=0
 # apt_install PACKAGE... : installs the missing ones; false if that fails.

@@ -643,10 +643,9 @@ impl BatchCase {
             .as_ref()
             .map(|v| v.iter().map(Vec::as_slice).collect());
         let surf = Surfaces {
-            position: s3(&self.position),
-            normal: s3(&self.normal),
             albedo: self.albedo.as_ref().map(s3),
             visibility: vis_refs.as_deref(),
+            ..Surfaces::new(s3(&self.position), s3(&self.normal))
         };
         let k = self.lights.len();
         let valid = scene

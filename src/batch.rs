@@ -97,6 +97,16 @@ pub struct Surfaces<'a> {
     /// computed by the caller): one slice per light, in the order of [`Scene::lights`]; it scales
     /// that light's diffuse and specular terms (not its ambient term). `None` is fully visible.
     pub visibility: Option<&'a [&'a [f32]]>,
+    /// Per-point specular intensity `a >= 0` (a G-buffer's specular amount, as ISPC's
+    /// `specularAmount`): the point's specular term is `a · (S ∘ Σ ...)`. `None` is 1.
+    pub specular_amount: Option<&'a [f32]>,
+    /// Per-point specular exponent `n` in `[0, 4096]` ([`crate::pow::MAX_EXPONENT`]; a G-buffer's
+    /// specular power, ISPC's `specularPower`): it replaces the material's shininess (front and
+    /// back) at that point, also in [`crate::Specular::NormalizedBlinnPhong`]'s `(n + 8)/(8π)`.
+    /// `None` is the material's. A per-point exponent takes the general `pow` on every lane
+    /// (`2^(n·log2 x)`, with its bound and no subnormals: [`crate::pow`]); a uniform one keeps
+    /// its fast path (squaring for integers).
+    pub specular_power: Option<&'a [f32]>,
 }
 
 impl<'a> Surfaces<'a> {
@@ -108,6 +118,21 @@ impl<'a> Surfaces<'a> {
             normal,
             albedo: None,
             visibility: None,
+            specular_amount: None,
+            specular_power: None,
+        }
+    }
+
+    /// The same points with per-point specular intensity `amount` and exponent `power`
+    /// ([`Surfaces::specular_amount`], [`Surfaces::specular_power`]; set either field alone for
+    /// one of them). Their lengths and values are checked when the points are shaded
+    /// ([`Surfaces::validate`]).
+    #[must_use]
+    pub fn with_specular(self, amount: &'a [f32], power: &'a [f32]) -> Self {
+        Surfaces {
+            specular_amount: Some(amount),
+            specular_power: Some(power),
+            ..self
         }
     }
 
@@ -123,14 +148,43 @@ impl<'a> Surfaces<'a> {
         self.len() == 0
     }
 
-    /// Checks that every slice has the same length, and that `visibility` has one slice per
-    /// light, each of that length. Returns the length.
+    /// Checks that every slice has the same length, that `visibility` has one slice per
+    /// light, each of that length, and the per-point specular values: every `specular_amount`
+    /// finite and `>= 0`, every `specular_power` in `[0, 4096]` ([`crate::pow::MAX_EXPONENT`]).
+    /// Returns the length.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] naming the first slice whose length differs from the one most
     /// of the others share (so a short `position[0]` is blamed, not the slices that agree), or
-    /// [`Error::VisibilityCount`], or [`Error::VisibilityLength`] naming the light.
+    /// [`Error::VisibilityCount`], or [`Error::VisibilityLength`] naming the light, or
+    /// [`Error::PointOutOfRange`] naming the first bad specular value.
     pub fn validate(&self, lights: usize) -> Result<usize, Error> {
+        let n = self.validate_lengths(lights)?;
+        let amount = (self.specular_amount, "specular_amount", f32::MAX);
+        let power = (
+            self.specular_power,
+            "specular_power",
+            crate::pow::MAX_EXPONENT,
+        );
+        for (values, slice, max) in [amount, power] {
+            let values = values.unwrap_or(&[]);
+            // `contains` is false for NaN.
+            let bad = values.iter().position(|x| !(0.0..=max).contains(x));
+            if let Some((index, &value)) = bad.and_then(|i| Some((i, values.get(i)?))) {
+                return Err(Error::PointOutOfRange {
+                    slice,
+                    index,
+                    value,
+                    min: 0.0,
+                    max,
+                });
+            }
+        }
+        Ok(n)
+    }
+
+    /// The length checks of [`Surfaces::validate`].
+    fn validate_lengths(&self, lights: usize) -> Result<usize, Error> {
         let [p0, p1, p2] = self.position.map(<[f32]>::len);
         let [n0, n1, n2] = self.normal.map(<[f32]>::len);
         let geometry = [
@@ -141,24 +195,24 @@ impl<'a> Surfaces<'a> {
             ("normal[1]", n1),
             ("normal[2]", n2),
         ];
-        let n = match self.albedo {
-            None => same_length(&geometry)?,
-            Some(a) => {
-                let [a0, a1, a2] = a.map(<[f32]>::len);
-                let [g0, g1, g2, g3, g4, g5] = geometry;
-                same_length(&[
-                    g0,
-                    g1,
-                    g2,
-                    g3,
-                    g4,
-                    g5,
-                    ("albedo[0]", a0),
-                    ("albedo[1]", a1),
-                    ("albedo[2]", a2),
-                ])?
+        // The slices that are there vote (an absent optional one has no say).
+        let mut all = [("", 0usize); 11];
+        let optional = [
+            self.albedo.map(|a| ("albedo[0]", a[0].len())),
+            self.albedo.map(|a| ("albedo[1]", a[1].len())),
+            self.albedo.map(|a| ("albedo[2]", a[2].len())),
+            self.specular_amount.map(|a| ("specular_amount", a.len())),
+            self.specular_power.map(|a| ("specular_power", a.len())),
+        ];
+        let mut k = 0;
+        for p in geometry.into_iter().map(Some).chain(optional).flatten() {
+            if let Some(slot) = all.get_mut(k) {
+                *slot = p;
+                k += 1;
             }
-        };
+        }
+        // The present ones, in order: `k` of them.
+        let n = same_length(all.get(..k).unwrap_or(&[]))?;
         if let Some(v) = self.visibility {
             if v.len() != lights {
                 return Err(Error::VisibilityCount {
@@ -227,6 +281,8 @@ impl<'a> Surfaces<'a> {
             normal: t3(self.normal),
             albedo: self.albedo.map(t3),
             visibility: vis,
+            specular_amount: self.specular_amount.map(t),
+            specular_power: self.specular_power.map(t),
         }
     }
 }
@@ -476,6 +532,10 @@ fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> A
         get3::<L, FULL>(s.position, at),
         get3::<L, FULL>(s.normal, at),
     )
+    .with_specular(
+        s.specular_amount.map(|a| get::<L, FULL>(a, at)),
+        s.specular_power.map(|n| get::<L, FULL>(n, at)),
+    )
 }
 
 #[cfg_attr(debug_assertions, inline)]
@@ -569,7 +629,9 @@ fn all_lights<L: Lane, S: Sink, const K: u32>(
         position: s.position.map(|c| c.get(..n).unwrap_or(&[])),
         normal: s.normal.map(|c| c.get(..n).unwrap_or(&[])),
         albedo: s.albedo.map(|a| a.map(|c| c.get(..n).unwrap_or(&[]))),
-        visibility: s.visibility,
+        specular_amount: s.specular_amount.map(|c| c.get(..n).unwrap_or(&[])),
+        specular_power: s.specular_power.map(|c| c.get(..n).unwrap_or(&[])),
+        ..*s
     };
     let mut at = 0;
     while at + L::LANES <= n {

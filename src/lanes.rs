@@ -81,6 +81,11 @@ pub(crate) mod sealed {
         /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
         /// `crate::pow`): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
         fn exp2_from_shifted(self) -> Self;
+
+        /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
+        /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `libm::powf` for `f32` (the scalar
+        /// reference's `pow`), `crate::pow::pow_lanes` for the SIMD types.
+        fn pow_lanes(self, n: Self) -> Self;
     }
 }
 
@@ -212,6 +217,12 @@ impl sealed::Sealed for f32 {
     fn exp2_from_shifted(self) -> Self {
         let k = self.to_bits().wrapping_sub(SHIFT_BITS) as i32;
         f32::from_bits(((k + 127) as u32) << 23)
+    }
+    #[inline(always)]
+    fn pow_lanes(self, n: Self) -> Self {
+        // As `Exponent::new`: an exponent below 2⁻¹²⁶ is 0.
+        let n = if n.abs() < f32::MIN_POSITIVE { 0.0 } else { n };
+        libm::powf(self, n)
     }
 }
 
@@ -365,6 +376,10 @@ macro_rules! wide_lane {
                 let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
                 let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
                 wide::$t::from_bits(biased.cast_unsigned())
+            }
+            #[inline(always)]
+            fn pow_lanes(self, n: Self) -> Self {
+                crate::pow::pow_lanes(self, n)
             }
         }
 

@@ -279,11 +279,18 @@ fn pow_poly<T: Lane>(x: T, n: f32) -> T {
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
+    exp2_log2_lanes(t, e, T::splat(n))
+}
+
+/// [`exp2_log2`] with an exponent per lane.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
     // `e + t·P(t)`: the last Horner step of `log2`, so it may fuse too.
     let log2x = t.poly_mul_add(horner(t, &LOG2_P), e);
     // Clamp into [-65, 128] with the operand order that keeps NaN: from -65 on the product
     // below stays normal, and every result below 2⁻⁶⁴ is then set to 0.
-    let y = T::splat(-65.0).max(log2x * T::splat(n));
+    let y = T::splat(-65.0).max(log2x * n);
     let y = T::splat(128.0).min(y);
     let shifted = y + T::splat(SHIFT);
     let k = shifted - T::splat(SHIFT);
@@ -291,6 +298,29 @@ fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
     // Below 2⁻⁶⁴: 0, as the squaring path (the product above is then still normal).
     T::select(T::splat(-64.0).gt(y), T::splat(0.0), r)
+}
+
+/// `x^n` for `x >= 0` with an exponent `n` per lane, `0 <= n <= MAX_EXPONENT` (a per-point
+/// specular power: [`crate::batch::Surfaces::specular_power`]; the SIMD lanes' general `pow`).
+/// Every lane takes the polynomial path, `2^(n·log2 x)`, within its bound (module docs):
+/// relative `(8 + 4·|n·log2 x|)` ulp, at most 8 ulp of 1 absolute for `x <= 1`. No
+/// subnormal is ever an operand or a result: `x < 2⁻¹²⁶` is taken as 0 by a compare and a
+/// select (for `n >= 1` its power is below `2⁻⁶³` anyway; for smaller `n`, such a base is a
+/// cosine within rounding of 0, where `x^n` is ill-conditioned), the exponent split is bit
+/// arithmetic, and results below `2⁻⁶⁴` are 0, as in [`pow`]. `0^n = 0` for `n > 0`, and
+/// `x^n = 1` where `n < 2⁻¹²⁶` (`0^0 = 1`), as [`Exponent::new`] has it.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub(crate) fn pow_lanes<T: Lane>(x: T, n: T) -> T {
+    let zero = T::splat(0.0);
+    let one = T::splat(1.0);
+    let tiny = T::splat(f32::MIN_POSITIVE);
+    let x = T::select(tiny.gt(x), zero, x);
+    let (t, e) = x.split_exponent_normal();
+    let r = exp2_log2_lanes(t, e, n);
+    let r = T::select(x.eq(zero), zero, r);
+    // n below 2⁻¹²⁶ (or 0): x^0 = 1, also at x = 0.
+    T::select(tiny.gt(n), one, r)
 }
 
 /// `x^n` by the polynomial path for normal `x > 0` only (no split of subnormals, no zero test):

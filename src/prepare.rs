@@ -21,6 +21,8 @@ pub(crate) struct MaterialPlan {
     pub(crate) diffuse: Vec3,
     /// `material.specular`, times the energy normalization if the model has one.
     pub(crate) specular: Vec3,
+    /// `material.specular` as given (for a per-point exponent's own normalization).
+    pub(crate) raw_specular: Vec3,
     pub(crate) exponent: Exponent,
 }
 
@@ -35,6 +37,7 @@ impl MaterialPlan {
             ambient: m.ambient,
             diffuse: m.diffuse,
             specular: m.specular * norm,
+            raw_specular: m.specular,
             exponent: Exponent::new(m.shininess),
         }
     }
@@ -62,6 +65,8 @@ pub(crate) struct Prepared {
     pub(crate) global: Vec3,
     pub(crate) eye: Eye,
     pub(crate) phong: bool,
+    /// Energy-normalized Blinn-Phong ([`Specular::NormalizedBlinnPhong`]).
+    pub(crate) normalized: bool,
     /// Some material has a nonzero specular color.
     pub(crate) specular_on: bool,
 }
@@ -90,6 +95,7 @@ impl Prepared {
             global: scene.ambient,
             eye,
             phong: scene.specular == Specular::Phong,
+            normalized: scene.specular == Specular::NormalizedBlinnPhong,
             specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
         }
     }

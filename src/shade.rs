@@ -43,6 +43,21 @@ pub(crate) struct At<T: Lane> {
     n2: T,
     /// Back-facing lanes (none unless two-sided).
     back: T::Mask,
+    /// Per-point specular intensity, scaling the specular sum (`None`: 1).
+    amount: Option<T>,
+    /// Per-point specular exponent `n` (`None`: the material's shininess), and `n / 2`.
+    power: Option<(T, T)>,
+}
+
+impl<T: Lane> At<T> {
+    /// The same lanes with per-point specular intensity and exponent (G-buffer data:
+    /// [`crate::batch::Surfaces::specular_amount`], [`crate::batch::Surfaces::specular_power`]).
+    #[inline(always)]
+    pub(crate) fn with_specular(mut self, amount: Option<T>, power: Option<T>) -> Self {
+        self.amount = amount;
+        self.power = power.map(|n| (n, n * T::splat(0.5)));
+        self
+    }
 }
 
 /// `2⁻¹²⁰`: a squared distance below this (points closer than `2⁻⁶⁰`) counts as zero, so a
@@ -105,6 +120,8 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
         ndv,
         n2,
         back,
+        amount: None,
+        power: None,
     }
 }
 
@@ -222,10 +239,16 @@ pub(crate) fn add_highlight<T: Lane, const K: u32>(
     h: Highlight<T>,
     sums: &mut Sums<T>,
 ) {
-    let mut s = h.y.pow_sq(&pre.front.exponent);
-    if (!has(K, flags::FIXED) || has(K, flags::BACK)) && pre.back_exponent {
-        s = T::select(at.back, h.y.pow_sq(&pre.back.exponent), s);
-    }
+    let s = if let Some((_, half)) = at.power {
+        // A per-point exponent (for both faces): the general `pow`, lane by lane.
+        h.y.pow_lanes(half)
+    } else {
+        let mut s = h.y.pow_sq(&pre.front.exponent);
+        if (!has(K, flags::FIXED) || has(K, flags::BACK)) && pre.back_exponent {
+            s = T::select(at.back, h.y.pow_sq(&pre.back.exponent), s);
+        }
+        s
+    };
     sums.specular = Vec3x::splat(h.color).scale_add(h.weight * s, sums.specular);
 }
 
@@ -270,7 +293,8 @@ fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
 
 /// The material applied to the sums: `(primary, secondary)` with
 /// `primary = emissive + (I_a + A) ∘ ambient ∘ albedo + D ∘ diffuse ∘ albedo` and
-/// `secondary = S ∘ specular` (GL's separate specular color).
+/// `secondary = (S ∘ specular) · amount` (GL's separate specular color; `amount` the per-point
+/// specular intensity, 1 without; `specular` normalized with the per-point exponent, if any).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn finish<T: Lane>(
@@ -291,7 +315,20 @@ pub(crate) fn finish<T: Lane>(
     let ambient = (Vec3x::splat(pre.global) + sums.ambient).mul_elem(pick(f.ambient, b.ambient));
     let lit = ambient + sums.diffuse.mul_elem(pick(f.diffuse, b.diffuse));
     let primary = lit.mul_elem_add(albedo, emissive);
-    let secondary = sums.specular.mul_elem(pick(f.specular, b.specular));
+    let specular = match at.power {
+        // Energy normalization with the per-point exponent: (n + 8)/(8π), as `MaterialPlan`
+        // folds it for the material's shininess.
+        Some((n, _)) if pre.normalized => {
+            let norm = (n + T::splat(8.0)) / T::splat(8.0 * core::f32::consts::PI);
+            pick(f.raw_specular, b.raw_specular).scale(norm)
+        }
+        _ => pick(f.specular, b.specular),
+    };
+    let secondary = sums.specular.mul_elem(specular);
+    let secondary = match at.amount {
+        Some(a) => secondary.scale(a),
+        None => secondary,
+    };
     (primary, secondary)
 }
 

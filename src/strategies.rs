@@ -610,10 +610,9 @@ impl SurfaceBatch {
     pub fn surfaces<'a>(&'a self, visibility: Option<&'a [&'a [f32]]>) -> Surfaces<'a> {
         let s = |a: &'a [Vec<f32>; 3]| [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()];
         Surfaces {
-            position: s(&self.position),
-            normal: s(&self.normal),
             albedo: self.albedo.as_ref().map(s),
             visibility,
+            ..Surfaces::new(s(&self.position), s(&self.normal))
         }
     }
 

@@ -111,6 +111,8 @@ struct Buffers {
     position: [Col; 3],
     normal: [Col; 3],
     albedo: [Col; 3],
+    /// Per-point specular amount and power.
+    specular: [Col; 2],
     visibility: [Col; VIS_LIGHTS],
     out: [Col; 3],
     pass: [Col; 3],
@@ -125,6 +127,7 @@ impl Buffers {
             position: [Z; 3],
             normal: [Z; 3],
             albedo: [Z; 3],
+            specular: [Z; 2],
             visibility: [Z; VIS_LIGHTS],
             out: [Z; 3],
             pass: [Z; 3],
@@ -349,6 +352,13 @@ fn shade_tile(
             gather(d, src, width, t);
         }
     }
+    let [amount, power] = &mut b.specular;
+    if let Some(a) = s.specular_amount {
+        gather(amount, a, width, t);
+    }
+    if let Some(p) = s.specular_power {
+        gather(power, p, width, t);
+    }
     let bounds = bounds(b, n);
     let cap = if s.visibility.is_some() {
         VIS_LIGHTS
@@ -431,11 +441,13 @@ fn pass(
             *r = c.get(..n).unwrap_or(&[]);
         }
     }
+    let [amount, power] = &b.specular;
     let tile = Surfaces {
-        position: cut(&b.position, n),
-        normal: cut(&b.normal, n),
         albedo: s.albedo.map(|_| cut(&b.albedo, n)),
         visibility: s.visibility.map(|_| vis.get(..k).unwrap_or(&[])),
+        specular_amount: s.specular_amount.map(|_| amount.get(..n).unwrap_or(&[])),
+        specular_power: s.specular_power.map(|_| power.get(..n).unwrap_or(&[])),
+        ..Surfaces::new(cut(&b.position, n), cut(&b.normal, n))
     };
     if first {
         let scene = Scene { lights, ..*scene };

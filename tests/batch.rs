@@ -234,6 +234,8 @@ fn mismatched_lengths_write_nothing() {
         normal: [&a, &a, &a],
         albedo: Some([&a, &a, &a]),
         visibility: Some(&vis_ok),
+        specular_amount: None,
+        specular_power: None,
     };
     let cases: Vec<(Surfaces, Error)> = vec![
         (

@@ -63,15 +63,27 @@ pub mod tolerance {
 /// cosine, spot factor and `pow` at 1 (`|I_a,l ∘ M_a ∘ C_d| + |I_d,l ∘ M_d ∘ C_d| + |I_s,l ∘ M_s|`,
 /// the larger of the front and back materials, the specular normalization included).
 pub fn flush_magnitude(scene: &Scene, material: &Material, albedo: Vec3) -> [f64; 3] {
+    flush_magnitude_per_point(scene, material, albedo, PerPoint::default())
+}
+
+/// [`flush_magnitude`] with per-point specular data (the amount scales the specular colors,
+/// the power replaces the shininess in the normalization).
+pub fn flush_magnitude_per_point(
+    scene: &Scene,
+    material: &Material,
+    albedo: Vec3,
+    per_point: PerPoint,
+) -> [f64; 3] {
     let materials = [Some(*material), scene.back].into_iter().flatten();
     let mut out = [0.0f64; 3];
     for m in materials {
+        let shin = per_point.power.map_or(m.shininess, |p| p);
         let norm = match scene.specular {
             Specular::NormalizedBlinnPhong => {
-                (exponent_of(m.shininess) + 8.0) / (8.0 * std::f64::consts::PI)
+                (exponent_of(shin) + 8.0) / (8.0 * std::f64::consts::PI)
             }
             _ => 1.0,
-        };
+        } * per_point.amount.map_or(1.0, f64::from);
         for c in 0..3 {
             let f = |v: Vec3| f64::from(v[c]).abs();
             let a = f(albedo);
@@ -240,6 +252,17 @@ fn attenuation(light: &Light, dist: f64) -> f64 {
     }
 }
 
+/// Per-point G-buffer data beyond position, normal and albedo: the specular intensity (it
+/// scales the point's specular terms) and exponent (it replaces the material's shininess, on
+/// both faces and in the energy normalization).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PerPoint {
+    /// The specular amount (`None`: 1).
+    pub amount: Option<f32>,
+    /// The specular power (`None`: the material's shininess).
+    pub power: Option<f32>,
+}
+
 /// The reference for one point, with cosines perturbed by up to `slack` (in units of `U`,
 /// scaled by the lengths involved: `max(1, |N|)` for `N·L`, `N·V` and `-L·S`, times
 /// `1 + 4/|L + V|` for `N·H`, `3 max(1, |N|)²` for Phong's `R·V`; distances relative). With
@@ -252,6 +275,30 @@ pub fn reference(
     n: Vec3,
     albedo: Vec3,
     visibility: Option<&[f32]>,
+    slack: f64,
+) -> Reference {
+    reference_per_point(
+        scene,
+        material,
+        p,
+        n,
+        albedo,
+        visibility,
+        PerPoint::default(),
+        slack,
+    )
+}
+
+/// [`reference`] with per-point specular intensity and exponent.
+#[allow(clippy::too_many_arguments)]
+pub fn reference_per_point(
+    scene: &Scene,
+    material: &Material,
+    p: Vec3,
+    n: Vec3,
+    albedo: Vec3,
+    visibility: Option<&[f32]>,
+    per_point: PerPoint,
     slack: f64,
 ) -> Reference {
     let (p, n0) = (d(p), d(n));
@@ -279,7 +326,18 @@ pub fn reference(
     };
     let mut out: Option<Reference> = None;
     for &back in sides {
-        let mut r = one_side(scene, material, p, n0, v, d(albedo), visibility, s, back);
+        let mut r = one_side(
+            scene,
+            material,
+            p,
+            n0,
+            v,
+            d(albedo),
+            visibility,
+            per_point,
+            s,
+            back,
+        );
         r.well_conditioned &= !scene.two_sided || facing.abs() > 1e-3;
         out = Some(match out {
             None => r,
@@ -308,6 +366,7 @@ fn one_side(
     v: DVec3,
     albedo: DVec3,
     visibility: Option<&[f32]>,
+    per_point: PerPoint,
     s: f64,
     back: bool,
 ) -> Reference {
@@ -317,11 +376,11 @@ fn one_side(
     } else {
         *front
     };
-    let shin = exponent_of(m.shininess);
+    let shin = exponent_of(per_point.power.unwrap_or(m.shininess));
     let norm = match scene.specular {
         Specular::NormalizedBlinnPhong => (shin + 8.0) / (8.0 * std::f64::consts::PI),
         _ => 1.0,
-    };
+    } * per_point.amount.map_or(1.0, f64::from);
     let (me, ma, md, ms) = (
         d(m.emissive),
         d(m.ambient) * albedo,

@@ -449,6 +449,9 @@ fn batches() {
         };
         sink((surf.len(), surf.is_empty(), surf.validate(count)));
         sink(surf.check_unit_normals(f(1e-4)));
+        // Per-point specular intensity and exponent (the general `pow` on every lane).
+        let spec = surf.with_specular(s(7), s(8));
+        sink(spec.validate(count));
         let mut o = [[0.0f32; 41]; 6];
         let [o0, o1, o2, o3, o4, o5] = &mut o;
         let mut out = [
@@ -479,6 +482,9 @@ fn batches() {
         sink(batch::shade_lanes::<f32x4>(&scene, &m, &surf, again!(out)));
         sink(batch::shade_lanes::<f32x8>(&scene, &m, &surf, again!(out)));
         sink(batch::shade_lanes::<f32x16>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade(&scene, &m, &spec, again!(out)));
+        sink(batch::shade_lanes::<f32>(&scene, &m, &spec, again!(out)));
+        sink(batch::shade_lanes::<f32x4>(&scene, &m, &spec, again!(out)));
         sink(batch::shade_split_lanes::<f32>(
             &scene,
             &m,
@@ -574,7 +580,9 @@ fn tiled() {
             black_box(&mut y[..]),
             black_box(&mut z[..]),
         );
-        sink(tiles::shade(&scene, &m, &surf, black_box(9), [x, y, z]));
+        sink(tiles::shade(&scene, &m, &surf, black_box(9), [&mut *x, &mut *y, &mut *z]));
+        let spec = surf.with_specular(s(7), s(8));
+        sink(tiles::shade(&scene, &m, &spec, black_box(5), [x, y, z]));
         sink(o);
     }
 }
