@@ -135,7 +135,7 @@
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
 //! | `std` | no | `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets | `std` |
-//! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks | `std` |
+//! | `rayon` | no | `batch::par_shade`: the batch across threads, in 4096-point chunks; `tiles::par_shade`: rows of tiles across threads | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
 //! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |
 //! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`] (lane-wise), [`Material`], [`Light`], [`Source`], [`Spot`], [`SpotEdge`], [`Attenuation`] | |
@@ -162,6 +162,13 @@
 //! | `linear` and `out` (or the three channels) of different lengths | [`encode::srgb8`] and the other encoders | [`Error::LengthMismatch`]; nothing written |
 //! | NaN, ±∞ or out-of-range linear values | [`encode::srgb8`] and the other encoders | clamped to `[0, 1]`, NaN to 0 |
 //! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
+//! | `width == 0` | [`tiles::shade`], `tiles::par_shade`, [`decode::view_positions`] | [`Error::ZeroWidth`]; nothing written |
+//! | a length that is not a multiple of `width` | [`tiles::shade`], `tiles::par_shade`, [`decode::view_positions`] | [`Error::NotRectangular`]; nothing written |
+//! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it |
+//! | a `specular_amount` or `specular_power` slice of another length | `batch::*`, `tiles::*` | [`Error::LengthMismatch`] naming it; nothing written |
+//! | a specular amount negative or not finite, a specular power outside `[0, 4096]` or NaN | `batch::*`, `tiles::*`, [`batch::Surfaces::validate`] | [`Error::PointOutOfRange`] naming the slice and the point; nothing written |
+//! | decoder inputs and outputs of different lengths | `decode::*` | [`Error::LengthMismatch`]; nothing written |
+//! | NaN or out-of-range encoded values (normals, depth) | `decode::*` | that pixel's output only |
 //! | a visibility slice of another length | `batch::*` | [`Error::VisibilityLength`] naming the light; nothing written |
 //! | `visibility` count ≠ light count | `batch::*` | [`Error::VisibilityCount`]; nothing written |
 //! | negative or non-finite attenuation coefficient | [`Attenuation::new`], [`Attenuation::unclamped`] | [`Error::Negative`], [`Error::NotFinite`] |

@@ -78,6 +78,7 @@ use crate::lanes::{Fast, Lane};
 use crate::light::Light;
 use crate::material::Material;
 use crate::scene::Scene;
+use crate::vec3::Vec3x;
 
 /// The width of a tile, in points: tiles are `TILE_WIDTH × TILE_HEIGHT` = `32 × 4`. Of the
 /// shapes measured on `examples/deferred.rs`'s frame (1024 lights; `BENCHMARKS.md`), from
@@ -251,11 +252,40 @@ fn scatter(dst: &mut [f32], src: &[f32], width: usize, t: Rect, y0: usize) {
 fn bounds(b: &Buffers, n: usize) -> Option<(Vec3, Vec3)> {
     let [px, py, pz] = &b.position;
     let [nx, ny, nz] = &b.normal;
+    // Full lane groups on lanes (min, max, and the checks as masks), the rest one by one.
+    let lanes = <Fast as Lane>::LANES;
+    let full = n - n % lanes;
+    let zero = Fast::splat(0.0);
+    let (mut lo3, mut hi3) = (
+        Vec3x::<Fast>::splat(Vec3::INFINITY),
+        Vec3x::<Fast>::splat(Vec3::NEG_INFINITY),
+    );
+    let mut bad = Fast::splat(0.0).gt(zero);
+    let mut at = 0;
+    while at < full {
+        let load = |c: &Col| Fast::load(c.get(at..).unwrap_or(&[]));
+        let p = Vec3x::new(load(px), load(py), load(pz));
+        let nn = Vec3x::new(load(nx), load(ny), load(nz));
+        // 0 · x is ±0 for finite x, NaN for ±∞ and NaN.
+        let finite = Fast::and(
+            Fast::and((p.x * zero).eq(zero), (p.y * zero).eq(zero)),
+            (p.z * zero).eq(zero),
+        );
+        let short = Fast::splat(MAX_N2).ge(nn.length_squared());
+        bad = Fast::not(Fast::and(Fast::not(bad), Fast::and(finite, short)));
+        lo3 = Vec3x::new(lo3.x.min(p.x), lo3.y.min(p.y), lo3.z.min(p.z));
+        hi3 = Vec3x::new(hi3.x.max(p.x), hi3.y.max(p.y), hi3.z.max(p.z));
+        at += lanes;
+    }
+    let mut ok = !Fast::any(bad);
     let mut lo = Vec3::INFINITY;
     let mut hi = Vec3::NEG_INFINITY;
-    let mut ok = true;
+    for i in 0..lanes.min(full) {
+        lo = lo.min(lo3.lane(i));
+        hi = hi.max(hi3.lane(i));
+    }
     let points = px.iter().zip(py).zip(pz).zip(nx.iter().zip(ny).zip(nz));
-    for (((&x, &y), &z), ((&a, &b), &c)) in points.take(n) {
+    for (((&x, &y), &z), ((&a, &b), &c)) in points.take(n).skip(full) {
         let p = Vec3::new(x, y, z);
         ok &= p.is_finite() & (a * a + b * b + c * c <= MAX_N2);
         lo = lo.min(p);
