@@ -26,11 +26,12 @@ mod gbuffer;
 
 use gbuffer::{Decoded, H, W};
 
-/// The light-point evaluations tiled shading makes: per tile (16 × 16, as `tiles`), its
-/// points times the lights whose reach meets the box of its points.
-fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> u64 {
+/// The light-point evaluations tiled shading makes: per tile (as `tiles`), its points times
+/// the lights whose reach meets the box of its points; and how many of those pairs have the
+/// point within the light's reach.
+fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
     let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
-    let mut total = 0u64;
+    let (mut total, mut reached) = (0u64, 0u64);
     for ty in (0..H).step_by(th) {
         for tx in (0..W).step_by(tw) {
             let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
@@ -44,19 +45,33 @@ fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> u64 {
                     count += 1;
                 }
             }
-            let kept = lights
+            let kept: Vec<Reach> = lights
                 .iter()
-                .filter(|l| match cull::reach(l) {
+                .map(cull::reach)
+                .filter(|r| match *r {
                     Reach::Sphere { center, radius } => {
                         cull::sphere_intersects_box(center, radius, lo, hi)
                     }
                     Reach::Everywhere => true,
                 })
-                .count() as u64;
-            total += count * kept;
+                .collect();
+            total += count * kept.len() as u64;
+            for y in ty..(ty + th).min(H) {
+                for x in tx..(tx + tw).min(W) {
+                    let k = y * W + x;
+                    let p = Vec3::new(pos[0][k], pos[1][k], pos[2][k]);
+                    reached += kept
+                        .iter()
+                        .filter(|r| match **r {
+                            Reach::Sphere { center, radius } => center.distance(p) < radius,
+                            Reach::Everywhere => true,
+                        })
+                        .count() as u64;
+                }
+            }
         }
     }
-    total
+    (total, reached)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -116,14 +131,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         shading / f * 1e3
     );
 
-    let tiled = evaluations(&d.position, &lights);
+    let (tiled, reached) = evaluations(&d.position, &lights);
     let all = (n * lights.len()) as u64;
     println!(
-        "light-point evaluations: {tiled} of {all} ({:.2}%): culling saved {} ({:.1} lights per point on average, {:.0}x fewer)",
+        "light-point evaluations: {tiled} of {all} ({:.2}%): culling saved {} ({:.1} lights per point on average, {:.0}x fewer); {reached} of them ({:.0}%) have the point within the light's reach",
         100.0 * tiled as f64 / all as f64,
         all - tiled,
         tiled as f64 / n as f64,
-        all as f64 / tiled as f64
+        all as f64 / tiled as f64,
+        100.0 * reached as f64 / tiled as f64
     );
 
     if brute {
