@@ -52,7 +52,8 @@
 //! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
 //! the stack; more lights are tested one by one), and tested against a tile's box a lane group
 //! at a time, with the operations of [`cull::sphere_intersects_box`] (so the same answers).
-//! Nothing is allocated: about 40 KiB of buffers live on the stack of the call.
+//! Nothing is allocated: about 35 KiB of buffers live on the stack of the call (the point
+//! buffers, the light list and the reach spheres).
 //!
 //! # Accuracy against `batch::shade`
 //! Culling is exact: a skipped light adds exactly zero to [`batch::shade`]'s sums at every
@@ -60,14 +61,21 @@
 //!
 //! - where a tile's survivors fit one pass, each output is **bit-identical** to
 //!   [`batch::shade`]'s (a zero's sign aside);
-//! - a tile shaded in `p > 1` passes differs from [`batch::shade`] only by the rounding of the
-//!   material products and the sums of the passes: at most `3 p · 2⁻²⁴ · S` per channel, `S`
-//!   the sum of the magnitudes of the terms.
+//! - a tile shaded in `p > 1` passes has the same terms (each light's, bit for bit), summed
+//!   in the same order but restarted at each pass, each pass's sums times the material, and
+//!   the passes added: it differs from [`batch::shade`] by the rounding of those sums and
+//!   products only, at most `(2k + 3p) · 2⁻²⁴ · S` per channel (the worst case of the two
+//!   summations of `k` survivors, plus the material products and the additions of the
+//!   passes), `S` the sum of the magnitudes of the terms. In practice a few ulps of `S`.
 //!
 //! So [`shade`] is within [`batch::shade`]'s bound of [`crate::shade_point`]
-//! (`2⁻¹⁶ · S + 2⁻³² · C`, see [`batch`]), plus `3 p · 2⁻²⁴ · S` in multi-pass tiles.
-//! `tests/tiles.rs` checks both statements over random scenes, lights straddling tile edges
-//! and image sizes.
+//! (`2⁻¹⁶ · S + 2⁻³² · C`, see [`batch`]), plus `(2k + 3p) · 2⁻²⁴ · S` in multi-pass tiles.
+//! `tests/tiles.rs` checks both statements over random scenes, depths, lights straddling tile
+//! edges and the near plane, and image sizes from 1 × 1 up (bit-identity where every tile takes
+//! one pass, the bound with `k` the number of lights and `p` its passes otherwise).
+//!
+//! Per-point specular data ([`Surfaces::specular_amount`], [`Surfaces::specular_power`]) is
+//! copied with the tile and shaded as [`batch::shade`] shades it.
 
 use glam::Vec3;
 
@@ -564,6 +572,13 @@ pub fn par_shade(
 mod tests {
     use super::*;
     use crate::Attenuation;
+
+    /// The stack the module docs state: about 35 KiB of buffers.
+    #[test]
+    fn the_buffers_are_about_35_kib() {
+        let bytes = core::mem::size_of::<Buffers>() + core::mem::size_of::<Spheres>();
+        assert!((32 * 1024..=38 * 1024).contains(&bytes), "{bytes} B");
+    }
 
     /// The lane test gives [`cull::sphere_intersects_box`]'s answer for every light, boxes
     /// that touch the spheres included.
