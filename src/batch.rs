@@ -67,7 +67,8 @@
 //!
 //! # Per-point data
 //! Positions, normals, albedo and visibility are not validated (that would cost a pass over the
-//! input). Lanes are independent: a NaN, an infinity or a zero normal in one point changes only
+//! input); the optional per-point specular amount and power are (their ranges are the model's:
+//! [`Surfaces::validate`]). Lanes are independent: a NaN, an infinity or a zero normal in one point changes only
 //! that point's output, and every other point's output is bit-identical to a run without it,
 //! whichever lane group or tail it falls in.
 

@@ -146,7 +146,9 @@
 //! bad one is an [`Error`] before anything is written. Per-point data (positions, normals,
 //! albedo, visibility) is not checked, which would cost a pass over the input; lanes are
 //! independent, so a bad point spoils only its own output, and every other output is
-//! bit-identical to a run without it.
+//! bit-identical to a run without it. The optional per-point specular amount and power
+//! ([`batch::Surfaces::with_specular`]) are checked, as the material's shininess is: one pass
+//! over those two slices, only when they are given.
 //!
 //! | input | function | result |
 //! | --- | --- | --- |

@@ -288,6 +288,41 @@ fn every_image_size_works() {
     }
 }
 
+/// More lights than the reach spheres cached per call (1024): the rest are tested one by one,
+/// with the same answers.
+#[test]
+fn more_lights_than_the_cache_holds() {
+    let mut s = fixed_scene();
+    for i in 0..1100 {
+        let f = i as f32;
+        s.lights.push(Light::point(
+            Vec3::new(
+                (f * 0.731) % 6.0,
+                (f * 0.377) % 4.0,
+                -1.5 - (f * 0.19) % 1.5,
+            ),
+            Vec3::splat(0.01),
+            Attenuation::windowed(0.2 + (f * 0.07) % 0.6).unwrap(),
+        ));
+    }
+    // A few lights past the cache in every tile's reach, and one far from every point.
+    for i in 0..70 {
+        s.lights.push(Light::point(
+            Vec3::new(3.0, 2.0, -2.0 + 0.001 * i as f32),
+            Vec3::splat(0.02),
+            Attenuation::windowed(9.0).unwrap(),
+        ));
+    }
+    s.lights.push(Light::point(
+        Vec3::new(0.0, 0.0, 40.0),
+        Vec3::ONE,
+        Attenuation::windowed(1.0).unwrap(),
+    ));
+    let img = plane(45, 9);
+    let (t, b) = shade_both(&s, &img, tiles::shade);
+    check(&s, &img, &t, &b).unwrap();
+}
+
 #[test]
 fn a_non_finite_point_gets_what_batch_gives_it() {
     let s = fixed_scene();
