@@ -36,8 +36,11 @@
 //! 1. its points are copied into contiguous buffers on the stack, and bounded by the box
 //!    `[min p, max p]` of their positions;
 //! 2. every light whose [`cull::reach`] sphere misses that box ([`cull::sphere_intersects_box`])
-//!    is skipped; lights of unbounded reach ([`Reach::Everywhere`]) are kept. The survivors
-//!    go, in scene order, into a list of [`MAX_TILE_LIGHTS`] lights on the stack;
+//!    is skipped, and so is a spot light whose cone misses it (a conservative test of the
+//!    box's bounding sphere against the cone, with a margin for rounding; outside its cone a
+//!    spot's every term is exactly zero), whatever its attenuation; other lights of unbounded
+//!    reach ([`Reach::Everywhere`]: directional, or polynomial or no attenuation) are kept.
+//!    The survivors go, in scene order, into a list of [`MAX_TILE_LIGHTS`] lights on the stack;
 //! 3. the tile is shaded by [`batch::shade`]'s kernels with the survivors. A tile with more
 //!    survivors than the list holds is shaded in several passes of up to [`MAX_TILE_LIGHTS`]
 //!    lights (up to 8 when `visibility` is given, whose slices are copied too); the first pass
@@ -354,6 +357,35 @@ impl Spheres {
     }
 }
 
+/// Whether a point light's spot cone may reach the box `[lo, hi]` (`true` for a light without
+/// a cone). Outside the cone (`-L·S < cos_cutoff`, hard or smooth edge) the spot factor, and
+/// with it every term of the light, is exactly zero. The test bounds the box by its sphere
+/// (center `m`, radius `ρ`) and, with `V = m - apex`, `a = V·S`, `q = √(|V|² - a²)`, takes
+/// `cos θ · q - sin θ · a` (`|V| sin(φ - θ)`, `φ` the angle of `V` to the axis): at most the
+/// distance from `m` to the cone, so the box is outside where it exceeds `ρ`. Culled only past
+/// a margin of `2⁻¹⁷ (|V| + ρ)`, some 30 times the rounding of the kernel's cosine and of this
+/// test; NaN anywhere keeps the light.
+fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
+    let (crate::light::Source::Point(apex), Some(spot)) = (light.source, light.spot) else {
+        return true;
+    };
+    let Some(axis) = crate::geometry::normalize_robust(spot.direction) else {
+        return true;
+    };
+    let cos = spot.cos_cutoff;
+    let sin = libm::sqrtf((1.0 - cos * cos).max(0.0));
+    let m = (lo + hi) * 0.5;
+    let rho = (hi - lo).length() * 0.5;
+    let v = m - apex;
+    let a = v.dot(axis);
+    let q = libm::sqrtf((v.length_squared() - a * a).max(0.0));
+    let outside = cos * q - sin * a;
+    let margin = rho + (v.length() + rho) * (1.0 / 131_072.0);
+    // Outside only where the comparison holds: NaN compares false, and is kept.
+    let apart = outside > margin;
+    !apart
+}
+
 /// Whether `light` may reach the box `bounds` (`None`: keep every light).
 fn keep(light: &Light, bounds: Option<(Vec3, Vec3)>) -> bool {
     match (bounds, cull::reach(light)) {
@@ -406,6 +438,12 @@ fn shade_tile(
     let mut k = 0;
     let mut first = true;
     let mut take = |i: usize, b: &mut Buffers| {
+        // A spot light whose cone misses the box is skipped too.
+        if let (Some((lo, hi)), Some(light)) = (bounds, scene.lights.get(i))
+            && !cone_meets(light, lo, hi)
+        {
+            return;
+        }
         if let (Some(l), Some(x), Some(light)) =
             (b.lights.get_mut(k), b.index.get_mut(k), scene.lights.get(i))
         {
@@ -572,6 +610,51 @@ pub fn par_shade(
 mod tests {
     use super::*;
     use crate::Attenuation;
+
+    /// Where the cone test culls, no point of the box is inside the cone (sampled: corners,
+    /// center, random points), and it does cull boxes well away from the cone.
+    #[test]
+    fn the_cone_test_is_conservative() {
+        let mut state = 0x0bad_5eed_1234_5678u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut culled = 0;
+        for _ in 0..3000 {
+            let mut v = || Vec3::new(next(), next(), next());
+            let apex = (v() * 2.0 - Vec3::ONE) * 3.0;
+            let dir = v() * 2.0 - Vec3::ONE;
+            let lo = (v() * 2.0 - Vec3::ONE) * 4.0;
+            let hi = lo + v() * 2.0;
+            let Ok(spot) = crate::Spot::from_degrees(dir, (next() * 90.0).max(1.0), 1.0) else {
+                continue;
+            };
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            if cone_meets(&light, lo, hi) {
+                continue;
+            }
+            culled += 1;
+            let axis = crate::geometry::normalize_robust(spot.direction).unwrap();
+            for k in 0..40 {
+                let f = if k < 8 {
+                    Vec3::new((k & 1) as f32, ((k >> 1) & 1) as f32, (k >> 2) as f32)
+                } else if k == 8 {
+                    Vec3::splat(0.5)
+                } else {
+                    Vec3::new(next(), next(), next())
+                };
+                let p = lo + (hi - lo) * f;
+                // The kernel's cosine: -L·S = -(d / |d|)·S, d = apex - p.
+                let d = apex - p;
+                let c = -(d / d.length()).dot(axis);
+                assert!(c < spot.cos_cutoff, "{p} is inside the cone of {light:?}");
+            }
+        }
+        assert!(culled > 300, "only {culled} boxes culled");
+    }
 
     /// The stack the module docs state: about 35 KiB of buffers.
     #[test]

@@ -92,12 +92,47 @@ fn windowed() -> impl Strategy<Value = Light> {
         })
 }
 
-/// A scene of `0..=3` lights of any kind plus `windowed` local ones.
+/// Spot lights around the image and across the near plane, cones of 2° to 90° with hard or
+/// smooth edges, pointing anywhere (mostly down the image's -z), with windowed, polynomial or
+/// no attenuation: the cone bound culls the last two, which reach everywhere otherwise.
+fn spotted() -> impl Strategy<Value = Light> {
+    (
+        (-1.0f32..21.0, -1.0f32..21.0, -19.0f32..1.0),
+        unit_vector(),
+        2.0f32..=90.0,
+        prop_oneof![Just(0.0f32), 0.0f32..40.0],
+        proptest::option::of(0.1f32..=1.0),
+        0usize..3,
+        phong::strategies::color(),
+    )
+        .prop_map(|((x, y, z), dir, cutoff, exponent, smooth, att, c)| {
+            let att = match att {
+                0 => Attenuation::windowed(2.0 + x * 0.1).unwrap(),
+                1 => Attenuation::new(1.0, 0.1, 0.02).unwrap(),
+                _ => Attenuation::NONE,
+            };
+            let dir = (dir + Vec3::new(0.0, 0.0, -1.5)).normalize_or(Vec3::NEG_Z);
+            let spot = phong::Spot::from_degrees(dir, cutoff, exponent).unwrap();
+            let light = Light::point(Vec3::new(x, y, z), c, att).with_spot(spot);
+            match smooth {
+                Some(f) => light.with_smooth_edge_degrees(cutoff * f * 0.99).unwrap(),
+                None => light,
+            }
+        })
+}
+
+/// A scene of `0..=3` lights of any kind plus `windowed` local ones and a few spots.
 fn scene_with_local(local: std::ops::Range<usize>) -> impl Strategy<Value = SceneSpec> {
-    (scene(0..=3), proptest::collection::vec(windowed(), local)).prop_map(|(mut s, w)| {
-        s.lights.extend(w);
-        s
-    })
+    (
+        scene(0..=3),
+        proptest::collection::vec(windowed(), local),
+        proptest::collection::vec(spotted(), 0..6),
+    )
+        .prop_map(|(mut s, w, spots)| {
+            s.lights.extend(w);
+            s.lights.extend(spots);
+            s
+        })
 }
 
 /// `tiles::shade` or `tiles::par_shade`.
