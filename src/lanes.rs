@@ -83,9 +83,16 @@ pub(crate) mod sealed {
         fn exp2_from_shifted(self) -> Self;
 
         /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
-        /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `libm::powf` for `f32` (the scalar
-        /// reference's `pow`), `crate::pow::pow_lanes` for the SIMD types.
-        fn pow_lanes(self, n: Self) -> Self;
+        /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `crate::pow::pow_lanes` (the
+        /// polynomial on every lane; provided, so every SIMD lane type has it), overridden by
+        /// `f32` with `libm::powf` (the scalar reference's `pow`).
+        #[inline(always)]
+        fn pow_lanes(self, n: Self) -> Self
+        where
+            Self: super::Lane,
+        {
+            crate::pow::pow_lanes(self, n)
+        }
     }
 }
 
@@ -376,10 +383,6 @@ macro_rules! wide_lane {
                 let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
                 let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
                 wide::$t::from_bits(biased.cast_unsigned())
-            }
-            #[inline(always)]
-            fn pow_lanes(self, n: Self) -> Self {
-                crate::pow::pow_lanes(self, n)
             }
         }
 
