@@ -70,6 +70,8 @@ fn all() {
     lanes::<f32x16>();
     batches();
     culling();
+    tiled();
+    decoding();
     encoding();
     errors();
     #[cfg(feature = "canary")]
@@ -448,6 +450,9 @@ fn batches() {
         };
         sink((surf.len(), surf.is_empty(), surf.validate(count)));
         sink(surf.check_unit_normals(f(1e-4)));
+        // Per-point specular intensity and exponent (the general `pow` on every lane).
+        let spec = surf.with_specular(s(7), s(8));
+        sink(spec.validate(count));
         let mut o = [[0.0f32; 41]; 6];
         let [o0, o1, o2, o3, o4, o5] = &mut o;
         let mut out = [
@@ -478,6 +483,9 @@ fn batches() {
         sink(batch::shade_lanes::<f32x4>(&scene, &m, &surf, again!(out)));
         sink(batch::shade_lanes::<f32x8>(&scene, &m, &surf, again!(out)));
         sink(batch::shade_lanes::<f32x16>(&scene, &m, &surf, again!(out)));
+        sink(batch::shade(&scene, &m, &spec, again!(out)));
+        sink(batch::shade_lanes::<f32>(&scene, &m, &spec, again!(out)));
+        sink(batch::shade_lanes::<f32x4>(&scene, &m, &spec, again!(out)));
         sink(batch::shade_split_lanes::<f32>(
             &scene,
             &m,
@@ -553,6 +561,93 @@ fn culling() {
     ));
     let fr = Frustum::from_matrix(black_box(Mat4::IDENTITY));
     sink(fr.intersects_sphere(v(0.0, 0.0, 0.0), f(0.5)));
+}
+
+/// Tiled shading: an image whose width and length the optimizer cannot see, with albedo and
+/// visibility or without, and more lights than a tile's list holds (several passes).
+fn tiled() {
+    use phong::tiles;
+    let base = lights();
+    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
+    let mut many = [base[0]; 70];
+    for (i, l) in many.iter_mut().enumerate() {
+        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), v(1.0, 1.0, 1.0), windowed);
+    }
+    let many = black_box(many);
+    let m = material();
+    let data = black_box([[0.25f32; 45]; 9]);
+    let n = black_box(45usize).min(45);
+    let s = |k: usize| -> &[f32] { black_box(data[k % 9].get(..n).unwrap_or(&[])) };
+    let vis_all = [s(6); 70];
+    for count in [black_box(3usize).min(70), black_box(70usize).min(70)] {
+        let lights = many.get(..count).unwrap_or(&[]);
+        let scene = scene(lights);
+        let vis: &[&[f32]] = black_box(vis_all.get(..count).unwrap_or(&[]));
+        let surf = Surfaces {
+            albedo: if black_box(true) {
+                Some([s(3), s(4), s(5)])
+            } else {
+                None
+            },
+            visibility: if black_box(true) { Some(vis) } else { None },
+            ..Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
+        };
+        let mut o = [[0.0f32; 45]; 3];
+        let [x, y, z] = &mut o;
+        let (x, y, z) = (
+            black_box(&mut x[..]),
+            black_box(&mut y[..]),
+            black_box(&mut z[..]),
+        );
+        sink(tiles::shade(&scene, &m, &surf, black_box(9), [&mut *x, &mut *y, &mut *z]));
+        let spec = surf.with_specular(s(7), s(8));
+        sink(tiles::shade(&scene, &m, &spec, black_box(5), [x, y, z]));
+        sink(o);
+    }
+}
+
+/// G-buffer decoding: every decoder, lengths the optimizer cannot see, and the lane forms.
+fn decoding() {
+    use phong::decode::{self, DepthRange};
+    let n = black_box(37usize).min(37);
+    let bits = black_box([0x3c00u16; 37]);
+    let bytes = black_box([128u8; 37]);
+    let texels = black_box([[1u8, 2, 3, 4]; 37]);
+    let data = black_box([0.25f32; 37]);
+    let c: &[f32] = black_box(data.get(..n).unwrap_or(&[]));
+    let mut o = [[0.0f32; 37]; 3];
+    let [x, y, z] = &mut o;
+    let (x, y, z) = (
+        black_box(&mut x[..]),
+        black_box(&mut y[..]),
+        black_box(&mut z[..]),
+    );
+    sink(decode::f16_to_f32(bits.get(..n).unwrap_or(&[]), &mut *x));
+    sink(decode::unorm8(bytes.get(..n).unwrap_or(&[]), &mut *y));
+    sink(decode::rgba8(
+        texels.get(..n).unwrap_or(&[]),
+        [&mut *x, &mut *y, &mut *z],
+    ));
+    sink(decode::octahedral_normals([c, c], [&mut *x, &mut *y, &mut *z]));
+    sink(decode::sphere_map_normals([c, c], [&mut *x, &mut *y, &mut *z]));
+    let inv = black_box(Mat4::IDENTITY);
+    for range in black_box([DepthRange::MinusOneToOne, DepthRange::ZeroToOne]) {
+        sink(decode::view_positions(
+            inv,
+            range,
+            black_box(5),
+            c,
+            [&mut *x, &mut *y, &mut *z],
+        ));
+    }
+    let (u, w) = (black_box(f32x8::splat(0.5)), black_box(f32x8::splat(-0.25)));
+    sink(decode::octahedral(u, w));
+    sink(decode::sphere_map(u, w));
+    sink(decode::octahedral(f(0.5), f(-0.25)));
+    sink(decode::sphere_map(f(0.5), f(-0.25)));
+    sink(decode::view_position(&inv, Vec3x::new(u, w, u)));
+    sink(decode::view_position(&inv, Vec3x::new(f(0.5), f(0.1), f(0.2))));
+    sink(o);
 }
 
 /// Display output: every encoder and tone curve, lengths the optimizer cannot see.
@@ -635,6 +730,15 @@ fn errors() {
             light: 1,
             expected: 2,
             found: 1,
+        },
+        Error::ZeroWidth,
+        Error::NotRectangular { len: 7, width: 2 },
+        Error::PointOutOfRange {
+            slice: "specular_power",
+            index: 3,
+            value: f(5000.0),
+            min: 0.0,
+            max: 4096.0,
         },
     ];
     for e in black_box(all) {
