@@ -81,7 +81,7 @@ use crate::normal::NormalMatrix;
 use crate::scene::Scene;
 use crate::shade::{
     At, Highlight, LightPlan, Prepared, Sums, add_highlight, add_light, add_light_deferred, begin,
-    finish,
+    beyond_reach, finish,
 };
 use crate::vec3::Vec3x;
 
@@ -652,6 +652,7 @@ macro_rules! specialized {
     ($m:ident) => {
         $m!(
             POINT | ATT_POLY | SPECULAR,
+            POINT | ATT_WINDOW | SPECULAR,
             POINT | SPECULAR,
             POINT | ATT_POLY | SPECULAR | PHONG,
             POINT | ATT_POLY,
@@ -837,9 +838,14 @@ fn eval<L: Lane, const K: u32, const FULL: bool>(
 ) -> (Vec3x<L>, Vec3x<L>) {
     let p = load::<L, FULL>(pre, s, at);
     let mut sums = Sums::zero();
+    // A windowed light beyond every lane's reach is skipped (its terms are exactly zero there:
+    // `beyond_reach`); not with visibility, whose NaNs would otherwise reach the sums.
     if K == 0 {
         for (i, light) in plans.iter().enumerate() {
             let vis = visibility::<L, FULL>(s, i, at);
+            if vis.is_none() && beyond_reach(light, light.key, &p) {
+                continue;
+            }
             light_kernel(pre, light, &p, vis, &mut sums);
         }
     } else {
@@ -848,6 +854,9 @@ fn eval<L: Lane, const K: u32, const FULL: bool>(
         let mut pending: Option<Highlight<L>> = None;
         for (i, light) in plans.iter().enumerate() {
             let vis = visibility::<L, FULL>(s, i, at);
+            if vis.is_none() && beyond_reach(light, K, &p) {
+                continue;
+            }
             let next = add_light_deferred::<L, K>(light, &p, vis, &mut sums);
             if let Some(h) = pending {
                 add_highlight::<L, K>(pre, &p, h, &mut sums);
@@ -1007,6 +1016,9 @@ fn blocked_body<L: Lane, S: Sink>(
                 let o = at + g * L::LANES;
                 for (i, light) in plans.iter().take(k).enumerate() {
                     let vis = visibility::<L, false>(s, c * CHUNK + i, o);
+                    if vis.is_none() && beyond_reach(light, light.key, p) {
+                        continue;
+                    }
                     light_kernel(pre, light, p, vis, sums);
                 }
             }

@@ -210,9 +210,12 @@ impl LightPlan {
                         k |= key::ATT_POLY;
                         p.att = [c[0], c[1], c[2], max];
                     }
-                    Kind::Windowed { inv_radius, .. } => {
+                    Kind::Windowed { radius, inv_radius } => {
                         k |= key::ATT_WINDOW;
-                        p.att = [inv_radius, 0.0, 0.0, 0.0];
+                        // The squared reach (`cull::reach`'s padded radius) for the kernels'
+                        // skip (`shade::beyond_reach`); `+∞` where it overflows.
+                        let reach = radius * crate::cull::PAD;
+                        p.att = [inv_radius, reach * reach, 0.0, 0.0];
                     }
                 }
             }

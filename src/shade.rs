@@ -230,6 +230,27 @@ pub(crate) struct Highlight<T: Lane> {
     color: Vec3,
 }
 
+/// `|N|²` up to which a skipped light's terms are certainly zero: `y ≤ |N|²` for Blinn-Phong,
+/// `y ≤ 1 + 4 (|N|² - 1)` for Phong, and any exponent up to [`crate::pow::MAX_EXPONENT`] keeps
+/// `y^(n/2)` finite below `1.044`, so `0 · y^(n/2) = 0`.
+const SKIP_N2: f32 = 1.01;
+
+/// Whether every lane of `at` is beyond the reach of `light`, a windowed point light (key `k`):
+/// there its attenuation, and with it each of its terms, is exactly `+0` (the reach is the
+/// radius padded by `2⁻²⁰`, as [`crate::cull::reach`]'s, squared: `LightPlan::att[1]`), so the
+/// kernels skip it, bit-exactly (the sums are never `-0`, and adding `+0` changes no other
+/// value). Never where a lane's distance or normal is NaN, or a normal is longer than
+/// `√1.01` (where `pow` could overflow and `0 · ∞` would not be zero).
+#[inline(always)]
+pub(crate) fn beyond_reach<T: Lane>(light: &LightPlan, k: u32, at: &At<T>) -> bool {
+    if !(has(k, key::POINT) && has(k, key::ATT_WINDOW)) {
+        return false;
+    }
+    let d2 = (Vec3x::splat(light.at) - at.p).length_squared();
+    let out = T::and(d2.ge(T::splat(light.att[1])), T::splat(SKIP_N2).ge(at.n2));
+    !T::any(T::not(out))
+}
+
 /// Adds a [`Highlight`] to `sums`: `weight · color · y^(n/2)` (front or back exponent).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
