@@ -76,7 +76,21 @@ pub(crate) mod sealed {
         /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
         /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
         /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
-        fn split_exponent(self) -> (Self, Self);
+        ///
+        /// One definition for every lane type: a subnormal `x` (`x < 2⁻¹²⁶`) is scaled by
+        /// `2²³` into the normal range, split by [`Self::split_exponent_normal`], and its
+        /// exponent lowered by 23.
+        #[inline(always)]
+        fn split_exponent(self) -> (Self, Self)
+        where
+            Self: super::Lane,
+        {
+            let small = Self::splat(f32::MIN_POSITIVE).gt(self);
+            let x = Self::select(small, self * Self::splat(super::TWO_23), self);
+            let (t, e) = x.split_exponent_normal();
+            let lift = Self::select(small, Self::splat(23.0), Self::splat(0.0));
+            (t, e - lift)
+        }
 
         /// `split_exponent` for normal `x` only (cheaper): a subnormal or zero `x` gives
         /// `e = -127` and some `t` in `[0, 1)`.
@@ -206,16 +220,6 @@ impl sealed::Sealed for f32 {
         if let Some(d) = dst.get_mut(at) {
             *d = self;
         }
-    }
-    #[inline(always)]
-    fn split_exponent(self) -> (Self, Self) {
-        let small = self < f32::MIN_POSITIVE;
-        let x = if small { self * TWO_23 } else { self };
-        let i = x.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
-        let e = i >> 23;
-        let m = f32::from_bits(x.to_bits().wrapping_sub((e << 23) as u32));
-        let e = e as f32 - if small { 23.0 } else { 0.0 };
-        (m - 1.0, e)
     }
     #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
@@ -360,18 +364,6 @@ macro_rules! wide_lane {
                 if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<$n>) {
                     *d = self.to_array();
                 }
-            }
-            #[inline(always)]
-            fn split_exponent(self) -> (Self, Self) {
-                let small = self.simd_lt(wide::$t::splat(f32::MIN_POSITIVE));
-                let x = small.select(self * wide::$t::splat(TWO_23), self);
-                let bits: wide::$i = x.to_bits().cast_signed();
-                let i: wide::$i = bits - wide::$i::splat(SQRT_HALF_BITS as i32);
-                let e: wide::$i = i >> 23_u32;
-                let shifted: wide::$i = e << 23_u32;
-                let m = wide::$t::from_bits((bits - shifted).cast_unsigned());
-                let e = e.round_float() - (small & wide::$t::splat(23.0));
-                (m - wide::$t::splat(1.0), e)
             }
             #[inline(always)]
             fn split_exponent_normal(self) -> (Self, Self) {

@@ -28,7 +28,7 @@ use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::lanes::sealed::Sealed;
-use crate::lanes::{Lane, SHIFT_BITS, SQRT_HALF_BITS, TINY_WEIGHT, TWO_23};
+use crate::lanes::{Lane, SHIFT_BITS, SQRT_HALF_BITS, TINY_WEIGHT};
 use crate::pow::Exponent;
 
 /// 16 lanes in one AVX-512 register.
@@ -178,13 +178,6 @@ impl Sealed for Z16 {
             // SAFETY: writes the 16 floats of `d`; AVX-512 F (module docs).
             unsafe { _mm512_storeu_ps(d.as_mut_ptr(), self.0) };
         }
-    }
-    #[inline(always)]
-    fn split_exponent(self) -> (Self, Self) {
-        let small = Z16::splat(f32::MIN_POSITIVE).gt(self);
-        let x = Z16::select(small, self * Z16::splat(TWO_23), self);
-        let (t, e) = x.split_exponent_normal();
-        (t, e - Z16::select(small, Z16::splat(23.0), Z16::splat(0.0)))
     }
     #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
@@ -396,13 +389,6 @@ impl Sealed for Y16 {
                 _mm256_storeu_ps(hi.as_mut_ptr(), self.0[1]);
             }
         }
-    }
-    #[inline(always)]
-    fn split_exponent(self) -> (Self, Self) {
-        let small = Y16::splat(f32::MIN_POSITIVE).gt(self);
-        let x = Y16::select(small, self * Y16::splat(TWO_23), self);
-        let (t, e) = x.split_exponent_normal();
-        (t, e - Y16::select(small, Y16::splat(23.0), Y16::splat(0.0)))
     }
     #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
