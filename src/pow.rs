@@ -180,8 +180,13 @@ const SHIFT: f32 = 12_582_912.0;
 /// `f32`. The polynomials' error bounds hold either way.
 #[inline(always)]
 fn horner<T: Lane>(x: T, c: &[f32]) -> T {
-    let mut acc = T::splat(0.0);
-    for &k in c.iter().rev() {
+    // From the leading coefficient (not from `0 · x + c_last`, the same value for finite `x`,
+    // one operation more).
+    let Some((&last, rest)) = c.split_last() else {
+        return T::splat(0.0);
+    };
+    let mut acc = T::splat(last);
+    for &k in rest.iter().rev() {
         acc = acc.poly_mul_add(x, T::splat(k));
     }
     acc
