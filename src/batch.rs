@@ -1172,13 +1172,30 @@ fn tail_mut(s: &mut [f32], at: usize) -> &mut [f32] {
     s.get_mut(at..).unwrap_or(&mut [])
 }
 
-/// Points per task of [`par_shade`]: 4096 points are 144 KiB of input and output, about an L2's
-/// share per core, and enough work (16k lane-lights for 4 lights) to dwarf the scheduling.
+/// The fewest and the most points per task of [`par_shade`].
+///
+/// A batch is cut into one task per thread where that gives each at most `PAR_MAX` points
+/// (a small batch: as few tasks as threads, since every task costs a hand-off between
+/// threads), else into tasks of `PAR_MAX` (16,384 points, 576 KiB of input and output: a
+/// share of an L2, and many tasks for the pool to balance). On the Intel Xeon of
+/// BENCHMARKS.md, 16,384 points on 2 threads: 1.08x [`shade`] in 4 tasks of 4096, 1.34x in 2.
 #[cfg(feature = "rayon")]
-const PAR_CHUNK: usize = 4096;
+const PAR_MIN: usize = 1024;
+#[cfg(feature = "rayon")]
+const PAR_MAX: usize = 16_384;
 
-/// [`shade`] across threads (feature `rayon`): the batch is split into chunks of 4096 points,
-/// shaded in parallel on rayon's global pool. Same contract and the same results, bit for bit,
+/// Points per task of [`par_shade`] for `n` points on `threads` threads: `n / threads`
+/// rounded up to whole lane groups of 16, within `[PAR_MIN, PAR_MAX]`.
+#[cfg(feature = "rayon")]
+fn par_chunk(n: usize, threads: usize) -> usize {
+    n.div_ceil(threads.max(1))
+        .next_multiple_of(16)
+        .clamp(PAR_MIN, PAR_MAX)
+}
+
+/// [`shade`] across threads (feature `rayon`): the batch is split into chunks (one per thread
+/// of rayon's global pool for up to 16,384 points per thread, else of 16,384 points), shaded in
+/// parallel on that pool. Same contract and the same results, bit for bit,
 /// as [`shade`].
 ///
 /// # Errors
@@ -1196,12 +1213,13 @@ pub fn par_shade(
     let n = check(scene, material, surfaces)?;
     check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
     let [r, g, b] = out;
-    r.par_chunks_mut(PAR_CHUNK)
-        .zip(g.par_chunks_mut(PAR_CHUNK))
-        .zip(b.par_chunks_mut(PAR_CHUNK))
+    let chunk = par_chunk(n, rayon::current_num_threads());
+    r.par_chunks_mut(chunk)
+        .zip(g.par_chunks_mut(chunk))
+        .zip(b.par_chunks_mut(chunk))
         .enumerate()
         .for_each(|(i, ((r, g), b))| {
-            let (start, len) = (i * PAR_CHUNK, r.len());
+            let (start, len) = (i * chunk, r.len());
             let vis: Option<std::vec::Vec<&[f32]>> = surfaces.visibility.map(|v| {
                 v.iter()
                     .map(|s| s.get(start..start + len).unwrap_or(&[]))
