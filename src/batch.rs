@@ -719,6 +719,8 @@ fn all_lights_body<L: Lane, S: Sink, const K: u32>(
     // bounds checks of the full groups' loads.
     let lens_ok = s.position.iter().chain(&s.normal).all(|c| c.len() == n)
         && s.albedo.is_none_or(|a| a.iter().all(|c| c.len() == n))
+        && s.specular_amount.is_none_or(|c| c.len() == n)
+        && s.specular_power.is_none_or(|c| c.len() == n)
         && sink.len_is(n);
     if !lens_ok {
         return;
