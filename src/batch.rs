@@ -416,6 +416,37 @@ pub(crate) fn check(
     surfaces.validate(scene.lights.len())
 }
 
+/// The checks of [`shade`] and its variants, in their order (the inputs, then `out`): the
+/// number of points and the sink that writes them.
+fn sum_sink<'o>(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    out: [&'o mut [f32]; 3],
+) -> Result<(usize, Sum<'o>), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
+    Ok((n, Sum(out)))
+}
+
+/// [`sum_sink`] for [`shade_split`] and its variants (`primary`, then `secondary`).
+fn split_sink<'o>(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    primary: [&'o mut [f32]; 3],
+    secondary: [&'o mut [f32]; 3],
+) -> Result<(usize, Split<'o>), Error> {
+    let n = check(scene, material, surfaces)?;
+    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
+    check_out(
+        &secondary,
+        ["secondary[0]", "secondary[1]", "secondary[2]"],
+        n,
+    )?;
+    Ok((n, Split(primary, secondary)))
+}
+
 /// Shades every point of `surfaces` into `out` (linear RGB, `[r, g, b]`, each of the points'
 /// length): [`crate::shade_point`] for each point, within the bound in the [module docs](self),
 /// at the best instruction-set level of this CPU ([`Level::detect_or_baseline`]: with `std` on
@@ -449,9 +480,8 @@ pub fn shade_with(
     surfaces: &Surfaces,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run_at(level, scene, material, surfaces, n, &mut Sum(out));
+    let (n, mut sink) = sum_sink(scene, material, surfaces, out)?;
+    run_at(level, scene, material, surfaces, n, &mut sink);
     Ok(())
 }
 
@@ -465,16 +495,8 @@ pub fn shade_lanes<L: Lane>(
     surfaces: &Surfaces,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&out, ["out[0]", "out[1]", "out[2]"], n)?;
-    run(
-        Plain::<L>::KERNELS,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Sum(out),
-    );
+    let (n, mut sink) = sum_sink(scene, material, surfaces, out)?;
+    run(Plain::<L>::KERNELS, scene, material, surfaces, n, &mut sink);
     Ok(())
 }
 
@@ -533,21 +555,8 @@ pub fn shade_split_with(
     primary: [&mut [f32]; 3],
     secondary: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
-    check_out(
-        &secondary,
-        ["secondary[0]", "secondary[1]", "secondary[2]"],
-        n,
-    )?;
-    run_at(
-        level,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Split(primary, secondary),
-    );
+    let (n, mut sink) = split_sink(scene, material, surfaces, primary, secondary)?;
+    run_at(level, scene, material, surfaces, n, &mut sink);
     Ok(())
 }
 
@@ -562,21 +571,8 @@ pub fn shade_split_lanes<L: Lane>(
     primary: [&mut [f32]; 3],
     secondary: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let n = check(scene, material, surfaces)?;
-    check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
-    check_out(
-        &secondary,
-        ["secondary[0]", "secondary[1]", "secondary[2]"],
-        n,
-    )?;
-    run(
-        Plain::<L>::KERNELS,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Split(primary, secondary),
-    );
+    let (n, mut sink) = split_sink(scene, material, surfaces, primary, secondary)?;
+    run(Plain::<L>::KERNELS, scene, material, surfaces, n, &mut sink);
     Ok(())
 }
 
