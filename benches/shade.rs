@@ -535,6 +535,12 @@ fn micro(c: &mut Criterion) {
             batch::transform_normals(&m, [x, y, z]).unwrap()
         })
     });
+    g.bench_function("transform_normals_with(BASELINE)", |b| {
+        b.iter(|| {
+            let [x, y, z] = &mut n;
+            batch::transform_normals_with(Level::BASELINE, &m, [x, y, z]).unwrap()
+        })
+    });
     let a = Attenuation::new(C.0, C.1, C.2).unwrap();
     let d: Vec<f32> = pts.p[0].iter().map(|x| x.abs() * 10.0).collect();
     let mut f = vec![0.0f32; count];

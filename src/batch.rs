@@ -946,6 +946,9 @@ trait Kernels: Copy {
 
     /// [`blocked`], compiled for this instruction set.
     fn blocked<S: Sink>(self, scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S);
+
+    /// [`transform_body`] (the first `n` normals of each slice), compiled for this instruction set.
+    fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize);
 }
 
 /// The kernels on the lanes `L`, compiled for the build's target features.
@@ -980,6 +983,11 @@ impl<L: Lane> Kernels for Plain<L> {
     #[inline(always)]
     fn blocked<S: Sink>(self, scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S) {
         blocked::<L, S>(scene, pre, s, n, sink);
+    }
+
+    #[inline(always)]
+    fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
+        transform_body::<L>(m, normal, n);
     }
 }
 
@@ -1034,14 +1042,15 @@ fn blocked_body<L: Lane, S: Sink>(
 /// [`crate::x86::Y16`]).
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::{Kernels, Sink, Surfaces, all_lights_body, blocked_body};
+    use super::{Kernels, Sink, Surfaces, all_lights_body, blocked_body, transform_body};
     use crate::dispatch::{Isa, Level};
+    use crate::normal::NormalMatrix;
     use crate::prepare::{LightPlan, Prepared};
     use crate::scene::Scene;
     use crate::x86::{Y16, Z16};
 
     macro_rules! isa {
-        ($name:ident, $lanes:ty, $isa:expr, $features:literal, $all:ident, $blocked:ident) => {
+        ($name:ident, $lanes:ty, $isa:expr, $features:literal, $all:ident, $blocked:ident, $transform:ident) => {
             /// The proof that the CPU has this instruction set: made only from a [`Level`] of
             /// at least it (which is itself that proof, see [`Level`]).
             #[derive(Clone, Copy)]
@@ -1089,6 +1098,15 @@ mod x86 {
                         $blocked::<S>(scene, pre, s, n, sink)
                     }
                 }
+
+                #[inline(always)]
+                fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
+                    // SAFETY: as for `all_lights`.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        $transform(m, normal, n)
+                    }
+                }
             }
 
             #[target_feature(enable = $features)]
@@ -1112,6 +1130,11 @@ mod x86 {
             ) {
                 blocked_body::<$lanes, S>(scene, pre, s, n, sink);
             }
+
+            #[target_feature(enable = $features)]
+            fn $transform(m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
+                transform_body::<$lanes>(m, normal, n);
+            }
         };
     }
 
@@ -1121,7 +1144,8 @@ mod x86 {
         Isa::Avx512,
         "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma",
         avx512_all_lights,
-        avx512_blocked
+        avx512_blocked,
+        avx512_transform
     );
     isa!(
         Avx2,
@@ -1129,33 +1153,68 @@ mod x86 {
         Isa::Avx2Fma,
         "avx2,fma",
         avx2_all_lights,
-        avx2_blocked
+        avx2_blocked,
+        avx2_transform
     );
 }
 
 /// Transforms every normal of a structure-of-arrays array in place: `n ← normalize(M⁻ᵀ n)`
-/// (lecture pages 21-23), as [`NormalMatrix::transform`] does for one (bit-identical).
+/// (lecture pages 21-23), as [`NormalMatrix::transform`] does for one (bit-identical), at the
+/// best instruction-set level of this CPU, as [`shade`].
 ///
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if the three slices differ in length.
 pub fn transform_normals(m: &NormalMatrix, normal: [&mut [f32]; 3]) -> Result<(), Error> {
+    transform_normals_with(Level::detect_or_baseline(), m, normal)
+}
+
+/// [`transform_normals`] at the instruction-set level `level` ([`crate::dispatch`]), as
+/// [`shade_with`]. Every level gives the same bits (the transform is multiplies, adds, a
+/// square root and a division, each IEEE and unfused in every lane type).
+///
+/// # Errors
+/// As [`transform_normals`].
+pub fn transform_normals_with(
+    level: Level,
+    m: &NormalMatrix,
+    normal: [&mut [f32]; 3],
+) -> Result<(), Error> {
     let [x, y, z] = normal;
     let n = same_length(&[
         ("normal[0]", x.len()),
         ("normal[1]", y.len()),
         ("normal[2]", z.len()),
     ])?;
+    #[cfg(target_arch = "x86_64")]
+    if level.isa() > Level::compiled().isa() {
+        if let Some(k) = x86::Avx512::new(level) {
+            k.transform(m, [x, y, z], n);
+            return Ok(());
+        }
+        if let Some(k) = x86::Avx2::new(level) {
+            k.transform(m, [x, y, z], n);
+            return Ok(());
+        }
+    }
+    let _ = level;
+    transform_body::<Fast>(m, [x, y, z], n);
+    Ok(())
+}
+
+/// The body of [`transform_normals`] on lanes `L` for the first `n` normals.
+#[inline(always)]
+fn transform_body<L: Lane>(m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
+    let [x, y, z] = normal;
     // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
     // by the chunk length): its bounds need no inlining to be proven, so no panic path is
     // left at any opt-level.
     let mut at = 0;
     while at < n {
-        let v = Vec3x::<Fast>::load([tail(x, at), tail(y, at), tail(z, at)]);
+        let v = Vec3x::<L>::load([tail(x, at), tail(y, at), tail(z, at)]);
         m.transform_lanes(v)
             .store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
-        at = at.saturating_add(<Fast as Lane>::LANES);
+        at = at.saturating_add(<L as Lane>::LANES);
     }
-    Ok(())
 }
 
 /// `s[at..]`, or empty.

@@ -1,7 +1,8 @@
 //! Run-time choice of the instruction set the batch kernels run on.
 //!
 //! A library is compiled for its target's baseline (SSE2 on x86_64), while the CPU it runs on
-//! usually has more. On x86_64, [`crate::batch::shade`] runs one of three compilations of the
+//! usually has more. On x86_64, [`crate::batch::shade`] (and `shade_split`, `par_shade`,
+//! [`crate::batch::transform_normals`], `tiles::shade`) runs one of three compilations of the
 //! same generic kernel:
 //!
 //! | [`Isa`] | compiled with | lanes |

@@ -115,3 +115,37 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// `transform_normals_with` at every level is `NormalMatrix::transform` on each normal, bit
+    /// for bit (the tail of a partial lane group included).
+    #[test]
+    fn transform_normals_is_the_scalar_transform_at_every_level(
+        m in proptest::array::uniform9(-4.0f32..4.0),
+        normals in proptest::collection::vec(proptest::array::uniform3(-2.0f32..2.0), 0..=67),
+    ) {
+        let mat = glam::Mat3::from_cols_array(&m);
+        let Ok(nm) = phong::NormalMatrix::from_mat3(mat) else {
+            return Ok(());
+        };
+        let want: Vec<u32> = normals
+            .iter()
+            .flat_map(|&n| {
+                let t = nm.transform(glam::Vec3::from_array(n));
+                [t.x, t.y, t.z]
+            })
+            .map(f32::to_bits)
+            .collect();
+        for l in levels() {
+            let mut c = [0, 1, 2].map(|k| normals.iter().map(|n| n[k]).collect::<Vec<f32>>());
+            batch::transform_normals_with(l, &nm, c.each_mut().map(|v| &mut v[..])).expect("same lengths");
+            let got: Vec<u32> = (0..normals.len())
+                .flat_map(|i| [c[0][i], c[1][i], c[2][i]])
+                .map(f32::to_bits)
+                .collect();
+            prop_assert_eq!(&got, &want, "level {:?}", l.isa());
+        }
+    }
+}

@@ -364,6 +364,12 @@ fn normals() {
             black_box(&mut z[..]),
         );
         sink(batch::transform_normals(&nm, [x, y, z]));
+        let level = Level::detect_or_baseline().at_most(Isa::Avx512);
+        sink(batch::transform_normals_with(
+            level,
+            &nm,
+            [black_box(&mut [0.0f32; 5][..]), &mut [1.0; 5], &mut [0.0; 5]],
+        ));
     }
 }
 
