@@ -1,9 +1,11 @@
 //! `encode::srgb8` against the scalar loop a user writes without the crate (`f32::powf` per
-//! value, the same exact curve), on 1280×720×3 linear values, in the same run.
+//! value, the same exact curve), and against itself at the SSE2 baseline (`srgb8_at`), on
+//! 1280×720×3 linear values, in the same run.
 //!
 //! `Throughput::Elements` counts values (channels) encoded.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use phong::dispatch::Level;
 use phong::encode::{self, ToneMap};
 use std::hint::black_box;
 
@@ -43,6 +45,16 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("encode::srgb8_with (ACES)", |b| {
         b.iter(|| encode::srgb8_with(black_box(&linear), ToneMap::AcesFitted, black_box(&mut out)))
+    });
+    g.bench_function("encode::srgb8_at(BASELINE)", |b| {
+        b.iter(|| {
+            encode::srgb8_at(
+                Level::BASELINE,
+                black_box(&linear),
+                ToneMap::None,
+                black_box(&mut out),
+            )
+        })
     });
     g.bench_function("scalar powf loop", |b| {
         b.iter(|| scalar(black_box(&linear), black_box(&mut out)))

@@ -947,8 +947,34 @@ trait Kernels: Copy {
     /// [`blocked`], compiled for this instruction set.
     fn blocked<S: Sink>(self, scene: &Scene, pre: &Prepared, s: &Surfaces, n: usize, sink: &mut S);
 
-    /// [`transform_body`] (the first `n` normals of each slice), compiled for this instruction set.
-    fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize);
+    /// `body` on these lanes, compiled for this instruction set.
+    fn run<B: Body>(self, body: B);
+}
+
+/// A loop over lane groups written once for every lane type, which [`body_at`] compiles for each
+/// instruction set and runs at a [`Level`] (the normal transform and [`crate::encode`]'s
+/// encoders; the shading kernels have their own entries in [`Kernels`]).
+pub(crate) trait Body {
+    /// The loop on the lanes `L`. Its input is validated before: it only reads and writes what
+    /// the checks allowed.
+    fn run<L: Lane>(self);
+}
+
+/// `body` at the instruction-set level `level`: the AVX-512 or AVX2 + FMA compilation of it where
+/// `level` is above the build's own (x86_64), else the build's [`Fast`] lanes.
+#[inline(always)]
+pub(crate) fn body_at<B: Body>(level: Level, body: B) {
+    #[cfg(target_arch = "x86_64")]
+    if level.isa() > Level::compiled().isa() {
+        if let Some(k) = x86::Avx512::new(level) {
+            return k.run(body);
+        }
+        if let Some(k) = x86::Avx2::new(level) {
+            return k.run(body);
+        }
+    }
+    let _ = level;
+    Plain::<Fast>::KERNELS.run(body);
 }
 
 /// The kernels on the lanes `L`, compiled for the build's target features.
@@ -986,8 +1012,8 @@ impl<L: Lane> Kernels for Plain<L> {
     }
 
     #[inline(always)]
-    fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
-        transform_body::<L>(m, normal, n);
+    fn run<B: Body>(self, body: B) {
+        body.run::<L>();
     }
 }
 
@@ -1042,15 +1068,14 @@ fn blocked_body<L: Lane, S: Sink>(
 /// [`crate::x86::Y16`]).
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::{Kernels, Sink, Surfaces, all_lights_body, blocked_body, transform_body};
+    use super::{Body, Kernels, Sink, Surfaces, all_lights_body, blocked_body};
     use crate::dispatch::{Isa, Level};
-    use crate::normal::NormalMatrix;
     use crate::prepare::{LightPlan, Prepared};
     use crate::scene::Scene;
     use crate::x86::{Y16, Z16};
 
     macro_rules! isa {
-        ($name:ident, $lanes:ty, $isa:expr, $features:literal, $all:ident, $blocked:ident, $transform:ident) => {
+        ($name:ident, $lanes:ty, $isa:expr, $features:literal, $all:ident, $blocked:ident, $run:ident) => {
             /// The proof that the CPU has this instruction set: made only from a [`Level`] of
             /// at least it (which is itself that proof, see [`Level`]).
             #[derive(Clone, Copy)]
@@ -1100,11 +1125,11 @@ mod x86 {
                 }
 
                 #[inline(always)]
-                fn transform(self, m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
+                fn run<B: Body>(self, body: B) {
                     // SAFETY: as for `all_lights`.
                     #[allow(unsafe_code)]
                     unsafe {
-                        $transform(m, normal, n)
+                        $run(body)
                     }
                 }
             }
@@ -1132,8 +1157,8 @@ mod x86 {
             }
 
             #[target_feature(enable = $features)]
-            fn $transform(m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
-                transform_body::<$lanes>(m, normal, n);
+            fn $run<B: Body>(body: B) {
+                body.run::<$lanes>();
             }
         };
     }
@@ -1145,7 +1170,7 @@ mod x86 {
         "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma",
         avx512_all_lights,
         avx512_blocked,
-        avx512_transform
+        avx512_run
     );
     isa!(
         Avx2,
@@ -1154,7 +1179,7 @@ mod x86 {
         "avx2,fma",
         avx2_all_lights,
         avx2_blocked,
-        avx2_transform
+        avx2_run
     );
 }
 
@@ -1185,35 +1210,39 @@ pub fn transform_normals_with(
         ("normal[1]", y.len()),
         ("normal[2]", z.len()),
     ])?;
-    #[cfg(target_arch = "x86_64")]
-    if level.isa() > Level::compiled().isa() {
-        if let Some(k) = x86::Avx512::new(level) {
-            k.transform(m, [x, y, z], n);
-            return Ok(());
-        }
-        if let Some(k) = x86::Avx2::new(level) {
-            k.transform(m, [x, y, z], n);
-            return Ok(());
-        }
-    }
-    let _ = level;
-    transform_body::<Fast>(m, [x, y, z], n);
+    body_at(
+        level,
+        Transform {
+            m,
+            normal: [x, y, z],
+            n,
+        },
+    );
     Ok(())
 }
 
-/// The body of [`transform_normals`] on lanes `L` for the first `n` normals.
-#[inline(always)]
-fn transform_body<L: Lane>(m: &NormalMatrix, normal: [&mut [f32]; 3], n: usize) {
-    let [x, y, z] = normal;
-    // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
-    // by the chunk length): its bounds need no inlining to be proven, so no panic path is
-    // left at any opt-level.
-    let mut at = 0;
-    while at < n {
-        let v = Vec3x::<L>::load([tail(x, at), tail(y, at), tail(z, at)]);
-        m.transform_lanes(v)
-            .store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
-        at = at.saturating_add(<L as Lane>::LANES);
+/// The loop of [`transform_normals`]: the first `n` normals of each slice.
+struct Transform<'a> {
+    m: &'a NormalMatrix,
+    normal: [&'a mut [f32]; 3],
+    n: usize,
+}
+
+impl Body for Transform<'_> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        let Transform { m, normal, n } = self;
+        let [x, y, z] = normal;
+        // An index loop over `get`/`get_mut` (no `chunks_mut(..).zip(..)`, whose size hint divides
+        // by the chunk length): its bounds need no inlining to be proven, so no panic path is
+        // left at any opt-level.
+        let mut at = 0;
+        while at < n {
+            let v = Vec3x::<L>::load([tail(x, at), tail(y, at), tail(z, at)]);
+            m.transform_lanes(v)
+                .store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
+            at = at.saturating_add(<L as Lane>::LANES);
+        }
     }
 }
 

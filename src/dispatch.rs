@@ -2,8 +2,8 @@
 //!
 //! A library is compiled for its target's baseline (SSE2 on x86_64), while the CPU it runs on
 //! usually has more. On x86_64, [`crate::batch::shade`] (and `shade_split`, `par_shade`,
-//! [`crate::batch::transform_normals`], `tiles::shade`) runs one of three compilations of the
-//! same generic kernel:
+//! [`crate::batch::transform_normals`], `tiles::shade`, and the [`crate::encode`] encoders) runs
+//! one of three compilations of the same generic kernel:
 //!
 //! | [`Isa`] | compiled with | lanes |
 //! | --- | --- | --- |

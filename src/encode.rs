@@ -30,13 +30,15 @@
 //! (within `5e-7`), so a code can differ from the exact curve's only where `255 · srgb(c)`
 //! lies within `5e-4` of a rounding boundary: every code is within 1 of the exact one, and
 //! `tests/encode.rs` checks that, and that more than 99.9% of the `f32` inputs in `[0, 1]` are
-//! exactly right.
+//! exactly right, at every instruction-set level ([`crate::dispatch`]: the encoders run at the
+//! CPU's best, or at the one the `_at` forms are given).
 //! [`srgb8_of`] is the scalar form (`libm::powf`, exact but for inputs within an ulp of a
 //! boundary).
 
-use crate::batch::expect_len;
+use crate::batch::{Body, body_at, expect_len};
+use crate::dispatch::Level;
 use crate::error::Error;
-use crate::lanes::{Fast, Lane};
+use crate::lanes::Lane;
 use crate::pow::Exponent;
 
 /// A tone curve applied to each linear channel before it is encoded, mapping `[0, ∞)` into
@@ -108,15 +110,16 @@ fn root_2_4<L: Lane>(c: L) -> L {
 /// Values per step of the encoders: 16 (one or more lane groups).
 const STEP: usize = 16;
 
-/// Values `at..at + 16` of `src` (zeros past its end) through `code_plus_shift`, as codes.
+/// Values `at..at + 16` of `src` (zeros past its end) through `code_plus_shift` on lanes `L`,
+/// as codes.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn codes(src: &[f32], at: usize, tone: ToneMap) -> [u8; STEP] {
-    let lanes = <Fast as Lane>::LANES;
+fn codes<L: Lane>(src: &[f32], at: usize, tone: ToneMap) -> [u8; STEP] {
+    let lanes = L::LANES;
     let mut f = [0.0f32; STEP];
     let mut i = 0;
     while i < STEP {
-        let x = <Fast as Lane>::load(src.get(at + i..).unwrap_or(&[]));
+        let x = L::load(src.get(at + i..).unwrap_or(&[]));
         code_plus_shift(x, tone).store(f.get_mut(i..).unwrap_or(&mut []));
         i += lanes;
     }
@@ -145,7 +148,8 @@ pub fn srgb8_of(c: f32) -> u8 {
 }
 
 /// Encodes linear values as 8-bit sRGB codes, `out[i] = code(linear[i])` (the module's curve:
-/// clamped to `[0, 1]`, NaN to 0, rounded to nearest), on SIMD lanes.
+/// clamped to `[0, 1]`, NaN to 0, rounded to nearest), on SIMD lanes, at the best
+/// instruction-set level of this CPU ([`Level::detect_or_baseline`], as [`crate::batch::shade`]).
 ///
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if `out` is not as long as `linear`.
@@ -158,54 +162,133 @@ pub fn srgb8(linear: &[f32], out: &mut [u8]) -> Result<(), Error> {
 /// # Errors
 /// As [`srgb8`].
 pub fn srgb8_with(linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), Error> {
+    srgb8_at(Level::detect_or_baseline(), linear, tone, out)
+}
+
+/// [`srgb8_with`] at the instruction-set level `level` ([`crate::dispatch`]; `no_std` callers
+/// who detected the CPU themselves pass what they found). The levels differ only in the
+/// `c^(1/2.4)` polynomial's multiply-adds (fused above the SSE2 baseline, as in
+/// [`crate::pow`]), so a code can differ between levels only where both are within the
+/// module's one-code bound, next to a rounding boundary.
+///
+/// # Errors
+/// As [`srgb8`].
+pub fn srgb8_at(level: Level, linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), Error> {
     expect_len(linear.len(), "out", out.len())?;
-    let mut at = 0;
-    while at < linear.len() {
-        put(out, at, codes(linear, at, tone));
-        at = at.saturating_add(STEP);
-    }
+    body_at(level, Srgb8 { linear, tone, out });
     Ok(())
 }
 
+/// The loop of [`srgb8_at`] (lengths checked).
+struct Srgb8<'a> {
+    linear: &'a [f32],
+    tone: ToneMap,
+    out: &'a mut [u8],
+}
+
+impl Body for Srgb8<'_> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        let mut at = 0;
+        while at < self.linear.len() {
+            put(self.out, at, codes::<L>(self.linear, at, self.tone));
+            at = at.saturating_add(STEP);
+        }
+    }
+}
+
 /// Encodes three linear channels as RGBA8 pixels, `[code(r), code(g), code(b), alpha]`, after
-/// the tone curve `tone`.
+/// the tone curve `tone`, at the best instruction-set level of this CPU (as [`srgb8`]).
 ///
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if the channels or `out` differ in length.
 pub fn rgba8(rgb: [&[f32]; 3], alpha: u8, tone: ToneMap, out: &mut [[u8; 4]]) -> Result<(), Error> {
+    rgba8_at(Level::detect_or_baseline(), rgb, alpha, tone, out)
+}
+
+/// [`rgba8`] at the instruction-set level `level`, as [`srgb8_at`].
+///
+/// # Errors
+/// As [`rgba8`].
+pub fn rgba8_at(
+    level: Level,
+    rgb: [&[f32]; 3],
+    alpha: u8,
+    tone: ToneMap,
+    out: &mut [[u8; 4]],
+) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
-    let mut at = 0;
-    while at < n {
-        let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        let mut px = [[0u8; 4]; STEP];
-        for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
-            *p = [r, g, b, alpha];
-        }
-        put(out, at, px);
-        at = at.saturating_add(STEP);
-    }
+    body_at(
+        level,
+        Pixels {
+            rgb,
+            n,
+            tone,
+            out,
+            pack: |[r, g, b]: [u8; 3]| [r, g, b, alpha],
+        },
+    );
     Ok(())
 }
 
 /// Encodes three linear channels as `0RGB` words, `code(r) << 16 | code(g) << 8 | code(b)`
 /// (the top byte zero): the pixel format of `softbuffer` and `minifb` framebuffers. After the
-/// tone curve `tone`.
+/// tone curve `tone`, at the best instruction-set level of this CPU (as [`srgb8`]).
 ///
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if the channels or `out` differ in length.
 pub fn xrgb8888(rgb: [&[f32]; 3], tone: ToneMap, out: &mut [u32]) -> Result<(), Error> {
+    xrgb8888_at(Level::detect_or_baseline(), rgb, tone, out)
+}
+
+/// [`xrgb8888`] at the instruction-set level `level`, as [`srgb8_at`].
+///
+/// # Errors
+/// As [`xrgb8888`].
+pub fn xrgb8888_at(
+    level: Level,
+    rgb: [&[f32]; 3],
+    tone: ToneMap,
+    out: &mut [u32],
+) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
-    let mut at = 0;
-    while at < n {
-        let [r, g, b] = rgb.map(|c| codes(c, at, tone));
-        let mut px = [0u32; STEP];
-        for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
-            *p = u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b);
-        }
-        put(out, at, px);
-        at = at.saturating_add(STEP);
-    }
+    body_at(
+        level,
+        Pixels {
+            rgb,
+            n,
+            tone,
+            out,
+            pack: |[r, g, b]: [u8; 3]| u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b),
+        },
+    );
     Ok(())
+}
+
+/// The loop of [`rgba8_at`] and [`xrgb8888_at`] (lengths checked): `n` pixels, each packed
+/// from its three codes by `pack`.
+struct Pixels<'a, T, P> {
+    rgb: [&'a [f32]; 3],
+    n: usize,
+    tone: ToneMap,
+    out: &'a mut [T],
+    pack: P,
+}
+
+impl<T: Copy + Default, P: Fn([u8; 3]) -> T> Body for Pixels<'_, T, P> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        let mut at = 0;
+        while at < self.n {
+            let [r, g, b] = self.rgb.map(|c| codes::<L>(c, at, self.tone));
+            let mut px = [T::default(); STEP];
+            for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
+                *p = (self.pack)([r, g, b]);
+            }
+            put(self.out, at, px);
+            at = at.saturating_add(STEP);
+        }
+    }
 }
 
 /// The channels' common length, which `out` must have too.

@@ -141,7 +141,7 @@
 //!
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
-//! | `std` | **yes** | run-time CPU detection ([`dispatch::Level::detect`]): `batch::shade` runs AVX-512 or AVX2 + FMA kernels on x86_64 CPUs that have them; `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets. Embedded users set `default-features = false`: `no_std`, and `batch::shade` runs the build's own lanes | `std` |
+//! | `std` | **yes** | run-time CPU detection ([`dispatch::Level::detect`]): `batch::shade`, `batch::transform_normals` and `encode` run AVX-512 or AVX2 + FMA kernels on x86_64 CPUs that have them; `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets. Embedded users set `default-features = false`: `no_std`, and these run the build's own lanes (or the level the caller passes: `shade_with`, `srgb8_at`, ...) | `std` |
 //! | `rayon` | no | `batch::par_shade`: the batch across threads (one task per thread, at most 16,384 points each); `tiles::par_shade`: rows of tiles across threads | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
 //! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |

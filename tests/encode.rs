@@ -1,8 +1,9 @@
 //! `encode` against an `f64` transcription of the sRGB curve (IEC 61966-2-1): within one code
 //! everywhere, exact for more than 99.9% of the `f32` values in `[0, 1]`, and on both sides of
-//! every boundary between adjacent codes.
+//! every boundary between adjacent codes; at every instruction-set level of this CPU.
 
 use phong::Error;
+use phong::dispatch::{Isa, Level};
 use phong::encode::{self, ToneMap};
 
 /// The exact curve in `f64`: `round(255 · srgb(clamp(c, 0, 1)))`, NaN to 0.
@@ -28,10 +29,34 @@ fn linear_of(s: f64) -> f64 {
     }
 }
 
-fn encode_all(xs: &[f32]) -> Vec<u8> {
-    let mut out = vec![0u8; xs.len()];
-    encode::srgb8(xs, &mut out).unwrap();
-    out
+/// Every level up to the CPU's, each once (on aarch64 and wasm32 only the baseline).
+fn levels() -> Vec<Level> {
+    let mut l: Vec<Level> = [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512]
+        .into_iter()
+        .map(|i| Level::detect().at_most(i))
+        .collect();
+    l.dedup_by_key(|l| l.isa());
+    l
+}
+
+/// `srgb8_at(level)` of `xs`, for each level (`srgb8` is the detected one's:
+/// `every_length_and_tone_curve`).
+fn encode_all(xs: &[f32]) -> Vec<(&'static str, Vec<u8>)> {
+    let mut all = Vec::new();
+    for l in levels() {
+        let mut out = vec![0u8; xs.len()];
+        encode::srgb8_at(l, xs, ToneMap::None, &mut out).unwrap();
+        all.push((isa_name(l.isa()), out));
+    }
+    all
+}
+
+fn isa_name(i: Isa) -> &'static str {
+    match i {
+        Isa::Baseline => "baseline",
+        Isa::Avx2Fma => "avx2",
+        _ => "avx512",
+    }
 }
 
 #[test]
@@ -49,11 +74,17 @@ fn every_boundary_between_codes() {
             x = f32::from_bits(x.to_bits() + 1);
         }
     }
-    let got = encode_all(&xs);
-    for (x, g) in xs.iter().zip(&got) {
-        let want = exact(*x);
-        assert!(g.abs_diff(want) <= 1, "{x:e}: {g} vs exact {want}");
-        assert!(encode::srgb8_of(*x).abs_diff(want) <= 1, "scalar {x:e}");
+    for (level, got) in encode_all(&xs) {
+        for (x, g) in xs.iter().zip(&got) {
+            let want = exact(*x);
+            assert!(g.abs_diff(want) <= 1, "{level} {x:e}: {g} vs exact {want}");
+        }
+    }
+    for x in &xs {
+        assert!(
+            encode::srgb8_of(*x).abs_diff(exact(*x)) <= 1,
+            "scalar {x:e}"
+        );
     }
 }
 
@@ -83,23 +114,31 @@ fn nearly_every_f32_in_0_1_is_exact() {
         .step_by(stride)
         .map(f32::from_bits)
         .collect();
-    let got = encode_all(&xs);
-    let mut wrong = 0usize;
-    for (x, g) in xs.iter().zip(&got) {
-        let want = exact(*x);
-        assert!(g.abs_diff(want) <= 1, "{x:e}: {g} vs exact {want}");
-        if *g != want {
-            wrong += 1;
-            let d = to_boundary(*x);
-            assert!(
-                d <= MARGIN,
-                "{x:e}: {g} vs exact {want}, {d:e} codes from a boundary"
-            );
+    for (level, got) in encode_all(&xs) {
+        let mut wrong = 0usize;
+        for (x, g) in xs.iter().zip(&got) {
+            let want = exact(*x);
+            assert!(g.abs_diff(want) <= 1, "{level} {x:e}: {g} vs exact {want}");
+            if *g != want {
+                wrong += 1;
+                let d = to_boundary(*x);
+                assert!(
+                    d <= MARGIN,
+                    "{level} {x:e}: {g} vs exact {want}, {d:e} codes from a boundary"
+                );
+            }
         }
+        let share = wrong as f64 / xs.len() as f64;
+        assert!(
+            share <= 1e-3,
+            "{level}: {wrong} of {} codes off by one",
+            xs.len()
+        );
+        eprintln!(
+            "{level}: {wrong} of {} codes off by one ({share:.1e})",
+            xs.len()
+        );
     }
-    let share = wrong as f64 / xs.len() as f64;
-    assert!(share <= 1e-3, "{wrong} of {} codes off by one", xs.len());
-    eprintln!("{wrong} of {} codes off by one ({share:.1e})", xs.len());
 }
 
 #[test]
@@ -116,7 +155,9 @@ fn clamps_and_nan() {
         f32::MIN_POSITIVE,
         1e-45,
     ];
-    assert_eq!(encode_all(&xs), [0, 0, 0, 255, 255, 255, 0, 0, 0, 0]);
+    for (level, got) in encode_all(&xs) {
+        assert_eq!(got, [0, 0, 0, 255, 255, 255, 0, 0, 0, 0], "{level}");
+    }
 }
 
 #[test]
@@ -145,6 +186,21 @@ fn every_length_and_tone_curve() {
                 let want = exact(curve(*x));
                 assert!(g.abs_diff(want) <= 1, "{tone:?} {x}: {g} vs {want}");
             }
+            let mut detected = vec![7u8; n];
+            encode::srgb8_at(Level::detect(), &xs, tone, &mut detected).unwrap();
+            assert_eq!(out, detected, "srgb8_with is srgb8_at the detected level");
+            for l in levels() {
+                let mut out = vec![7u8; n];
+                encode::srgb8_at(l, &xs, tone, &mut out).unwrap();
+                for (x, g) in xs.iter().zip(&out) {
+                    let want = exact(curve(*x));
+                    assert!(
+                        g.abs_diff(want) <= 1,
+                        "{:?} {tone:?} {x}: {g} vs {want}",
+                        l.isa()
+                    );
+                }
+            }
         }
     }
 }
@@ -165,6 +221,41 @@ fn packed_pixels() {
             words[i],
             u32::from(want[0]) << 16 | u32::from(want[1]) << 8 | u32::from(want[2])
         );
+    }
+}
+
+#[test]
+fn packed_pixels_are_the_channel_codes_at_every_level() {
+    // 37 pixels (two full steps of 16 and a tail) of values across the curve, tone mapped.
+    let ch = |k: f32| -> Vec<f32> {
+        (0..37)
+            .map(|i| (i as f32 * 0.071 + k).fract() * 1.3)
+            .collect()
+    };
+    let (r, g, b) = (ch(0.0), ch(0.33), ch(0.71));
+    for l in levels() {
+        for tone in [ToneMap::None, ToneMap::Reinhard, ToneMap::AcesFitted] {
+            let code = |c: &[f32]| {
+                let mut out = vec![0u8; c.len()];
+                encode::srgb8_at(l, c, tone, &mut out).unwrap();
+                out
+            };
+            let (cr, cg, cb) = (code(&r), code(&g), code(&b));
+            let mut rgba = vec![[0u8; 4]; 37];
+            encode::rgba8_at(l, [&r, &g, &b], 9, tone, &mut rgba).unwrap();
+            let mut words = vec![0u32; 37];
+            encode::xrgb8888_at(l, [&r, &g, &b], tone, &mut words).unwrap();
+            for i in 0..37 {
+                assert_eq!(
+                    rgba[i],
+                    [cr[i], cg[i], cb[i], 9],
+                    "{:?} {tone:?} {i}",
+                    l.isa()
+                );
+                let w = u32::from(cr[i]) << 16 | u32::from(cg[i]) << 8 | u32::from(cb[i]);
+                assert_eq!(words[i], w, "{:?} {tone:?} {i}", l.isa());
+            }
+        }
     }
 }
 
@@ -195,6 +286,14 @@ fn lengths_that_differ_are_errors_and_nothing_is_written() {
         encode::rgba8([&c, &c, &c], 255, ToneMap::None, &mut rgba),
         Err(Error::LengthMismatch { slice: "out", .. })
     ));
+    assert_eq!(words, [9; 4]);
+    assert_eq!(rgba, [[9; 4]; 3]);
+    for l in levels() {
+        assert!(encode::srgb8_at(l, &[0.5; 4], ToneMap::None, &mut out).is_err());
+        assert!(encode::xrgb8888_at(l, [&c, &c, &c], ToneMap::None, &mut words[..3]).is_err());
+        assert!(encode::rgba8_at(l, [&c, &c, &c[..2]], 1, ToneMap::None, &mut rgba).is_err());
+    }
+    assert_eq!(out, [9; 3]);
     assert_eq!(words, [9; 4]);
     assert_eq!(rgba, [[9; 4]; 3]);
 }

@@ -675,6 +675,16 @@ fn encoding() {
             black_box(&mut rgba[..]),
         ));
         sink(encode::xrgb8888([c, c, c], tone, black_box(&mut words[..])));
+        let level = black_box(Level::detect_or_baseline());
+        sink(encode::srgb8_at(level, c, tone, black_box(&mut bytes[..])));
+        sink(encode::rgba8_at(
+            level,
+            [c, c, c],
+            1,
+            tone,
+            black_box(&mut rgba[..]),
+        ));
+        sink(encode::xrgb8888_at(level, [c, c, c], tone, black_box(&mut words[..])));
     }
     sink(encode::srgb8_of(f(0.5)));
     sink((bytes, rgba, words));
