@@ -56,6 +56,13 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    // The same values as three 1280×720 channels, packed into `0RGB` words.
+    let (r, gb) = linear.split_at(linear.len() / 3);
+    let (gc, bc) = gb.split_at(linear.len() / 3);
+    let mut words = vec![0u32; r.len()];
+    g.bench_function("encode::xrgb8888", |b| {
+        b.iter(|| encode::xrgb8888(black_box([r, gc, bc]), ToneMap::None, black_box(&mut words)))
+    });
     g.bench_function("scalar powf loop", |b| {
         b.iter(|| scalar(black_box(&linear), black_box(&mut out)))
     });

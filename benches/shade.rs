@@ -8,7 +8,7 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
-use phong::dispatch::Level;
+use phong::dispatch::{Isa, Level};
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Attenuation, Lane, Light, Material, NormalMatrix, Scene, Viewer};
 use std::hint::black_box;
@@ -354,6 +354,19 @@ fn sweep(c: &mut Criterion) {
             b.iter(|| {
                 batch::shade_with(
                     Level::BASELINE,
+                    &scene,
+                    &m,
+                    black_box(&s),
+                    out.each_mut().map(|c| &mut c[..]),
+                )
+                .unwrap()
+            })
+        });
+        // The AVX2 + FMA kernels (the best level of a CPU without AVX-512), where the CPU has them.
+        g.bench_function("batch::shade_with(AVX2)", |b| {
+            b.iter(|| {
+                batch::shade_with(
+                    Level::detect().at_most(Isa::Avx2Fma),
                     &scene,
                     &m,
                     black_box(&s),

@@ -111,20 +111,25 @@ fn root_2_4<L: Lane>(c: L) -> L {
 const STEP: usize = 16;
 
 /// Values `at..at + 16` of `src` (zeros past its end) through `code_plus_shift` on lanes `L`,
-/// as codes.
+/// as codes into `dst[..16]` (or as much of it as there is): a full lane group's are stored
+/// whole, straight from the lanes.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-fn codes<L: Lane>(src: &[f32], at: usize, tone: ToneMap) -> [u8; STEP] {
-    let lanes = L::LANES;
-    let mut f = [0.0f32; STEP];
+fn codes_into<L: Lane>(src: &[f32], at: usize, tone: ToneMap, dst: &mut [u8]) {
     let mut i = 0;
     while i < STEP {
         let x = L::load(src.get(at + i..).unwrap_or(&[]));
-        code_plus_shift(x, tone).store(f.get_mut(i..).unwrap_or(&mut []));
-        i += lanes;
+        code_plus_shift(x, tone).low_bytes(dst.get_mut(i..).unwrap_or(&mut []));
+        i += L::LANES;
     }
-    // A fixed 16 bit casts, which the compiler vectorizes.
-    f.map(code_of)
+}
+
+/// [`codes_into`] as an array.
+#[inline(always)]
+fn codes<L: Lane>(src: &[f32], at: usize, tone: ToneMap) -> [u8; STEP] {
+    let mut out = [0u8; STEP];
+    codes_into::<L>(src, at, tone, &mut out);
+    out
 }
 
 /// `dst[at..at + 16]` (or as much of it as there is) from `src`.
@@ -191,7 +196,8 @@ impl Body for Srgb8<'_> {
     fn run<L: Lane>(self) {
         let mut at = 0;
         while at < self.linear.len() {
-            put(self.out, at, codes::<L>(self.linear, at, self.tone));
+            let dst = self.out.get_mut(at..).unwrap_or(&mut []);
+            codes_into::<L>(self.linear, at, self.tone, dst);
             at = at.saturating_add(STEP);
         }
     }
@@ -280,7 +286,14 @@ impl<T: Copy + Default, P: Fn([u8; 3]) -> T> Body for Pixels<'_, T, P> {
     fn run<L: Lane>(self) {
         let mut at = 0;
         while at < self.n {
-            let [r, g, b] = self.rgb.map(|c| codes::<L>(c, at, self.tone));
+            // Three calls, not `rgb.map(..)`: a closure here is compiled without the
+            // instruction set of the kernel it is in.
+            let [r, g, b] = self.rgb;
+            let (r, g, b) = (
+                codes::<L>(r, at, self.tone),
+                codes::<L>(g, at, self.tone),
+                codes::<L>(b, at, self.tone),
+            );
             let mut px = [T::default(); STEP];
             for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {
                 *p = (self.pack)([r, g, b]);

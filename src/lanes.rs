@@ -73,6 +73,10 @@ pub(crate) mod sealed {
         /// Writes the lanes to `dst[at..at + LANES]`, or nothing if that is out of range.
         fn store_full(self, dst: &mut [f32], at: usize);
 
+        /// The low byte of each lane's bits (`to_bits() as u8`) into `dst[..LANES]`, or as
+        /// much of it as there is: [`crate::encode`]'s codes, narrowed on the lanes.
+        fn low_bytes(self, dst: &mut [u8]);
+
         /// For finite `x > 0`: `(t, e)` with `x = (1 + t) · 2^e`, `1 + t` in `[√½, √2)` and `e` an
         /// integer (as `f32`); subnormal `x` included. Used by the polynomial `log2`; unspecified for
         /// zero, negative, infinite or NaN `x` (the caller masks those lanes).
@@ -222,6 +226,12 @@ impl sealed::Sealed for f32 {
         }
     }
     #[inline(always)]
+    fn low_bytes(self, dst: &mut [u8]) {
+        if let Some(d) = dst.first_mut() {
+            *d = self.to_bits() as u8;
+        }
+    }
+    #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
         let i = self.to_bits().wrapping_sub(SQRT_HALF_BITS) as i32;
         let e = i >> 23;
@@ -363,6 +373,18 @@ macro_rules! wide_lane {
             fn store_full(self, dst: &mut [f32], at: usize) {
                 if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<$n>) {
                     *d = self.to_array();
+                }
+            }
+            #[inline(always)]
+            fn low_bytes(self, dst: &mut [u8]) {
+                let b = self.to_array().map(|v| v.to_bits() as u8);
+                match dst.first_chunk_mut::<$n>() {
+                    Some(d) => *d = b,
+                    None => {
+                        for (d, v) in dst.iter_mut().zip(b) {
+                            *d = v;
+                        }
+                    }
                 }
             }
             #[inline(always)]

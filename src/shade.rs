@@ -324,26 +324,30 @@ pub(crate) fn finish<T: Lane>(
     albedo: Vec3x<T>,
     sums: &Sums<T>,
 ) -> (Vec3x<T>, Vec3x<T>) {
-    let pick = |f: Vec3, b: Vec3| {
+    // A function, not a closure: a closure is compiled without the instruction set of the
+    // `#[target_feature]` kernel it is used in, and this one was not inlined there.
+    #[inline(always)]
+    fn pick<T: Lane>(pre: &Prepared, at: &At<T>, f: Vec3, b: Vec3) -> Vec3x<T> {
         if pre.has_back {
             Vec3x::select(at.back, Vec3x::splat(b), Vec3x::splat(f))
         } else {
             Vec3x::splat(f)
         }
-    };
+    }
     let (f, b) = (&pre.front, &pre.back);
-    let emissive = pick(f.emissive, b.emissive);
-    let ambient = (Vec3x::splat(pre.global) + sums.ambient).mul_elem(pick(f.ambient, b.ambient));
-    let lit = ambient + sums.diffuse.mul_elem(pick(f.diffuse, b.diffuse));
+    let emissive = pick(pre, at, f.emissive, b.emissive);
+    let ambient =
+        (Vec3x::splat(pre.global) + sums.ambient).mul_elem(pick(pre, at, f.ambient, b.ambient));
+    let lit = ambient + sums.diffuse.mul_elem(pick(pre, at, f.diffuse, b.diffuse));
     let primary = lit.mul_elem_add(albedo, emissive);
     let specular = match at.power {
         // Energy normalization with the per-point exponent: (n + 8)/(8π), as `MaterialPlan`
         // folds it for the material's shininess.
         Some((n, _)) if pre.normalized => {
             let norm = (n + T::splat(8.0)) / T::splat(8.0 * core::f32::consts::PI);
-            pick(f.raw_specular, b.raw_specular).scale(norm)
+            pick(pre, at, f.raw_specular, b.raw_specular).scale(norm)
         }
-        _ => pick(f.specular, b.specular),
+        _ => pick(pre, at, f.specular, b.specular),
     };
     let secondary = sums.specular.mul_elem(specular);
     let secondary = match at.amount {

@@ -71,6 +71,23 @@ fn unpad(a: [f32; 16], dst: &mut [f32]) {
     }
 }
 
+/// The 16 bytes of `b` into `dst[..16]`, or as many as it holds.
+#[inline(always)]
+fn store_bytes(b: __m128i, dst: &mut [u8]) {
+    match dst.first_chunk_mut::<16>() {
+        // SAFETY: writes the 16 bytes of `d`; SSE2 (every x86_64).
+        Some(d) => unsafe { _mm_storeu_si128(d.as_mut_ptr().cast(), b) },
+        None => {
+            let mut a = [0u8; 16];
+            // SAFETY: writes the 16 bytes of `a`; SSE2.
+            unsafe { _mm_storeu_si128(a.as_mut_ptr().cast(), b) };
+            for (d, s) in dst.iter_mut().zip(a) {
+                *d = s;
+            }
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // AVX-512
 
@@ -180,6 +197,11 @@ impl Sealed for Z16 {
         }
     }
     #[inline(always)]
+    fn low_bytes(self, dst: &mut [u8]) {
+        // `vpmovdb`: each lane truncated to its low byte. SAFETY: AVX-512 F (module docs).
+        store_bytes(unsafe { _mm512_cvtepi32_epi8(self.bits()) }, dst);
+    }
+    #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
         let bits = self.bits();
         let e = z_sar23(z_sub_i(bits, SQRT_HALF_BITS.cast_signed()));
@@ -281,25 +303,55 @@ impl Lane for Z16 {
 // ---------------------------------------------------------------------------------------------
 // AVX2: each operation on both halves.
 
-/// `f` on both halves.
-#[inline(always)]
-fn y_map(a: [__m256; 2], f: impl Fn(__m256) -> __m256) -> [__m256; 2] {
-    [f(a[0]), f(a[1])]
+// The helpers below are macros, not functions taking closures: a closure is compiled without
+// the instruction set of the `#[target_feature]` kernel it ends up in, and LLVM left some of
+// them out of line there (a call per operation: `Neg`, `flush_weight`, the exponent split).
+
+/// `|x| body` on both halves of `a`.
+macro_rules! y_map {
+    ($a:expr, |$x:ident| $body:expr) => {{
+        let a: [__m256; 2] = $a;
+        [
+            {
+                let $x = a[0];
+                $body
+            },
+            {
+                let $x = a[1];
+                $body
+            },
+        ]
+    }};
 }
 
-/// `f` on both halves of two operands.
-#[inline(always)]
-fn y_zip(a: [__m256; 2], b: [__m256; 2], f: impl Fn(__m256, __m256) -> __m256) -> [__m256; 2] {
-    [f(a[0], b[0]), f(a[1], b[1])]
+/// `|x, y| body` on both halves of `a` and `b`.
+macro_rules! y_zip {
+    ($a:expr, $b:expr, |$x:ident, $y:ident| $body:expr) => {{
+        let (a, b): ([__m256; 2], [__m256; 2]) = ($a, $b);
+        [
+            {
+                let ($x, $y) = (a[0], b[0]);
+                $body
+            },
+            {
+                let ($x, $y) = (a[1], b[1]);
+                $body
+            },
+        ]
+    }};
 }
 
-/// The `i32` lanes of `a`, through `f`, back as floats' bits.
-#[inline(always)]
-fn y_int(a: [__m256; 2], f: impl Fn(__m256i) -> __m256i) -> [__m256; 2] {
-    // SAFETY: AVX (module docs).
-    y_map(a, |h| unsafe {
-        _mm256_castsi256_ps(f(_mm256_castps_si256(h)))
-    })
+/// `|x| body` on the `i32` lanes of both halves of `a`, back as floats' bits.
+macro_rules! y_int {
+    ($a:expr, |$x:ident| $body:expr) => {
+        y_map!($a, |h| {
+            // SAFETY: AVX (module docs).
+            let $x = unsafe { _mm256_castps_si256(h) };
+            let r: __m256i = $body;
+            // SAFETY: AVX.
+            unsafe { _mm256_castsi256_ps(r) }
+        })
+    };
 }
 
 impl Y16 {
@@ -329,7 +381,7 @@ macro_rules! y_binop {
             #[inline(always)]
             fn $f(self, o: Self) -> Self {
                 // SAFETY: AVX (module docs).
-                Y16(y_zip(self.0, o.0, |a, b| unsafe { $intr(a, b) }))
+                Y16(y_zip!(self.0, o.0, |a, b| unsafe { $intr(a, b) }))
             }
         }
     };
@@ -344,7 +396,7 @@ impl Neg for Y16 {
     #[inline(always)]
     fn neg(self) -> Self {
         // SAFETY: AVX (module docs).
-        Y16(y_map(self.0, |a| unsafe {
+        Y16(y_map!(self.0, |a| unsafe {
             _mm256_xor_ps(a, _mm256_set1_ps(-0.0))
         }))
     }
@@ -360,14 +412,15 @@ fn y_ones() -> __m256 {
 impl Sealed for Y16 {
     #[inline(always)]
     fn poly_mul_add(self, b: Self, c: Self) -> Self {
+        let [a0, a1] = self.0;
+        let ([b0, b1], [c0, c1]) = (b.0, c.0);
         // SAFETY: FMA (module docs: the AVX2 kernels are compiled with it and need it).
-        let f = |i: usize| unsafe { _mm256_fmadd_ps(self.0[i & 1], b.0[i & 1], c.0[i & 1]) };
-        Y16([f(0), f(1)])
+        Y16(unsafe { [_mm256_fmadd_ps(a0, b0, c0), _mm256_fmadd_ps(a1, b1, c1)] })
     }
     #[inline(always)]
     fn flush_weight(self) -> Self {
         // SAFETY: AVX (module docs).
-        let abs = Y16(y_map(self.0, |a| unsafe {
+        let abs = Y16(y_map!(self.0, |a| unsafe {
             _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff)))
         }));
         Y16::select(Y16::splat(TINY_WEIGHT).gt(abs), Y16::splat(0.0), self)
@@ -391,27 +444,52 @@ impl Sealed for Y16 {
         }
     }
     #[inline(always)]
+    fn low_bytes(self, dst: &mut [u8]) {
+        // SAFETY (each block): AVX2 integer lanes (module docs).
+        let low4 = unsafe {
+            _mm256_setr_epi8(
+                0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 0, 4, 8, 12, -1, -1,
+                -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+            )
+        };
+        // Each 128-bit half's four low bytes to its first four, then the halves' side by side.
+        let [s0, s1] = y_int!(self.0, |x| unsafe { _mm256_shuffle_epi8(x, low4) });
+        let b = unsafe {
+            let (s0, s1) = (_mm256_castps_si256(s0), _mm256_castps_si256(s1));
+            let e0 = _mm_unpacklo_epi32(
+                _mm256_castsi256_si128(s0),
+                _mm256_extracti128_si256::<1>(s0),
+            );
+            let e1 = _mm_unpacklo_epi32(
+                _mm256_castsi256_si128(s1),
+                _mm256_extracti128_si256::<1>(s1),
+            );
+            _mm_unpacklo_epi64(e0, e1)
+        };
+        store_bytes(b, dst);
+    }
+    #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
         // SAFETY (each block): AVX2 integer lanes (module docs).
-        let e = y_int(self.0, |b| unsafe {
+        let e = y_int!(self.0, |b| unsafe {
             _mm256_srai_epi32::<23>(_mm256_sub_epi32(
                 b,
                 _mm256_set1_epi32(SQRT_HALF_BITS.cast_signed()),
             ))
         });
-        let m = y_zip(self.0, e, |x, e| unsafe {
+        let m = y_zip!(self.0, e, |x, e| unsafe {
             _mm256_castsi256_ps(_mm256_sub_epi32(
                 _mm256_castps_si256(x),
                 _mm256_slli_epi32::<23>(_mm256_castps_si256(e)),
             ))
         });
-        let ef = y_map(e, |e| unsafe { _mm256_cvtepi32_ps(_mm256_castps_si256(e)) });
+        let ef = y_map!(e, |e| unsafe { _mm256_cvtepi32_ps(_mm256_castps_si256(e)) });
         (Y16(m) - Y16::splat(1.0), Y16(ef))
     }
     #[inline(always)]
     fn exp2_from_shifted(self) -> Self {
         // SAFETY: AVX2 integer lanes (module docs).
-        Y16(y_int(self.0, |s| unsafe {
+        Y16(y_int!(self.0, |s| unsafe {
             let k = _mm256_sub_epi32(s, _mm256_set1_epi32(SHIFT_BITS.cast_signed()));
             _mm256_slli_epi32::<23>(_mm256_add_epi32(k, _mm256_set1_epi32(127)))
         }))
@@ -423,7 +501,7 @@ macro_rules! y_cmp {
         #[inline(always)]
         fn $f(self, o: Self) -> M16 {
             // SAFETY: AVX (module docs).
-            M16(y_zip(self.0, o.0, |a, b| unsafe {
+            M16(y_zip!(self.0, o.0, |a, b| unsafe {
                 _mm256_cmp_ps::<$imm>(a, b)
             }))
         }
@@ -460,36 +538,36 @@ impl Lane for Y16 {
     #[inline(always)]
     fn max(self, o: Self) -> Self {
         // SAFETY: AVX (module docs).
-        Y16(y_zip(self.0, o.0, |a, b| unsafe { _mm256_max_ps(a, b) }))
+        Y16(y_zip!(self.0, o.0, |a, b| unsafe { _mm256_max_ps(a, b) }))
     }
     #[inline(always)]
     fn min(self, o: Self) -> Self {
         // SAFETY: AVX (module docs).
-        Y16(y_zip(self.0, o.0, |a, b| unsafe { _mm256_min_ps(a, b) }))
+        Y16(y_zip!(self.0, o.0, |a, b| unsafe { _mm256_min_ps(a, b) }))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
         // SAFETY: AVX (module docs).
-        Y16(y_map(self.0, |a| unsafe { _mm256_sqrt_ps(a) }))
+        Y16(y_map!(self.0, |a| unsafe { _mm256_sqrt_ps(a) }))
     }
     y_cmp!(gt, _CMP_GT_OQ);
     y_cmp!(ge, _CMP_GE_OQ);
     y_cmp!(eq, _CMP_EQ_OQ);
     #[inline(always)]
     fn select(m: M16, t: Self, f: Self) -> Self {
+        let ([f0, f1], [t0, t1], [m0, m1]) = (f.0, t.0, m.0);
         // SAFETY: AVX (module docs).
-        let s = |i: usize| unsafe { _mm256_blendv_ps(f.0[i & 1], t.0[i & 1], m.0[i & 1]) };
-        Y16([s(0), s(1)])
+        Y16(unsafe { [_mm256_blendv_ps(f0, t0, m0), _mm256_blendv_ps(f1, t1, m1)] })
     }
     #[inline(always)]
     fn and(a: M16, b: M16) -> M16 {
         // SAFETY: AVX (module docs).
-        M16(y_zip(a.0, b.0, |a, b| unsafe { _mm256_and_ps(a, b) }))
+        M16(y_zip!(a.0, b.0, |a, b| unsafe { _mm256_and_ps(a, b) }))
     }
     #[inline(always)]
     fn not(m: M16) -> M16 {
         // SAFETY: AVX (module docs).
-        M16(y_map(m.0, |a| unsafe { _mm256_xor_ps(a, y_ones()) }))
+        M16(y_map!(m.0, |a| unsafe { _mm256_xor_ps(a, y_ones()) }))
     }
     #[inline(always)]
     fn any(m: M16) -> bool {
