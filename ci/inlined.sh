@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The dispatched kernels are whole: every `#[target_feature]` kernel of `batch::x86`
+# (`avx512_*`, `avx2_*`) inlines all it runs, so no call leaves it but `memcpy`/`memset`.
+#
+# Why: a closure (or a generic helper LLVM declines to inline) is compiled without the kernel's
+# instruction set. Called from the kernel, each lane operation inside it becomes a function
+# call on spilled registers. The AVX2 kernels once made 372 such calls (`Neg`, `flush_weight`,
+# the exponent split: 429 against 582 M lane-lights/s once they were macros), and a
+# `[&[f32]; 3].map(closure)` made `encode::xrgb8888` 24x slower. Tests cannot see it (the bits
+# are right); the disassembly can.
+#
+# Reads the optimized bench binaries that `cargo bench --no-run` left in target/release/deps
+# (or in $DEPS).
+#
+#   bash ci/inlined.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [ "$(uname -m)" != x86_64 ]; then
+    echo "ok: not x86_64 (no dispatched kernels)"
+    exit 0
+fi
+if ! command -v objdump >/dev/null 2>&1; then
+    if command -v apt-get >/dev/null 2>&1; then
+        apt-get update -qq >/dev/null 2>&1 || true
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq binutils >/dev/null 2>&1 || true
+    fi
+fi
+command -v objdump >/dev/null 2>&1 || { echo "FAIL: objdump (binutils) is needed" >&2; exit 1; }
+
+status=0
+for bench in shade tiles encode; do
+    bin=$(ls -t "${DEPS:-target/release/deps}"/"$bench"-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
+    if [ -z "$bin" ]; then
+        echo "FAIL: no bench binary for $bench (run cargo bench --no-run first)" >&2
+        status=1
+        continue
+    fi
+    # Call targets inside the kernels' bodies, but the C library's memory functions (indirect
+    # through a register loaded from the GOT, or named).
+    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk '
+        /^[0-9a-f]+ <.*phong::batch::x86::(avx512|avx2)_[a-z_]+/ { k = $0; n++; next }
+        /^[0-9a-f]+ </ { k = ""; next }
+        k != "" && /\tcall/ { sub(/.*\tcall[ \t]*/, ""); print k " -> " $0 }
+        END { print "kernels: " n > "/dev/stderr" }
+    ' 2> >(sed "s/^/$bench /" >&2) | grep -v -e 'mem\(cpy\|set\|move\)' -e '-> \*%r' || true)
+    if [ -n "$report" ]; then
+        echo "FAIL: $bench: the dispatched kernels call out of line:" >&2
+        echo "$report" | sed 's/^[0-9a-f]* <\(.*\)>:/\1/' | sort | uniq -c | sort -rn | head -20 >&2
+        status=1
+    else
+        echo "ok: $bench: no call leaves a dispatched kernel"
+    fi
+done
+exit $status
