@@ -223,18 +223,7 @@ pub fn rgba8_at(
     tone: ToneMap,
     out: &mut [[u8; 4]],
 ) -> Result<(), Error> {
-    let n = channels(rgb, out.len())?;
-    body_at(
-        level,
-        Pixels {
-            rgb,
-            n,
-            tone,
-            out,
-            pack: |[r, g, b]: [u8; 3]| [r, g, b, alpha],
-        },
-    );
-    Ok(())
+    pixels_at(level, rgb, tone, out, |[r, g, b]| [r, g, b, alpha])
 }
 
 /// Encodes three linear channels as `0RGB` words, `code(r) << 16 | code(g) << 8 | code(b)`
@@ -257,6 +246,19 @@ pub fn xrgb8888_at(
     tone: ToneMap,
     out: &mut [u32],
 ) -> Result<(), Error> {
+    pixels_at(level, rgb, tone, out, |[r, g, b]| {
+        u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b)
+    })
+}
+
+/// The pixel encoders: the lengths checked, then [`Pixels`] at `level`.
+fn pixels_at<T: Copy + Default>(
+    level: Level,
+    rgb: [&[f32]; 3],
+    tone: ToneMap,
+    out: &mut [T],
+    pack: impl Fn([u8; 3]) -> T,
+) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
     body_at(
         level,
@@ -265,7 +267,7 @@ pub fn xrgb8888_at(
             n,
             tone,
             out,
-            pack: |[r, g, b]: [u8; 3]| u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b),
+            pack,
         },
     );
     Ok(())
