@@ -75,8 +75,9 @@ pub fn sphere_intersects_box(center: Vec3, radius: f32, min: Vec3, max: Vec3) ->
     let d2 = d.dot(d);
     let r2 = radius * radius;
     // Apart only if d2 > r2 · (1 + 2⁻²⁰) (a margin for the rounding of d2 and r2); a NaN
-    // compares false, so it meets.
-    let apart = d2 > r2 * PAD;
+    // compares false, so it meets. A radius whose square is not a normal number (below about
+    // 2⁻⁶³) always meets: a subnormal square has lost the precision the margin allows for.
+    let apart = r2 >= f32::MIN_POSITIVE && d2 > r2 * PAD;
     !apart
 }
 

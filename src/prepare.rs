@@ -213,9 +213,18 @@ impl LightPlan {
                     Kind::Windowed { radius, inv_radius } => {
                         k |= key::ATT_WINDOW;
                         // The squared reach (`cull::reach`'s padded radius) for the kernels'
-                        // skip (`shade::beyond_reach`); `+∞` where it overflows.
+                        // skip (`shade::beyond_reach`); `+∞` where it overflows, and where it
+                        // is not a normal number (a radius below about 2⁻⁶³: a subnormal or
+                        // zero square has lost the precision the padding allows for, and
+                        // `0 >= 0` would skip the light at its own position).
                         let reach = radius * crate::cull::PAD;
-                        p.att = [inv_radius, reach * reach, 0.0, 0.0];
+                        let reach2 = reach * reach;
+                        let reach2 = if reach2 >= f32::MIN_POSITIVE {
+                            reach2
+                        } else {
+                            f32::INFINITY
+                        };
+                        p.att = [inv_radius, reach2, 0.0, 0.0];
                     }
                 }
             }

@@ -333,7 +333,14 @@ impl Spheres {
         for ((((x, y), z), limit), light) in slots.zip(lights) {
             (*x, *y, *z, *limit) = match cull::reach(light) {
                 Reach::Sphere { center, radius } => {
-                    (center.x, center.y, center.z, radius * radius * cull::PAD)
+                    // Not culled where the square is not normal, as `sphere_intersects_box`.
+                    let r2 = radius * radius;
+                    let limit = if r2 >= f32::MIN_POSITIVE {
+                        r2 * cull::PAD
+                    } else {
+                        f32::INFINITY
+                    };
+                    (center.x, center.y, center.z, limit)
                 }
                 Reach::Everywhere => (0.0, 0.0, 0.0, f32::INFINITY),
             };
