@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The dispatched kernels are whole: every `#[target_feature]` kernel of `batch::x86`
-# (`avx512_*`, `avx2_*`) inlines all it runs, so no call leaves it but `memcpy`/`memset`.
+# The dispatched kernels are whole: every `#[target_feature]` compilation of a kernel
+# (`lanes::run::avx512_body`, `avx2_body`, one per kernel) inlines all it runs, so no call
+# leaves it but `memcpy`/`memset`.
 #
 # Why: a closure (or a generic helper LLVM declines to inline) is compiled without the kernel's
 # instruction set. Called from the kernel, each lane operation inside it becomes a function
@@ -39,7 +40,7 @@ for bench in shade tiles encode; do
     # Call targets inside the kernels' bodies, but the C library's memory functions (indirect
     # through a register loaded from the GOT, or named).
     report=$(objdump -d --no-show-raw-insn -C "$bin" | awk '
-        /^[0-9a-f]+ <.*phong::batch::x86::(avx512|avx2)_[a-z_]+/ { k = $0; n++; next }
+        /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = $0; n++; next }
         /^[0-9a-f]+ </ { k = ""; next }
         k != "" && /\tcall/ { sub(/.*\tcall[ \t]*/, ""); print k " -> " $0 }
         END { print "kernels: " n > "/dev/stderr" }

@@ -27,7 +27,9 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::light::{Light, Source};
+use crate::lanes::{Fast, Lane, Sealed, Vec3x};
+use crate::types::geometry::normalize_robust;
+use crate::types::{Light, Source};
 
 /// Where a light can contribute.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,20 +45,18 @@ pub enum Reach {
     },
 }
 
-/// `1 + 2⁻²⁰`: the padding of a window's radius (the `f32` window is zero from `d >= r (1 +
-/// 2⁻²²)` on; the rest is margin).
-pub(crate) const PAD: f32 = 1.0 + 1.0 / 1_048_576.0;
+/// `1 + 2⁻²⁰`: the margin of the tests below for the rounding of the distances they compare.
+const MARGIN: f32 = 1.0 + 1.0 / 1_048_576.0;
 
 /// The region `light` can contribute to: a sphere for a point light with windowed falloff
 /// (`radius · (1 + 2⁻²⁰)`), [`Reach::Everywhere`] otherwise. Its per-light ambient term is under
 /// the same attenuation, so it vanishes outside the sphere too.
 #[must_use]
 pub fn reach(light: &Light) -> Reach {
-    match (light.source, light.attenuation.radius()) {
-        (Source::Point(center), Some(r)) if center.is_finite() => Reach::Sphere {
-            center,
-            radius: (r * PAD).min(f32::MAX),
-        },
+    match (light.source, light.attenuation.reach()) {
+        (Source::Point(center), Some(radius)) if center.is_finite() => {
+            Reach::Sphere { center, radius }
+        }
         _ => Reach::Everywhere,
     }
 }
@@ -77,7 +77,7 @@ pub fn sphere_intersects_box(center: Vec3, radius: f32, min: Vec3, max: Vec3) ->
     // Apart only if d2 > r2 · (1 + 2⁻²⁰) (a margin for the rounding of d2 and r2); a NaN
     // compares false, so it meets. A radius whose square is not a normal number (below about
     // 2⁻⁶³) always meets: a subnormal square has lost the precision the margin allows for.
-    let apart = r2 >= f32::MIN_POSITIVE && d2 > r2 * PAD;
+    let apart = r2 >= f32::MIN_POSITIVE && d2 > r2 * MARGIN;
     !apart
 }
 
@@ -111,8 +111,373 @@ impl Frustum {
             let n = p.truncate();
             let d = n.dot(center) + p.w;
             // Outside only if d < -radius |n| with a margin for rounding; NaN compares false.
-            let outside = d < -radius * n.length() * PAD - f32::MIN_POSITIVE;
+            let outside = d < -radius * n.length() * MARGIN - f32::MIN_POSITIVE;
             !outside
         })
+    }
+}
+
+/// The largest `|N|²` of a tile that may cull: up to it, `pow` cannot overflow for any
+/// exponent up to [`crate::pow::MAX_EXPONENT`] (Blinn-Phong's `(N·H)² <= |N|²`, Phong's
+/// `(R·V)² <= 1 + 4 (|N|² - 1) |N|²`), so a skipped light is an exact zero.
+const MAX_N2: f32 = 1.01;
+
+/// The box of a tile's points (`position` and `normal`, each of length `n`), or `None` (keep
+/// every light) if a position is not finite, or a normal is not finite or longer than
+/// `√MAX_N2`: outside that domain a light beyond its reach is not an exact zero.
+pub(crate) fn tile_box(
+    position: [&[f32]; 3],
+    normal: [&[f32]; 3],
+    n: usize,
+) -> Option<(Vec3, Vec3)> {
+    let [px, py, pz] = position;
+    let [nx, ny, nz] = normal;
+    // Full lane groups on lanes (min, max, and the checks as masks), the rest one by one.
+    let lanes = <Fast as Lane>::LANES;
+    let full = n - n % lanes;
+    let zero = Fast::splat(0.0);
+    let (mut lo3, mut hi3) = (
+        Vec3x::<Fast>::splat(Vec3::INFINITY),
+        Vec3x::<Fast>::splat(Vec3::NEG_INFINITY),
+    );
+    let mut bad = Fast::splat(0.0).gt(zero);
+    let mut at = 0;
+    while at < full {
+        let p = Vec3x::new(
+            Fast::load_at(px, at),
+            Fast::load_at(py, at),
+            Fast::load_at(pz, at),
+        );
+        let nn = Vec3x::new(
+            Fast::load_at(nx, at),
+            Fast::load_at(ny, at),
+            Fast::load_at(nz, at),
+        );
+        // 0 · x is ±0 for finite x, NaN for ±∞ and NaN.
+        let finite = Fast::and(
+            Fast::and((p.x * zero).eq(zero), (p.y * zero).eq(zero)),
+            (p.z * zero).eq(zero),
+        );
+        let short = Fast::splat(MAX_N2).ge(nn.length_squared());
+        bad = Fast::not(Fast::and(Fast::not(bad), Fast::and(finite, short)));
+        lo3 = Vec3x::new(lo3.x.min(p.x), lo3.y.min(p.y), lo3.z.min(p.z));
+        hi3 = Vec3x::new(hi3.x.max(p.x), hi3.y.max(p.y), hi3.z.max(p.z));
+        at += lanes;
+    }
+    let mut ok = !Fast::any(bad);
+    let mut lo = Vec3::INFINITY;
+    let mut hi = Vec3::NEG_INFINITY;
+    for i in 0..lanes.min(full) {
+        lo = lo.min(lo3.lane(i));
+        hi = hi.max(hi3.lane(i));
+    }
+    let points = px.iter().zip(py).zip(pz).zip(nx.iter().zip(ny).zip(nz));
+    for (((&x, &y), &z), ((&a, &b), &c)) in points.take(n).skip(full) {
+        let p = Vec3::new(x, y, z);
+        ok &= p.is_finite() & (a * a + b * b + c * c <= MAX_N2);
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    ok.then_some((lo, hi))
+}
+
+/// The lights' reach, for the first [`CACHED`] lights of a scene, as lanes load it: centers and
+/// `radius² · (1 + 2⁻²⁰)`, the limit of [`sphere_intersects_box`] (`+∞` for a light that
+/// reaches everywhere).
+struct Spheres {
+    x: [f32; CACHED],
+    y: [f32; CACHED],
+    z: [f32; CACHED],
+    limit: [f32; CACHED],
+    len: usize,
+}
+
+/// The lights whose reach [`Spheres`] caches (16 KiB); the lights past them are tested one at a
+/// time, as they come.
+const CACHED: usize = 1024;
+
+impl Spheres {
+    fn new(lights: &[Light]) -> Self {
+        let mut s = Spheres {
+            x: [0.0; CACHED],
+            y: [0.0; CACHED],
+            z: [0.0; CACHED],
+            limit: [0.0; CACHED],
+            len: lights.len().min(CACHED),
+        };
+        let slots = s.x.iter_mut().zip(&mut s.y).zip(&mut s.z).zip(&mut s.limit);
+        for ((((x, y), z), limit), light) in slots.zip(lights) {
+            (*x, *y, *z, *limit) = match reach(light) {
+                Reach::Sphere { center, radius } => {
+                    // Not culled where the square is not normal, as `sphere_intersects_box`.
+                    let r2 = radius * radius;
+                    let limit = if r2 >= f32::MIN_POSITIVE {
+                        r2 * MARGIN
+                    } else {
+                        f32::INFINITY
+                    };
+                    (center.x, center.y, center.z, limit)
+                }
+                Reach::Everywhere => (0.0, 0.0, 0.0, f32::INFINITY),
+            };
+        }
+        s
+    }
+
+    /// [`sphere_intersects_box`] for lights `at..at + L::LANES` and the box `[lo, hi]`,
+    /// the same operations in the same order (so the same answers): the squared distance
+    /// `Σ max(lo - c, 0, c - hi)²` is not above the limit.
+    #[inline(always)]
+    fn meets<L: Lane>(&self, at: usize, lo: Vec3, hi: Vec3) -> L::Mask {
+        let z = L::splat(0.0);
+        let axis = |c: L, lo: f32, hi: f32| (L::splat(lo) - c).max(z) + (c - L::splat(hi)).max(z);
+        let dx = axis(L::load_at(&self.x, at), lo.x, hi.x);
+        let dy = axis(L::load_at(&self.y, at), lo.y, hi.y);
+        let dz = axis(L::load_at(&self.z, at), lo.z, hi.z);
+        let d2 = dx * dx + dy * dy + dz * dz;
+        L::not(d2.gt(L::load_at(&self.limit, at)))
+    }
+}
+
+/// Whether a point light's spot cone may reach the box `[lo, hi]` (`true` for a light without
+/// a cone). Outside the cone (`-L·S < cos_cutoff`, hard or smooth edge) the spot factor, and
+/// with it every term of the light, is exactly zero. The test bounds the box by its sphere
+/// (center `m`, radius `ρ`) and, with `V = m - apex`, `a = V·S`, `q = √(|V|² - a²)`, takes
+/// `cos θ · q - sin θ · a` (`|V| sin(φ - θ)`, `φ` the angle of `V` to the axis): at most the
+/// distance from `m` to the cone, so the box is outside where it exceeds `ρ`. Culled only past
+/// a margin of `2⁻¹⁷ (|V| + ρ)`, some 30 times the rounding of the kernel's cosine and of this
+/// test; NaN anywhere keeps the light.
+fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
+    let (Source::Point(apex), Some(spot)) = (light.source, light.spot) else {
+        return true;
+    };
+    let Some(axis) = normalize_robust(spot.direction) else {
+        return true;
+    };
+    let cos = spot.cos_cutoff;
+    let sin = libm::sqrtf((1.0 - cos * cos).max(0.0));
+    let m = (lo + hi) * 0.5;
+    let rho = (hi - lo).length() * 0.5;
+    let v = m - apex;
+    let a = v.dot(axis);
+    let q = libm::sqrtf((v.length_squared() - a * a).max(0.0));
+    let outside = cos * q - sin * a;
+    let margin = rho + (v.length() + rho) * (1.0 / 131_072.0);
+    // Outside only where the comparison holds: NaN compares false, and is kept.
+    let apart = outside > margin;
+    !apart
+}
+
+/// Whether `light` may reach the box `bounds` (`None`: keep every light).
+fn keep(light: &Light, bounds: Option<(Vec3, Vec3)>) -> bool {
+    match (bounds, reach(light)) {
+        (Some((lo, hi)), Reach::Sphere { center, radius }) => {
+            sphere_intersects_box(center, radius, lo, hi)
+        }
+        _ => true,
+    }
+}
+
+/// The lights of a scene, ready to be culled against many tiles' boxes: the reach spheres of
+/// the first [`CACHED`] lights, computed once (16 KiB), tested a lane group at a time.
+pub(crate) struct LightCull<'a> {
+    lights: &'a [Light],
+    spheres: Spheres,
+}
+
+impl<'a> LightCull<'a> {
+    /// The cull of `lights`.
+    pub(crate) fn new(lights: &'a [Light]) -> Self {
+        LightCull {
+            lights,
+            spheres: Spheres::new(lights),
+        }
+    }
+
+    /// The indices of the lights that may reach the box `bounds` (every light for `None`), in
+    /// scene order: the lights whose reach sphere meets the box ([`sphere_intersects_box`]'s
+    /// answer) and, for a spot light, whose cone may meet it. Every other light's terms are
+    /// exactly zero at every point of the box whose normal is at most `√1.01` long.
+    pub(crate) fn survivors(&self, bounds: Option<(Vec3, Vec3)>) -> Survivors<'_, 'a> {
+        Survivors {
+            cull: self,
+            bounds,
+            next: 0,
+            base: 0,
+            pending: 0,
+        }
+    }
+}
+
+/// The lights that survive the cull of one box ([`LightCull::survivors`]).
+pub(crate) struct Survivors<'c, 'a> {
+    cull: &'c LightCull<'a>,
+    bounds: Option<(Vec3, Vec3)>,
+    /// The next light not yet tested (a lane group start while in the cache).
+    next: usize,
+    /// The first light of the group whose survivors `pending` holds.
+    base: usize,
+    /// The lanes of the group at `base` that met the box, not yet handed out.
+    pending: u32,
+}
+
+impl Survivors<'_, '_> {
+    /// Whether light `i`'s cone may meet the box (always, without a box or a cone).
+    fn cone_ok(&self, i: usize) -> bool {
+        match (self.bounds, self.cull.lights.get(i)) {
+            (Some((lo, hi)), Some(light)) => cone_meets(light, lo, hi),
+            _ => true,
+        }
+    }
+
+    /// The survivors of the cached group at `at` (its lanes below `cached`), as bits.
+    fn group(&self, at: usize, cached: usize) -> u32 {
+        let lanes = <Fast as Lane>::LANES;
+        let real = cached.saturating_sub(at).min(lanes);
+        let all = if real >= 32 {
+            u32::MAX
+        } else {
+            (1u32 << real) - 1
+        };
+        let Some((lo, hi)) = self.bounds else {
+            return all;
+        };
+        let meets = self.cull.spheres.meets::<Fast>(at, lo, hi);
+        if !Fast::any(meets) {
+            return 0;
+        }
+        let mut m = [0.0f32; 16];
+        Fast::select(meets, Fast::splat(1.0), Fast::splat(0.0)).store(&mut m);
+        let mut bits = 0;
+        for (lane, v) in m.iter().enumerate().take(lanes) {
+            if *v != 0.0 {
+                bits |= 1 << lane;
+            }
+        }
+        bits & all
+    }
+}
+
+impl Iterator for Survivors<'_, '_> {
+    type Item = usize;
+
+    fn next(&mut self) -> Option<usize> {
+        let lights = self.cull.lights;
+        let cached = self.cull.spheres.len.min(lights.len());
+        loop {
+            if self.pending != 0 {
+                let lane = self.pending.trailing_zeros() as usize;
+                self.pending &= self.pending - 1;
+                let i = self.base + lane;
+                if self.cone_ok(i) {
+                    return Some(i);
+                }
+            } else if self.next < cached {
+                // The cached spheres, a lane group at a time.
+                self.base = self.next;
+                self.pending = self.group(self.next, cached);
+                self.next = (self.next + <Fast as Lane>::LANES).min(cached);
+            } else {
+                // The lights past the cache, one by one.
+                let i = self.next;
+                let light = lights.get(i)?;
+                self.next += 1;
+                if keep(light, self.bounds) && self.cone_ok(i) {
+                    return Some(i);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Attenuation;
+
+    /// Where the cone test culls, no point of the box is inside the cone (sampled: corners,
+    /// center, random points), and it does cull boxes well away from the cone.
+    #[test]
+    fn the_cone_test_is_conservative() {
+        let mut state = 0x0bad_5eed_1234_5678u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        };
+        let mut culled = 0;
+        for _ in 0..3000 {
+            let mut v = || Vec3::new(next(), next(), next());
+            let apex = (v() * 2.0 - Vec3::ONE) * 3.0;
+            let dir = v() * 2.0 - Vec3::ONE;
+            let lo = (v() * 2.0 - Vec3::ONE) * 4.0;
+            let hi = lo + v() * 2.0;
+            let Ok(spot) = crate::Spot::from_degrees(dir, (next() * 90.0).max(1.0), 1.0) else {
+                continue;
+            };
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            if cone_meets(&light, lo, hi) {
+                continue;
+            }
+            culled += 1;
+            let axis = normalize_robust(spot.direction).unwrap();
+            for k in 0..40 {
+                let f = if k < 8 {
+                    Vec3::new((k & 1) as f32, ((k >> 1) & 1) as f32, (k >> 2) as f32)
+                } else if k == 8 {
+                    Vec3::splat(0.5)
+                } else {
+                    Vec3::new(next(), next(), next())
+                };
+                let p = lo + (hi - lo) * f;
+                // The kernel's cosine: -L·S = -(d / |d|)·S, d = apex - p.
+                let d = apex - p;
+                let c = -(d / d.length()).dot(axis);
+                assert!(c < spot.cos_cutoff, "{p} is inside the cone of {light:?}");
+            }
+        }
+        assert!(culled > 300, "only {culled} boxes culled");
+    }
+
+    /// The lane test gives [`cull::sphere_intersects_box`]'s answer for every light, boxes
+    /// that touch the spheres included.
+    #[test]
+    fn the_lane_test_is_the_scalar_test() {
+        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
+        };
+        let mut lights = [Light::directional(Vec3::Z, Vec3::ONE); 40];
+        for (i, l) in lights.iter_mut().enumerate().skip(3) {
+            let c = Vec3::new(next(), next(), next());
+            let r = (next() + 4.0) * 0.3 + 0.01;
+            *l = Light::point(c, Vec3::ONE, Attenuation::windowed(r).unwrap());
+            if i % 7 == 0 {
+                *l = Light::point(c, Vec3::ONE, Attenuation::NONE);
+            }
+        }
+        let s = Spheres::new(&lights);
+        for _ in 0..2000 {
+            let a = Vec3::new(next(), next(), next());
+            let b = a + Vec3::new(next(), next(), next()).abs() * 0.5;
+            let mut at = 0;
+            while at < lights.len() {
+                let m16 = s.meets::<Fast>(at, a, b);
+                let m = Fast::select(m16, Fast::splat(1.0), Fast::splat(0.0));
+                for lane in 0..<Fast as Lane>::LANES {
+                    let Some(light) = lights.get(at + lane) else {
+                        break;
+                    };
+                    let want = keep(light, Some((a, b)));
+                    assert_eq!(m.lane(lane) != 0.0, want, "light {}", at + lane);
+                    assert_eq!(s.meets::<f32>(at + lane, a, b), want);
+                }
+                at += <Fast as Lane>::LANES;
+            }
+        }
     }
 }

@@ -42,10 +42,9 @@
 
 use glam::{Mat4, Vec4};
 
-use crate::batch::{expect_len, same_length};
-use crate::error::Error;
-use crate::lanes::{Fast, Lane};
-use crate::vec3::Vec3x;
+use crate::lanes::{Fast, Lane, Sealed, Vec3x};
+use crate::types::Error;
+use crate::types::checks::{OUT, check_out, expect_len, same_length};
 
 /// IEEE 754 binary16 values, as their bits, to `f32`: exact (every `f16` is an `f32`),
 /// subnormals, infinities and NaN included ([`half::f16::to_f32`]).
@@ -79,10 +78,8 @@ pub fn unorm8(src: &[u8], out: &mut [f32]) -> Result<(), Error> {
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if an output is not as long as `src`.
 pub fn rgba8(src: &[[u8; 4]], out: [&mut [f32]; 3]) -> Result<(), Error> {
+    check_out(&out, OUT, src.len())?;
     let [r, g, b] = out;
-    expect_len(src.len(), "out[0]", r.len())?;
-    expect_len(src.len(), "out[1]", g.len())?;
-    expect_len(src.len(), "out[2]", b.len())?;
     for (((r, g), b), t) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).zip(src) {
         let [tr, tg, tb, _] = *t;
         *r = f32::from(tr) / 255.0;
@@ -161,15 +158,15 @@ fn normals_with(
     decode: fn(Fast, Fast) -> Vec3x<Fast>,
 ) -> Result<(), Error> {
     let [u, v] = uv;
-    let [x, y, z] = out;
     let n = same_length(&[("uv[0]", u.len()), ("uv[1]", v.len())])?;
-    expect_len(n, "out[0]", x.len())?;
-    expect_len(n, "out[1]", y.len())?;
-    expect_len(n, "out[2]", z.len())?;
+    check_out(&out, OUT, n)?;
+    let [x, y, z] = out;
     let mut at = 0;
     while at < n {
-        let (a, b) = (Fast::load(tail(u, at)), Fast::load(tail(v, at)));
-        decode(a, b).store([tail_mut(x, at), tail_mut(y, at), tail_mut(z, at)]);
+        let normal = decode(Fast::load_at(u, at), Fast::load_at(v, at));
+        normal.x.store_at(x, at);
+        normal.y.store_at(y, at);
+        normal.z.store_at(z, at);
         at = at.saturating_add(<Fast as Lane>::LANES);
     }
     Ok(())
@@ -258,10 +255,8 @@ pub fn view_positions(
     if height.saturating_mul(width) != n {
         return Err(Error::NotRectangular { len: n, width });
     }
+    check_out(&out, OUT, n)?;
     let [x, y, z] = out;
-    expect_len(n, "out[0]", x.len())?;
-    expect_len(n, "out[1]", y.len())?;
-    expect_len(n, "out[2]", z.len())?;
     let zero_to_one = range == DepthRange::ZeroToOne;
     let mut at = 0;
     for j in 0..height {
@@ -274,7 +269,7 @@ pub fn view_positions(
                 // (2i + 1) / width - 1, exactly as written for each pixel.
                 *c = (2 * (i + k) + 1) as f32 / width as f32 - 1.0;
             }
-            let d = Fast::load(tail(depth, at));
+            let d = Fast::load_at(depth, at);
             let nz = if zero_to_one {
                 d
             } else {
@@ -294,16 +289,4 @@ pub fn view_positions(
         }
     }
     Ok(())
-}
-
-/// `s[at..]`, or empty.
-#[inline(always)]
-fn tail(s: &[f32], at: usize) -> &[f32] {
-    s.get(at..).unwrap_or(&[])
-}
-
-/// `s[at..]`, or empty.
-#[inline(always)]
-fn tail_mut(s: &mut [f32], at: usize) -> &mut [f32] {
-    s.get_mut(at..).unwrap_or(&mut [])
 }

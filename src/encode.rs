@@ -35,11 +35,10 @@
 //! [`srgb8_of`] is the scalar form (`libm::powf`, exact but for inputs within an ulp of a
 //! boundary).
 
-use crate::batch::{Body, body_at, expect_len};
-use crate::dispatch::Level;
-use crate::error::Error;
-use crate::lanes::Lane;
-use crate::pow::Exponent;
+use crate::lanes::dispatch::Level;
+use crate::lanes::{Body, Exec, Exponent, Lane};
+use crate::types::Error;
+use crate::types::checks::{expect_len, same_length};
 
 /// A tone curve applied to each linear channel before it is encoded, mapping `[0, ∞)` into
 /// `[0, 1)`.
@@ -103,7 +102,7 @@ fn root_2_4<L: Lane>(c: L) -> L {
     if <L as Lane>::LANES == 1 {
         c.pow(&Exponent::new(1.0 / 2.4))
     } else {
-        crate::pow::pow_normal(c, 1.0 / 2.4)
+        crate::lanes::pow::pow_normal(c, 1.0 / 2.4)
     }
 }
 
@@ -180,7 +179,7 @@ pub fn srgb8_with(linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), E
 /// As [`srgb8`].
 pub fn srgb8_at(level: Level, linear: &[f32], tone: ToneMap, out: &mut [u8]) -> Result<(), Error> {
     expect_len(linear.len(), "out", out.len())?;
-    body_at(level, Srgb8 { linear, tone, out });
+    level.run(Srgb8 { linear, tone, out });
     Ok(())
 }
 
@@ -260,16 +259,13 @@ fn pixels_at<T: Copy + Default>(
     pack: impl Fn([u8; 3]) -> T,
 ) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
-    body_at(
-        level,
-        Pixels {
-            rgb,
-            n,
-            tone,
-            out,
-            pack,
-        },
-    );
+    level.run(Pixels {
+        rgb,
+        n,
+        tone,
+        out,
+        pack,
+    });
     Ok(())
 }
 
@@ -309,7 +305,7 @@ impl<T: Copy + Default, P: Fn([u8; 3]) -> T> Body for Pixels<'_, T, P> {
 /// The channels' common length, which `out` must have too.
 fn channels(rgb: [&[f32]; 3], out: usize) -> Result<usize, Error> {
     let [r, g, b] = rgb.map(<[f32]>::len);
-    let n = crate::batch::same_length(&[("rgb[0]", r), ("rgb[1]", g), ("rgb[2]", b)])?;
+    let n = same_length(&[("rgb[0]", r), ("rgb[1]", g), ("rgb[2]", b)])?;
     expect_len(n, "out", out)?;
     Ok(n)
 }

@@ -137,7 +137,7 @@
 //! The crate is `#![no_std]` and never allocates; nothing in it panics (checked at link time for
 //! `thumbv7em-none-eabihf` by `ci/nopanic`). Its only `unsafe` code is the x86_64 SIMD of the
 //! run-time dispatch (`core::arch` intrinsics, reached only after the CPU was found to have
-//! them: `src/x86.rs` states the proof).
+//! them: `src/lanes/x86.rs` and `src/lanes/run.rs` state the proof).
 //!
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
@@ -239,48 +239,33 @@
 #[cfg(feature = "std")]
 extern crate std;
 
-#[cfg(feature = "approx")]
-mod approx_impls;
-mod attenuation;
 pub mod batch;
 pub mod cull;
 pub mod decode;
-pub mod dispatch;
 pub mod encode;
-mod error;
-mod float;
-mod geometry;
+mod harness;
 pub mod lanes;
-mod light;
-mod material;
-mod normal;
-pub mod pow;
-mod prepare;
-mod scene;
-mod shade;
+mod model;
 mod shader;
+pub mod tiles;
+mod types;
+
+pub use glam;
+pub use wide;
+
+pub use lanes::{Lane, exponent::Exponent, vec3::Vec3x};
+#[doc(inline)]
+pub use lanes::{dispatch, pow};
+pub use model::{shade_point, shade_point_split};
+pub use shader::{MAX_PREPARED_LIGHTS, Shader};
+pub use types::{
+    Attenuation, Error, Light, Material, NormalMatrix, Param, Scene, Source, Specular, Spot,
+    SpotEdge, Viewer, blinn_phong_specular, half_vector, lambert, phong_specular, reflect,
+};
+
 #[cfg(feature = "proptest")]
 #[cfg_attr(docsrs, doc(cfg(feature = "proptest")))]
-pub mod strategies;
-pub mod tiles;
-mod vec3;
-#[cfg(target_arch = "x86_64")]
-mod x86;
-
-pub use attenuation::Attenuation;
-pub use error::{Error, Param};
-pub use geometry::{blinn_phong_specular, half_vector, lambert, phong_specular, reflect};
-pub use glam;
-pub use lanes::Lane;
-pub use light::{Light, Source, Spot, SpotEdge};
-pub use material::Material;
-pub use normal::NormalMatrix;
-pub use pow::Exponent;
-pub use scene::{Scene, Specular, Viewer};
-pub use shade::{shade_point, shade_point_split};
-pub use shader::{MAX_PREPARED_LIGHTS, Shader};
-pub use vec3::Vec3x;
-pub use wide;
+pub use harness::strategies;
 
 /// The README's examples, compiled and run as doctests so that they stay true.
 #[cfg(doctest)]

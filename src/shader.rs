@@ -2,15 +2,11 @@
 
 use glam::Vec3;
 
-use crate::batch::light_kernel;
-use crate::error::Error;
 use crate::lanes::COMPACT;
-use crate::light::Light;
-use crate::material::Material;
-use crate::scene::Scene;
-use crate::shade::{
-    At, Highlight, LightPlan, Prepared, Sums, add_highlight, add_light_deferred, begin, finish,
-};
+use crate::model::prepare::{LightPlan, Prepared};
+use crate::model::specialize::{light_kernel, specialized};
+use crate::model::terms::{At, Highlight, Sums, add_highlight, add_light_deferred, begin, finish};
+use crate::types::{Error, Light, Material, Scene};
 
 /// Lights a [`Shader`] prepares up front; lights past these are prepared at each call.
 pub const MAX_PREPARED_LIGHTS: usize = 16;
@@ -134,7 +130,7 @@ impl<'a> Shader<'a> {
         let mut sums = Sums::zero();
         // (`COMPACT` is a constant: without SIMD the specialized kernels are not compiled.)
         if let (false, Some(k), None) = (COMPACT, self.uniform, vis) {
-            use crate::shade::{flags::FIXED, key::*};
+            use crate::model::bits::{flags::FIXED, key::*};
             macro_rules! fixed {
                 ($($k:expr),*) => {
                     match k {
@@ -143,7 +139,7 @@ impl<'a> Shader<'a> {
                     }
                 };
             }
-            crate::batch::specialized!(fixed);
+            specialized!(fixed);
             let (p, s) = finish(pre, &at, albedo.into(), &sums);
             return (p.into(), s.into());
         }

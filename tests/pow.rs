@@ -1,5 +1,5 @@
 //! `pow`'s subnormal flush: every SIMD result is 0 or normal (at least `2⁻⁶⁵`), a flushed result's
-//! true value is below `2⁻⁶³`, and the other results stay within the bounds of `src/pow.rs`,
+//! true value is below `2⁻⁶³`, and the other results stay within the bounds of `src/lanes/pow.rs`,
 //! against `f64::powf`.
 
 use phong::wide::{f32x4, f32x16};
@@ -37,7 +37,7 @@ fn check(x: f32, n: f32, got: f32, squaring: bool) -> Result<(), TestCaseError> 
             "{x}^{n}: {got} vs {want}"
         );
     } else {
-        // The polynomial: relative (8 + 4 |n log2 x|) ulp (src/pow.rs).
+        // The polynomial: relative (8 + 4 |n log2 x|) ulp (src/lanes/pow.rs).
         let y = f64::from(n) * f64::from(x).log2().abs();
         let rel = (8.0 + 4.0 * y) * 2f64.powi(-24);
         prop_assert!(e <= want * rel, "{x}^{n}: {got} vs {want}, error {e:e}");

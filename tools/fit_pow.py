@@ -1,4 +1,4 @@
-"""Fit the polynomial coefficients of the SIMD `pow` in src/pow.rs.
+"""Fit the polynomial coefficients of the SIMD `pow` in src/lanes/pow.rs.
 
 Run: python3 tools/fit_pow.py   (needs numpy and mpmath)
 

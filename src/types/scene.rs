@@ -2,9 +2,10 @@
 
 use glam::Vec3;
 
-use crate::error::{Error, Param, direction, finite3};
-use crate::light::Light;
-use crate::material::Material;
+use super::checks::{direction, finite3};
+use super::error::{Error, Param};
+use super::light::Light;
+use super::material::{self, Material};
 
 /// Where the viewer is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,7 +97,7 @@ impl<'a> Scene<'a> {
             light.validate().map_err(|e| e.of_light(i))?;
         }
         if let Some(back) = &self.back {
-            back.validate_named(&crate::material::BACK)?;
+            back.validate_named(&material::BACK)?;
         }
         Ok(())
     }

@@ -4,7 +4,7 @@ use core::ops::{Add, Mul, Neg, Sub};
 
 use glam::Vec3;
 
-use crate::lanes::Lane;
+use super::lane::Lane;
 
 /// A 3-vector per lane: `x`, `y` and `z` each hold [`Lane::LANES`] values.
 ///

@@ -2,7 +2,9 @@
 
 use glam::Vec3;
 
-use crate::error::{Error, Param, finite3, in_range};
+use super::checks::{finite3, in_range};
+use super::error::{Error, Param};
+use crate::lanes::exponent::MAX_EXPONENT;
 
 /// A surface's reflectance: OpenGL's per-term material colors (`glMaterial`), of which the
 /// lecture's `k_a`, `k_d`, `k_s`, `C_d` are a special case ([`Material::from_coefficients`]).
@@ -62,12 +64,7 @@ impl Material {
         finite3(self.ambient, Param::new(names[1]))?;
         finite3(self.diffuse, Param::new(names[2]))?;
         finite3(self.specular, Param::new(names[3]))?;
-        in_range(
-            self.shininess,
-            0.0,
-            crate::pow::MAX_EXPONENT,
-            Param::new(names[4]),
-        )?;
+        in_range(self.shininess, 0.0, MAX_EXPONENT, Param::new(names[4]))?;
         Ok(())
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! For harnesses that check a renderer or a GPU shader against this crate: every strategy here
 //! produces **valid** parameters only (they pass [`Scene::validate`], [`Material::validate`],
-//! [`Surfaces::validate`]), except those under [`invalid`], which produce parameters that are
+//! [`Surfaces::validate`](crate::batch::Surfaces::validate)), except those under [`invalid`], which produce parameters that are
 //! rejected. The crate's own property tests use them.
 //!
 //! ```
@@ -24,11 +24,8 @@ use core::ops::RangeInclusive;
 use glam::Vec3;
 use proptest::prelude::*;
 
-use crate::attenuation::Attenuation;
-use crate::batch::Surfaces;
-use crate::light::{Light, Source, Spot, SpotEdge};
-use crate::material::Material;
-use crate::scene::{Scene, Specular, Viewer};
+use crate::lanes::exponent::MAX_EXPONENT;
+use crate::types::{Attenuation, Light, Material, Scene, Source, Specular, Spot, SpotEdge, Viewer};
 
 /// Unit vectors, uniform on the sphere (`z` uniform in `[-1, 1]`, azimuth uniform), normalized
 /// in `f32` so `|v| = 1` within an ulp.
@@ -62,10 +59,10 @@ pub fn exponent() -> impl Strategy<Value = f32> {
     prop_oneof![
         2 => (0u8..=128).prop_map(f32::from),
         2 => 0.0f32..=128.0,
-        1 => 128.0f32..=crate::pow::MAX_EXPONENT,
+        1 => 128.0f32..=MAX_EXPONENT,
         1 => Just(0.0f32),
         1 => Just(128.0f32),
-        1 => Just(crate::pow::MAX_EXPONENT),
+        1 => Just(MAX_EXPONENT),
     ]
 }
 
@@ -570,210 +567,8 @@ pub fn surface_point() -> impl Strategy<Value = (Vec3, Vec3, Vec3)> {
     (position(1.0), unit_vector(), color())
 }
 
-/// An owned structure-of-arrays batch: what [`Surfaces`] borrows.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SurfaceBatch {
-    /// Positions `[x, y, z]`.
-    pub position: [Vec<f32>; 3],
-    /// Unit normals `[x, y, z]`.
-    pub normal: [Vec<f32>; 3],
-    /// Albedo `[r, g, b]`, if any.
-    pub albedo: Option<[Vec<f32>; 3]>,
-    /// Per-light visibility in `[0, 1]`, if any.
-    pub visibility: Option<Vec<Vec<f32>>>,
-}
+mod batch;
 
-impl SurfaceBatch {
-    /// The number of points.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.position[0].len()
-    }
+pub use batch::{SurfaceBatch, surfaces};
 
-    /// Whether there are no points.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// Slices of the visibility arrays, to hand to [`SurfaceBatch::surfaces`].
-    #[must_use]
-    pub fn visibility_slices(&self) -> Option<Vec<&[f32]>> {
-        self.visibility
-            .as_ref()
-            .map(|v| v.iter().map(Vec::as_slice).collect())
-    }
-
-    /// The [`Surfaces`] borrowing this batch (`visibility` from
-    /// [`SurfaceBatch::visibility_slices`]).
-    #[must_use]
-    pub fn surfaces<'a>(&'a self, visibility: Option<&'a [&'a [f32]]>) -> Surfaces<'a> {
-        let s = |a: &'a [Vec<f32>; 3]| [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()];
-        Surfaces {
-            albedo: self.albedo.as_ref().map(s),
-            visibility,
-            ..Surfaces::new(s(&self.position), s(&self.normal))
-        }
-    }
-
-    /// Point `i`: `(position, normal, albedo)` (albedo white when there is none).
-    #[must_use]
-    pub fn point(&self, i: usize) -> (Vec3, Vec3, Vec3) {
-        let g = |a: &[Vec<f32>; 3]| Vec3::new(a[0][i], a[1][i], a[2][i]);
-        (
-            g(&self.position),
-            g(&self.normal),
-            self.albedo.as_ref().map_or(Vec3::ONE, g),
-        )
-    }
-}
-
-/// Batches of `len` points from [`surface_point`], with or without albedo, with or without
-/// visibility for `lights` lights.
-pub fn surfaces(len: RangeInclusive<usize>, lights: usize) -> impl Strategy<Value = SurfaceBatch> {
-    len.prop_flat_map(move |n| {
-        (
-            proptest::collection::vec(surface_point(), n),
-            any::<bool>(),
-            proptest::option::of(proptest::collection::vec(
-                proptest::collection::vec(0.0f32..=1.0, n),
-                lights,
-            )),
-        )
-    })
-    .prop_map(|(points, with_albedo, visibility)| {
-        let col = |f: &dyn Fn(&(Vec3, Vec3, Vec3)) -> Vec3| {
-            let v: Vec<Vec3> = points.iter().map(f).collect();
-            [
-                v.iter().map(|p| p.x).collect(),
-                v.iter().map(|p| p.y).collect(),
-                v.iter().map(|p| p.z).collect(),
-            ]
-        };
-        SurfaceBatch {
-            position: col(&|p| p.0),
-            normal: col(&|p| p.1),
-            albedo: with_albedo.then(|| col(&|p| p.2)),
-            visibility,
-        }
-    })
-}
-
-/// Strategies for parameters that validation must reject.
-pub mod invalid {
-    use super::*;
-
-    /// A float that is NaN or infinite (callers that also reject negative values add those).
-    fn bad_float() -> impl Strategy<Value = f32> {
-        prop_oneof![Just(f32::NAN), Just(f32::INFINITY), Just(f32::NEG_INFINITY)]
-    }
-
-    /// Materials with exactly one bad field: a non-finite color component, or a shininess that
-    /// is non-finite, negative or above 4096.
-    pub fn material() -> impl Strategy<Value = Material> {
-        (
-            super::material(),
-            0usize..5,
-            bad_float(),
-            prop_oneof![bad_float(), -1000.0f32..-1e-6, 4096.001f32..1e9],
-        )
-            .prop_map(|(mut m, field, bad, bad_n)| {
-                match field {
-                    0 => m.emissive.x = bad,
-                    1 => m.ambient.y = bad,
-                    2 => m.diffuse.z = bad,
-                    3 => m.specular.x = bad,
-                    _ => m.shininess = bad_n,
-                }
-                m
-            })
-    }
-
-    /// A valid spot, for the lights that have none when a spot field is to be made bad.
-    const SOME_SPOT: Spot = Spot {
-        direction: Vec3::Z,
-        cos_cutoff: 0.5,
-        exponent: 1.0,
-    };
-
-    /// Lights with exactly one bad field: a non-finite position or color, a zero or non-finite
-    /// direction, a spot with a bad cutoff or exponent, an empty smooth edge.
-    pub fn light() -> impl Strategy<Value = Light> {
-        (super::light(), 0usize..8, bad_float()).prop_map(|(mut l, field, bad)| {
-            match field {
-                0 => l.source = Source::Point(Vec3::new(0.0, bad, 0.0)),
-                1 => l.source = Source::Directional(Vec3::ZERO),
-                2 => l.diffuse.y = bad,
-                3 => l.ambient.x = bad,
-                4 => l.specular.z = bad,
-                5 => {
-                    let s = l.spot.unwrap_or(SOME_SPOT);
-                    l.spot = Some(Spot {
-                        cos_cutoff: -0.5,
-                        ..s
-                    });
-                }
-                6 => {
-                    let s = l.spot.unwrap_or(SOME_SPOT);
-                    l.spot = Some(Spot {
-                        exponent: crate::pow::MAX_EXPONENT + 1.0,
-                        ..s
-                    });
-                }
-                _ => {
-                    let s = Spot {
-                        direction: Vec3::X,
-                        cos_cutoff: 0.8,
-                        exponent: 1.0,
-                    };
-                    l.spot = Some(s);
-                    l.spot_edge = SpotEdge::Smooth { cos_inner: 0.7 };
-                }
-            }
-            l
-        })
-    }
-
-    /// Attenuation coefficients `(c1, c2, c3)` that [`Attenuation::new`] rejects: one
-    /// non-finite or negative, or all zero.
-    pub fn attenuation_coefficients() -> impl Strategy<Value = (f32, f32, f32)> {
-        let bad = prop_oneof![bad_float(), -1e6f32..-1e-6];
-        prop_oneof![
-            (bad.clone(), 0.0f32..1.0, 0.0f32..1.0),
-            (0.0f32..1.0, bad.clone(), 0.0f32..1.0),
-            (0.0f32..1.0, 0.0f32..1.0, bad),
-            Just((0.0, 0.0, 0.0)),
-        ]
-    }
-
-    /// Scenes with one bad parameter: a bad light (anywhere in the list), a non-finite ambient,
-    /// a bad viewer, or a bad back material.
-    pub fn scene() -> impl Strategy<Value = SceneSpec> {
-        (
-            super::scene(1..=8),
-            0usize..4,
-            light(),
-            bad_float(),
-            material(),
-            any::<usize>(),
-        )
-            .prop_map(|(mut s, what, bad_light, bad, bad_back, at)| {
-                match what {
-                    0 => {
-                        let i = at % s.lights.len();
-                        s.lights[i] = bad_light;
-                    }
-                    1 => s.ambient.y = bad,
-                    2 => {
-                        s.viewer = if at % 2 == 0 {
-                            Viewer::Infinite(Vec3::ZERO)
-                        } else {
-                            Viewer::Local(Vec3::new(bad, 0.0, 0.0))
-                        };
-                    }
-                    _ => s.back = Some(bad_back),
-                }
-                s
-            })
-    }
-}
+pub mod invalid;

@@ -5,31 +5,37 @@
 //! `wide` picks its instructions by `cfg` when the crate is compiled, so inlined into a
 //! `#[target_feature]` function it still emits the baseline's SSE2. These two types are the
 //! same operations spelled with the wider instructions; the kernels are the same generic code
-//! as for every other lane type, compiled once more for each ([`crate::batch`]'s `x86` module).
+//! as for every other lane type, compiled once more for each (`super::run`'s `avx512_body` and
+//! `avx2_body`).
 //!
 //! Every operation is the IEEE-754 operation of the `f32` and `wide` lanes (`maxps`/`minps`
-//! semantics for `max`/`min`, ordered quiet comparisons, bitwise selects, the same exponent-bit
+//! semantics for `max`/`min`, ordered quiet comparisons, selects, the same exponent-bit
 //! arithmetic), so the geometry is bit-identical to theirs; only [`Sealed::poly_mul_add`], the
 //! `pow` polynomial's Horner step, is fused (`vfmadd`), as `wide`'s is in a build with FMA.
+//! `Y16`'s `select` is `blendv`, which reads only the sign bit of each mask lane: its masks are
+//! always all ones or all zeros (comparisons and their `and`/`not`), so that is the bitwise
+//! select.
 //!
 //! # Safety
 //! The only `unsafe` code of the crate is here and in the calls of the `#[target_feature]`
-//! kernels. Each block below is one intrinsic (or an unaligned load or store through a pointer
-//! to a whole `[f32; 16]`, in bounds by its type). The intrinsics need their instruction sets:
-//! AVX-512 F and DQ for [`Z16`], AVX and AVX2 for [`Y16`]. Both types are private to the crate
-//! and named in one place each, as the lane type of the kernels compiled with those features
-//! (`batch::x86`), which run only after a [`crate::dispatch::Level`] of that instruction set
-//! was found (the CPU has it: `Level`'s contract). No value of either type exists anywhere
-//! else, so no intrinsic here runs on a CPU without its instructions.
+//! functions of `super::run`. Each `unsafe` block below holds intrinsics (or unaligned loads and
+//! stores through a pointer to a whole `[f32; 16]` or to its halves, in bounds by their types)
+//! of the instruction sets its comment names. They need: AVX-512 F (and DQ for `xorps` on
+//! `zmm`) for [`Z16`]; AVX, AVX2 (the integer lanes) and FMA (the polynomial's `vfmadd`) for
+//! [`Y16`]; SSE2 for the 16-byte stores of both. Both types are private to the crate and made
+//! in one place each, as the lane type of the function compiled with those features
+//! (`avx512_body`, `avx2_body`), which runs only after a [`crate::dispatch::Level`] of that
+//! instruction set was found (the CPU has it: `Level`'s contract). No value of either type
+//! exists anywhere else, so no intrinsic here runs on a CPU without its instructions.
 
 #![allow(unsafe_code)]
 
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use crate::lanes::sealed::Sealed;
-use crate::lanes::{Lane, SHIFT_BITS, SQRT_HALF_BITS, TINY_WEIGHT};
-use crate::pow::Exponent;
+use super::lane::sealed::Sealed;
+use super::lane::{Lane, SHIFT_BITS, SQRT_HALF_BITS};
+use super::simd::{Array, simd_common};
 
 /// 16 lanes in one AVX-512 register.
 #[derive(Clone, Copy, Debug)]
@@ -42,34 +48,6 @@ pub(crate) struct Y16([__m256; 2]);
 /// An AVX2 lane mask: all ones or all zeros per lane, as `wide`'s.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct M16([__m256; 2]);
-
-/// `[f32; 16]` from the first 16 values of `src`, zeros where it is shorter.
-#[inline(always)]
-fn padded(src: &[f32]) -> [f32; 16] {
-    match src.first_chunk::<16>() {
-        Some(a) => *a,
-        None => {
-            let mut a = [0.0; 16];
-            for (d, s) in a.iter_mut().zip(src) {
-                *d = *s;
-            }
-            a
-        }
-    }
-}
-
-/// The first `min(16, dst.len())` values of `a` into `dst`.
-#[inline(always)]
-fn unpad(a: [f32; 16], dst: &mut [f32]) {
-    match dst.first_chunk_mut::<16>() {
-        Some(d) => *d = a,
-        None => {
-            for (d, s) in dst.iter_mut().zip(a) {
-                *d = s;
-            }
-        }
-    }
-}
 
 /// The 16 bytes of `b` into `dst[..16]`, or as many as it holds.
 #[inline(always)]
@@ -91,19 +69,20 @@ fn store_bytes(b: __m128i, dst: &mut [u8]) {
 // ---------------------------------------------------------------------------------------------
 // AVX-512
 
-impl Z16 {
+impl Array<16> for Z16 {
     #[inline(always)]
     fn from_array(a: &[f32; 16]) -> Self {
         // SAFETY: reads the 16 floats of `a`; AVX-512 F (module docs).
         Z16(unsafe { _mm512_loadu_ps(a.as_ptr()) })
     }
     #[inline(always)]
-    fn to_array(self) -> [f32; 16] {
-        let mut a = [0.0; 16];
-        // SAFETY: writes the 16 floats of `a`; AVX-512 F (module docs).
-        unsafe { _mm512_storeu_ps(a.as_mut_ptr(), self.0) };
-        a
+    fn write_array(self, d: &mut [f32; 16]) {
+        // SAFETY: writes the 16 floats of `d`; AVX-512 F (module docs).
+        unsafe { _mm512_storeu_ps(d.as_mut_ptr(), self.0) };
     }
+}
+
+impl Z16 {
     #[inline(always)]
     fn bits(self) -> __m512i {
         // SAFETY: AVX-512 F (module docs).
@@ -143,31 +122,44 @@ fn z_i2f(a: __m512i) -> Z16 {
     Z16(unsafe { _mm512_cvtepi32_ps(a) })
 }
 
-macro_rules! z_binop {
-    ($tr:ident, $f:ident, $intr:ident) => {
-        impl $tr for Z16 {
+/// `+ - * /` and unary `-` for the lane type `$t`: each operator's intrinsic applied to the
+/// operands by the macro `$lift!(a, b, intrinsic)` (negation: `xor` with `-0.0`, which flips the
+/// sign bit alone).
+macro_rules! arithmetic {
+    ($t:ident, $lift:ident, Neg $xor:ident, $($tr:ident $m:ident $intr:ident),*) => {
+        $(
+            impl $tr for $t {
+                type Output = Self;
+                #[inline(always)]
+                fn $m(self, o: Self) -> Self {
+                    $lift!(self, o, $intr)
+                }
+            }
+        )*
+
+        impl Neg for $t {
             type Output = Self;
             #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                // SAFETY: AVX-512 F (module docs).
-                Z16(unsafe { $intr(self.0, o.0) })
+            fn neg(self) -> Self {
+                $lift!(self, <$t as Lane>::splat(-0.0), $xor)
             }
         }
     };
 }
-z_binop!(Add, add, _mm512_add_ps);
-z_binop!(Sub, sub, _mm512_sub_ps);
-z_binop!(Mul, mul, _mm512_mul_ps);
-z_binop!(Div, div, _mm512_div_ps);
 
-impl Neg for Z16 {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        // SAFETY: AVX-512 F and DQ (`xorps` on `zmm`) (module docs).
-        Z16(unsafe { _mm512_xor_ps(self.0, _mm512_set1_ps(-0.0)) })
-    }
+/// `f(a, b)` on one AVX-512 register.
+macro_rules! z_lift {
+    ($a:expr, $b:expr, $f:ident) => {
+        // SAFETY: AVX-512 F, and DQ for `xorps` (module docs).
+        Z16(unsafe { $f($a.0, $b.0) })
+    };
 }
+
+// (`xorps` on `zmm` is AVX-512 DQ.)
+arithmetic!(
+    Z16, z_lift, Neg _mm512_xor_ps,
+    Add add _mm512_add_ps, Sub sub _mm512_sub_ps, Mul mul _mm512_mul_ps, Div div _mm512_div_ps
+);
 
 impl Sealed for Z16 {
     #[inline(always)]
@@ -176,26 +168,11 @@ impl Sealed for Z16 {
         Z16(unsafe { _mm512_fmadd_ps(self.0, b.0, c.0) })
     }
     #[inline(always)]
-    fn flush_weight(self) -> Self {
-        // `TINY > |x| ? 0 : x`, NaN kept, as the `wide` lanes.
+    fn abs(self) -> Self {
         // SAFETY: AVX-512 F (module docs).
-        let abs = Z16(unsafe { _mm512_abs_ps(self.0) });
-        Z16::select(Z16::splat(TINY_WEIGHT).gt(abs), Z16::splat(0.0), self)
+        Z16(unsafe { _mm512_abs_ps(self.0) })
     }
-    #[inline(always)]
-    fn load_full(src: &[f32], at: usize) -> Self {
-        match src.get(at..).and_then(<[f32]>::first_chunk::<16>) {
-            Some(a) => Z16::from_array(a),
-            None => Z16::splat(0.0),
-        }
-    }
-    #[inline(always)]
-    fn store_full(self, dst: &mut [f32], at: usize) {
-        if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<16>) {
-            // SAFETY: writes the 16 floats of `d`; AVX-512 F (module docs).
-            unsafe { _mm512_storeu_ps(d.as_mut_ptr(), self.0) };
-        }
-    }
+    simd_common!(sealed, 16);
     #[inline(always)]
     fn low_bytes(self, dst: &mut [u8]) {
         // `vpmovdb`: each lane truncated to its low byte. SAFETY: AVX-512 F (module docs).
@@ -225,23 +202,7 @@ impl Lane for Z16 {
         // SAFETY: AVX-512 F (module docs).
         Z16(unsafe { _mm512_set1_ps(x) })
     }
-    #[inline(always)]
-    fn load(src: &[f32]) -> Self {
-        Z16::from_array(&padded(src))
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32]) {
-        unpad(self.to_array(), dst);
-    }
-    #[inline(always)]
-    fn lane(self, i: usize) -> f32 {
-        self.to_array().get(i).copied().unwrap_or(0.0)
-    }
-    #[inline(always)]
-    fn mul_add(self, b: Self, c: Self) -> Self {
-        // Unfused, as every lane type's.
-        self * b + c
-    }
+    simd_common!(lane, 16);
     #[inline(always)]
     fn max(self, o: Self) -> Self {
         // `self > o ? self : o` (`maxps`), as the `wide` lanes on x86.
@@ -289,14 +250,6 @@ impl Lane for Z16 {
     #[inline(always)]
     fn any(m: __mmask16) -> bool {
         m != 0
-    }
-    #[inline(always)]
-    fn pow(self, n: &Exponent) -> Self {
-        crate::pow::pow(self, n)
-    }
-    #[inline(always)]
-    fn pow_sq(self, n: &Exponent) -> Self {
-        crate::pow::pow_sq(self, n)
     }
 }
 
@@ -354,7 +307,7 @@ macro_rules! y_int {
     };
 }
 
-impl Y16 {
+impl Array<16> for Y16 {
     #[inline(always)]
     fn from_array(a: &[f32; 16]) -> Self {
         let (lo, hi) = a.split_at(8);
@@ -362,45 +315,28 @@ impl Y16 {
         Y16(unsafe { [_mm256_loadu_ps(lo.as_ptr()), _mm256_loadu_ps(hi.as_ptr())] })
     }
     #[inline(always)]
-    fn to_array(self) -> [f32; 16] {
-        let mut a = [0.0; 16];
-        let (lo, hi) = a.split_at_mut(8);
+    fn write_array(self, d: &mut [f32; 16]) {
+        let (lo, hi) = d.split_at_mut(8);
         // SAFETY: writes 8 floats of `lo` and 8 of `hi` (each 8 long); AVX.
         unsafe {
             _mm256_storeu_ps(lo.as_mut_ptr(), self.0[0]);
             _mm256_storeu_ps(hi.as_mut_ptr(), self.0[1]);
         }
-        a
     }
 }
 
-macro_rules! y_binop {
-    ($tr:ident, $f:ident, $intr:ident) => {
-        impl $tr for Y16 {
-            type Output = Self;
-            #[inline(always)]
-            fn $f(self, o: Self) -> Self {
-                // SAFETY: AVX (module docs).
-                Y16(y_zip!(self.0, o.0, |a, b| unsafe { $intr(a, b) }))
-            }
-        }
+/// `f(a, b)` on both halves.
+macro_rules! y_lift {
+    ($a:expr, $b:expr, $f:ident) => {
+        // SAFETY: AVX (module docs).
+        Y16(y_zip!($a.0, $b.0, |x, y| unsafe { $f(x, y) }))
     };
 }
-y_binop!(Add, add, _mm256_add_ps);
-y_binop!(Sub, sub, _mm256_sub_ps);
-y_binop!(Mul, mul, _mm256_mul_ps);
-y_binop!(Div, div, _mm256_div_ps);
 
-impl Neg for Y16 {
-    type Output = Self;
-    #[inline(always)]
-    fn neg(self) -> Self {
-        // SAFETY: AVX (module docs).
-        Y16(y_map!(self.0, |a| unsafe {
-            _mm256_xor_ps(a, _mm256_set1_ps(-0.0))
-        }))
-    }
-}
+arithmetic!(
+    Y16, y_lift, Neg _mm256_xor_ps,
+    Add add _mm256_add_ps, Sub sub _mm256_sub_ps, Mul mul _mm256_mul_ps, Div div _mm256_div_ps
+);
 
 /// All ones in every lane.
 #[inline(always)]
@@ -418,31 +354,13 @@ impl Sealed for Y16 {
         Y16(unsafe { [_mm256_fmadd_ps(a0, b0, c0), _mm256_fmadd_ps(a1, b1, c1)] })
     }
     #[inline(always)]
-    fn flush_weight(self) -> Self {
+    fn abs(self) -> Self {
         // SAFETY: AVX (module docs).
-        let abs = Y16(y_map!(self.0, |a| unsafe {
+        Y16(y_map!(self.0, |a| unsafe {
             _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff)))
-        }));
-        Y16::select(Y16::splat(TINY_WEIGHT).gt(abs), Y16::splat(0.0), self)
+        }))
     }
-    #[inline(always)]
-    fn load_full(src: &[f32], at: usize) -> Self {
-        match src.get(at..).and_then(<[f32]>::first_chunk::<16>) {
-            Some(a) => Y16::from_array(a),
-            None => Y16::splat(0.0),
-        }
-    }
-    #[inline(always)]
-    fn store_full(self, dst: &mut [f32], at: usize) {
-        if let Some(d) = dst.get_mut(at..).and_then(<[f32]>::first_chunk_mut::<16>) {
-            let (lo, hi) = d.split_at_mut(8);
-            // SAFETY: writes 8 floats of `lo` and 8 of `hi` (each 8 long); AVX.
-            unsafe {
-                _mm256_storeu_ps(lo.as_mut_ptr(), self.0[0]);
-                _mm256_storeu_ps(hi.as_mut_ptr(), self.0[1]);
-            }
-        }
-    }
+    simd_common!(sealed, 16);
     #[inline(always)]
     fn low_bytes(self, dst: &mut [u8]) {
         // SAFETY (each block): AVX2 integer lanes (module docs).
@@ -518,23 +436,7 @@ impl Lane for Y16 {
         let h = unsafe { _mm256_set1_ps(x) };
         Y16([h, h])
     }
-    #[inline(always)]
-    fn load(src: &[f32]) -> Self {
-        Y16::from_array(&padded(src))
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32]) {
-        unpad(self.to_array(), dst);
-    }
-    #[inline(always)]
-    fn lane(self, i: usize) -> f32 {
-        self.to_array().get(i).copied().unwrap_or(0.0)
-    }
-    #[inline(always)]
-    fn mul_add(self, b: Self, c: Self) -> Self {
-        // Unfused, as every lane type's.
-        self * b + c
-    }
+    simd_common!(lane, 16);
     #[inline(always)]
     fn max(self, o: Self) -> Self {
         // SAFETY: AVX (module docs).
@@ -573,13 +475,5 @@ impl Lane for Y16 {
     fn any(m: M16) -> bool {
         // SAFETY: AVX (module docs).
         unsafe { _mm256_movemask_ps(_mm256_or_ps(m.0[0], m.0[1])) != 0 }
-    }
-    #[inline(always)]
-    fn pow(self, n: &Exponent) -> Self {
-        crate::pow::pow(self, n)
-    }
-    #[inline(always)]
-    fn pow_sq(self, n: &Exponent) -> Self {
-        crate::pow::pow_sq(self, n)
     }
 }

@@ -145,12 +145,7 @@ impl fmt::Display for Error {
                 max,
             } => {
                 write!(f, "{param} is ")?;
-                write_f32(f, value)?;
-                f.write_str(", outside [")?;
-                write_f32(f, min)?;
-                f.write_str(", ")?;
-                write_f32(f, max)?;
-                f.write_str("]")
+                write_outside(f, value, min, max)
             }
             Error::ZeroVector(p) => write!(f, "{p} is a zero vector"),
             Error::ZeroAttenuation => {
@@ -211,18 +206,23 @@ impl fmt::Display for Error {
                 max,
             } => {
                 write!(f, "{slice}[{index}] is ")?;
-                write_f32(f, value)?;
-                f.write_str(", outside [")?;
-                write_f32(f, min)?;
-                f.write_str(", ")?;
-                write_f32(f, max)?;
-                f.write_str("]")
+                write_outside(f, value, min, max)
             }
         }
     }
 }
 
 impl core::error::Error for Error {}
+
+/// Writes `value, outside [min, max]`.
+fn write_outside(f: &mut fmt::Formatter<'_>, value: f32, min: f32, max: f32) -> fmt::Result {
+    write_f32(f, value)?;
+    f.write_str(", outside [")?;
+    write_f32(f, min)?;
+    f.write_str(", ")?;
+    write_f32(f, max)?;
+    f.write_str("]")
+}
 
 /// Writes `x` with up to 7 significant digits (`128`, `0.5`, `-1e-6`, `3.402823e38`), without
 /// `core`'s float formatting, whose bounds checks the no-panic check cannot see through.
@@ -342,60 +342,6 @@ impl Error {
             other => other,
         }
     }
-}
-
-/// `Ok(x)` if `x` is finite, else [`Error::NotFinite`].
-#[inline]
-pub(crate) fn finite(x: f32, p: Param) -> Result<f32, Error> {
-    if x.is_finite() {
-        Ok(x)
-    } else {
-        Err(Error::NotFinite(p))
-    }
-}
-
-/// `Ok(v)` if every component of `v` is finite, else [`Error::NotFinite`].
-#[inline]
-pub(crate) fn finite3(v: glam::Vec3, p: Param) -> Result<glam::Vec3, Error> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Error::NotFinite(p))
-    }
-}
-
-/// `Ok(x)` if `x` is finite and in `[min, max]`.
-#[inline]
-pub(crate) fn in_range(x: f32, min: f32, max: f32, p: Param) -> Result<f32, Error> {
-    let x = finite(x, p)?;
-    if (min..=max).contains(&x) {
-        Ok(x)
-    } else {
-        Err(Error::OutOfRange {
-            param: p,
-            value: x,
-            min,
-            max,
-        })
-    }
-}
-
-/// `Ok(x)` if `x` is finite and `>= 0`.
-#[inline]
-pub(crate) fn non_negative(x: f32, p: Param) -> Result<f32, Error> {
-    let x = finite(x, p)?;
-    if x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(Error::Negative(p))
-    }
-}
-
-/// `Ok(v / |v|)` if `v` is finite and can be normalized, else the error.
-#[inline]
-pub(crate) fn direction(v: glam::Vec3, p: Param) -> Result<glam::Vec3, Error> {
-    let v = finite3(v, p)?;
-    crate::geometry::normalize_robust(v).ok_or(Error::ZeroVector(p))
 }
 
 #[cfg(test)]

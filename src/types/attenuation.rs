@@ -1,7 +1,9 @@
 //! Distance attenuation `f_att(d)` (lecture page 18), OpenGL's unclamped form, and two falloffs
 //! past the lecture: coefficients for a range, and a windowed inverse square.
 
-use crate::error::{Error, Param, non_negative};
+use super::checks::{in_range, non_negative};
+use super::error::{Error, Param};
+use super::float;
 use crate::lanes::Lane;
 
 /// How a point light's intensity falls off with the distance `d` to the surface point.
@@ -37,6 +39,10 @@ pub(crate) enum Kind {
     /// `max(1 - (d · inv_radius)⁴, 0)² / (d² + 1)`.
     Windowed { radius: f32, inv_radius: f32 },
 }
+
+/// `1 + 2⁻²⁰`: the padding of a window's radius (the `f32` window is zero from `d >= r (1 +
+/// 2⁻²²)` on; the rest is margin).
+pub(crate) const WINDOW_PAD: f32 = 1.0 + 1.0 / 1_048_576.0;
 
 /// The widely used range table (Ogre3D wiki, "Point Light Attenuation", reproduced by
 /// learnopengl.com): range, linear `c2`, quadratic `c3`; the constant term is always 1.
@@ -111,7 +117,7 @@ impl Attenuation {
     /// [`Error::NotFinite`] or [`Error::OutOfRange`] unless `range` is finite and `> 0`
     /// (`[f32::MIN_POSITIVE, f32::MAX]`).
     pub fn for_range(range: f32) -> Result<Attenuation, Error> {
-        let range = crate::error::in_range(
+        let range = in_range(
             range,
             f32::MIN_POSITIVE,
             f32::MAX,
@@ -123,13 +129,12 @@ impl Attenuation {
             .zip(RANGE_TABLE.iter().skip(1))
             .find(|(_, b)| range <= b[0])
             .unwrap_or(LAST_SEGMENT);
-        let t = (crate::float::ln(range) - crate::float::ln(a[0]))
-            / (crate::float::ln(b[0]) - crate::float::ln(a[0]));
+        let t = (float::ln(range) - float::ln(a[0])) / (float::ln(b[0]) - float::ln(a[0]));
         // Extrapolating far below the table can overflow: cap at f32::MAX (the factor is then
         // about 0 for any d > 0, which is what a light of such a tiny range does).
         let lerp_log = |x: f32, y: f32| {
-            let ln_x = crate::float::ln(x);
-            crate::float::exp(ln_x + t * (crate::float::ln(y) - ln_x)).min(f32::MAX)
+            let ln_x = float::ln(x);
+            float::exp(ln_x + t * (float::ln(y) - ln_x)).min(f32::MAX)
         };
         let (c2, c3) = if range == a[0] {
             (a[1], a[2])
@@ -151,7 +156,7 @@ impl Attenuation {
     /// [`Error::NotFinite`] or [`Error::OutOfRange`] unless `radius` is finite and at least
     /// `4 · f32::MIN_POSITIVE` (so that `1/radius` is finite).
     pub fn windowed(radius: f32) -> Result<Attenuation, Error> {
-        let r = crate::error::in_range(
+        let r = in_range(
             radius,
             f32::MIN_POSITIVE * 4.0,
             f32::MAX,
@@ -192,6 +197,14 @@ impl Attenuation {
 
     pub(crate) fn kind(&self) -> Kind {
         self.kind
+    }
+
+    /// The distance from which a windowed falloff's `f32` factor is exactly zero, padded for
+    /// rounding: `radius · (1 + 2⁻²⁰)` (capped at `f32::MAX`), `None` for the other kinds. What
+    /// culling ([`crate::cull::reach`]) and the kernels' skip of an out-of-reach light take.
+    #[inline]
+    pub(crate) fn reach(&self) -> Option<f32> {
+        self.radius().map(|r| (r * WINDOW_PAD).min(f32::MAX))
     }
 
     /// `f_att(d)` for a distance `d >= 0` (see the table on [`Attenuation`]).

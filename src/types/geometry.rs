@@ -8,9 +8,7 @@
 
 use glam::Vec3;
 
-use crate::lanes::Lane;
-use crate::pow::Exponent;
-use crate::vec3::Vec3x;
+use crate::lanes::{Exponent, Lane, Vec3x};
 
 /// The lecture's reflection vector `R = 2 N (N·L) - L` (pages 15-16): `L` mirrored about `N`,
 /// with `l` pointing **toward the light** and `n` a unit normal.

@@ -2,9 +2,8 @@
 
 use glam::{Affine3A, DMat3, Mat3, Mat4, Vec3};
 
-use crate::error::Error;
-use crate::lanes::Lane;
-use crate::vec3::Vec3x;
+use super::error::Error;
+use crate::lanes::{Lane, Vec3x};
 
 /// The matrix that carries normals of a transformed object: a positive multiple of `M⁻ᵀ`.
 ///

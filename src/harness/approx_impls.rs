@@ -13,11 +13,8 @@
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use glam::Vec3;
 
-use crate::attenuation::Attenuation;
-use crate::lanes::Lane;
-use crate::light::{Light, Source, Spot, SpotEdge};
-use crate::material::Material;
-use crate::vec3::Vec3x;
+use crate::lanes::{Lane, Vec3x};
+use crate::types::{Attenuation, Light, Material, Source, Spot, SpotEdge};
 
 /// One of approx's three comparisons with its tolerances bound: the impls below are written
 /// once, over this.
@@ -478,41 +475,17 @@ mod tests {
     fn material_compares_every_field() {
         let m = material();
         let d = Vec3::new(0.0, 1e-3, 0.0);
-        one_field_counts(
-            m,
-            Material {
-                emissive: m.emissive + d,
-                ..m
-            },
-        );
-        one_field_counts(
-            m,
-            Material {
-                ambient: m.ambient + d,
-                ..m
-            },
-        );
-        one_field_counts(
-            m,
-            Material {
-                diffuse: m.diffuse + d,
-                ..m
-            },
-        );
-        one_field_counts(
-            m,
-            Material {
-                specular: m.specular + d,
-                ..m
-            },
-        );
-        one_field_counts(
-            m,
-            Material {
-                shininess: m.shininess + 1e-3,
-                ..m
-            },
-        );
+        let (emissive, ambient, diffuse) = (m.emissive + d, m.ambient + d, m.diffuse + d);
+        let (specular, shininess) = (m.specular + d, m.shininess + 1e-3);
+        for changed in [
+            Material { emissive, ..m },
+            Material { ambient, ..m },
+            Material { diffuse, ..m },
+            Material { specular, ..m },
+            Material { shininess, ..m },
+        ] {
+            one_field_counts(m, changed);
+        }
         // 4 ulps of shininess: equal by ulps, not by default epsilon.
         let n = Material {
             shininess: ulps(32.0, 4),
@@ -542,85 +515,43 @@ mod tests {
     fn light_compares_every_field() {
         let l = light();
         let d = Vec3::new(0.0, 0.0, 1e-3);
-        one_field_counts(
-            l,
-            Light {
-                source: Source::Point(Vec3::new(1.0, 2.0, 3.001)),
-                ..l
-            },
-        );
         let dir = Light {
             source: Source::Directional(Vec3::new(0.0, 1.0, 0.0)),
             ..l
         };
+        let dir_moved = Source::Directional(Vec3::new(0.0, 1.001, 0.0));
         one_field_counts(
             dir,
             Light {
-                source: Source::Directional(Vec3::new(0.0, 1.001, 0.0)),
-                ..l
-            },
-        );
-        one_field_counts(
-            l,
-            Light {
-                ambient: l.ambient + d,
-                ..l
-            },
-        );
-        one_field_counts(
-            l,
-            Light {
-                diffuse: l.diffuse + d,
-                ..l
-            },
-        );
-        one_field_counts(
-            l,
-            Light {
-                specular: l.specular + d,
+                source: dir_moved,
                 ..l
             },
         );
         let spot = l.spot.unwrap();
         let with = |s: Spot| Light { spot: Some(s), ..l };
-        one_field_counts(
-            l,
-            with(Spot {
-                direction: spot.direction + d,
-                ..spot
-            }),
-        );
-        one_field_counts(
-            l,
-            with(Spot {
-                cos_cutoff: spot.cos_cutoff + 1e-3,
-                ..spot
-            }),
-        );
-        one_field_counts(
-            l,
-            with(Spot {
-                exponent: spot.exponent + 1e-3,
-                ..spot
-            }),
-        );
-        one_field_counts(
-            l,
+        let (ambient, diffuse, specular) = (l.ambient + d, l.diffuse + d, l.specular + d);
+        let (direction, cos_cutoff) = (spot.direction + d, spot.cos_cutoff + 1e-3);
+        let exponent = spot.exponent + 1e-3;
+        let spot_edge = SpotEdge::Smooth { cos_inner: 0.901 };
+        for changed in [
             Light {
-                spot_edge: SpotEdge::Smooth { cos_inner: 0.901 },
+                source: Source::Point(Vec3::new(1.0, 2.0, 3.001)),
                 ..l
             },
-        );
+            Light { ambient, ..l },
+            Light { diffuse, ..l },
+            Light { specular, ..l },
+            with(Spot { direction, ..spot }),
+            with(Spot { cos_cutoff, ..spot }),
+            with(Spot { exponent, ..spot }),
+            Light { spot_edge, ..l },
+        ] {
+            one_field_counts(l, changed);
+        }
         for (c1, c2, c3) in [(1.001, 0.1, 0.01), (1.0, 0.101, 0.01), (1.0, 0.1, 0.011)] {
-            let a = Attenuation::new(c1, c2, c3).unwrap();
-            one_field_counts(
-                l,
-                Light {
-                    attenuation: a,
-                    ..l
-                },
-            );
-            one_field_counts(l.attenuation, a);
+            let attenuation = Attenuation::new(c1, c2, c3).unwrap();
+            one_field_counts(l, Light { attenuation, ..l });
+            one_field_counts(l.attenuation, attenuation);
         }
         let w = Attenuation::windowed(5.0).unwrap();
         one_field_counts(w, Attenuation::windowed(5.001).unwrap());

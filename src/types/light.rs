@@ -2,8 +2,10 @@
 
 use glam::Vec3;
 
-use crate::attenuation::Attenuation;
-use crate::error::{Error, Param, direction, finite3, in_range};
+use super::attenuation::Attenuation;
+use super::checks::{direction, finite3, in_range};
+use super::error::{Error, Param};
+use crate::lanes::exponent::MAX_EXPONENT;
 
 /// Where the light comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,7 +73,7 @@ impl Spot {
         in_range(
             self.exponent,
             0.0,
-            crate::pow::MAX_EXPONENT,
+            MAX_EXPONENT,
             Param::new("spot.exponent"),
         )?;
         Ok(())
@@ -223,6 +225,6 @@ fn cos_degrees(degrees: f32, param: Param) -> Result<f32, Error> {
     Ok(if d == 90.0 {
         0.0
     } else {
-        crate::float::cos(d.to_radians())
+        super::float::cos(d.to_radians())
     })
 }

@@ -1,17 +1,18 @@
 //! The preparation: a scene, a material and each light turned once into the plain scalar plans
-//! ([`Prepared`], [`LightPlan`]) that every path shares, and the light's kernel key that says
-//! which of the model's terms it needs ([`key`], [`flags`]). [`crate::shade`] has the terms.
+//! ([`Prepared`], [`LightPlan`]) that every path shares, with the light's kernel key
+//! ([`super::key`]) that says which of the model's terms it needs. [`super::terms`] has the
+//! terms.
 
 use core::f32::consts::PI;
 
 use glam::Vec3;
 
-use crate::attenuation::Kind;
-use crate::geometry::normalize_robust;
-use crate::light::{Light, Source, SpotEdge};
-use crate::material::Material;
-use crate::pow::Exponent;
-use crate::scene::{Scene, Specular, Viewer};
+use super::bits::{has, key};
+use super::cone::{Cone, cone_factor};
+use crate::lanes::Exponent;
+use crate::types::attenuation::{Kind, WINDOW_PAD};
+use crate::types::geometry::{half_vector, normalize_robust};
+use crate::types::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
 
 /// A material ready to shade with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -101,50 +102,6 @@ impl Prepared {
     }
 }
 
-/// What a light needs from the model, as bits: the light's kernel key ([`LightPlan::key`]). A
-/// kernel instantiated with [`flags::FIXED`] and a light's key has every test on these bits
-/// resolved at compile time; with `0` it tests them at run time. Same arithmetic either way.
-pub(crate) mod key {
-    /// A point light (else directional).
-    pub(crate) const POINT: u32 = 1 << 0;
-    /// Polynomial attenuation (point lights).
-    pub(crate) const ATT_POLY: u32 = 1 << 1;
-    /// Windowed attenuation (point lights).
-    pub(crate) const ATT_WINDOW: u32 = 1 << 2;
-    /// A spot cone (point lights: a directional light's cone factor is a constant, folded into
-    /// its colors).
-    pub(crate) const CONE: u32 = 1 << 3;
-    /// ... with a smooth edge.
-    pub(crate) const SMOOTH: u32 = 1 << 4;
-    /// A per-light ambient term.
-    pub(crate) const AMBIENT: u32 = 1 << 5;
-    /// A specular term (light and material specular colors nonzero).
-    pub(crate) const SPECULAR: u32 = 1 << 6;
-    /// Phong's `R·V` (else Blinn-Phong's `N·H`).
-    pub(crate) const PHONG: u32 = 1 << 7;
-    /// A constant `H` (directional light, infinite viewer, Blinn-Phong).
-    pub(crate) const HALF: u32 = 1 << 8;
-    /// Contributes nothing.
-    pub(crate) const OFF: u32 = 1 << 9;
-}
-
-/// A kernel's own flags, on its const parameter `K` beside a light's [`key`] bits (above them):
-/// what the kernel may assume of its inputs.
-pub(crate) mod flags {
-    /// Visibility may be given (else the kernel ignores it).
-    pub(crate) const VIS: u32 = 1 << 10;
-    /// Back faces may have their own exponent (else the kernel assumes not).
-    pub(crate) const BACK: u32 = 1 << 11;
-    /// The [`super::key`] bits of `K` are the light's, fixed at compile time.
-    pub(crate) const FIXED: u32 = 1 << 31;
-}
-
-/// Whether the bit set `k` has `bit`: the one test of a key or of a kernel's flags.
-#[inline(always)]
-pub(crate) const fn has(k: u32, bit: u32) -> bool {
-    k & bit != 0
-}
-
 /// A light ready to shade with: plain fields, of which the light's [`key`] says which count.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct LightPlan {
@@ -155,9 +112,8 @@ pub(crate) struct LightPlan {
     pub(crate) h: Vec3,
     /// Polynomial coefficients `c1, c2, c3` and the clamp; or `1/radius` first.
     pub(crate) att: [f32; 4],
-    /// The spot's unit axis `S`, `cos_cutoff` and `1 / (cos_inner - cos_cutoff)`.
-    pub(crate) cone: (Vec3, f32, f32),
-    pub(crate) cone_exponent: Exponent,
+    /// The spot cone (with [`key::CONE`]).
+    pub(crate) cone: Cone,
     pub(crate) ambient: Vec3,
     pub(crate) diffuse: Vec3,
     pub(crate) specular: Vec3,
@@ -170,8 +126,7 @@ impl LightPlan {
         at: Vec3::ZERO,
         h: Vec3::ZERO,
         att: [1.0, 0.0, 0.0, 1.0],
-        cone: (Vec3::ZERO, 0.0, 0.0),
-        cone_exponent: Exponent::ZERO,
+        cone: Cone::NONE,
         ambient: Vec3::ZERO,
         diffuse: Vec3::ZERO,
         specular: Vec3::ZERO,
@@ -196,8 +151,12 @@ impl LightPlan {
                 }
             };
             let s = normalize_robust(spot.direction).unwrap_or(Vec3::ZERO);
-            p.cone = (s, spot.cos_cutoff, inv_width);
-            p.cone_exponent = Exponent::new(spot.exponent);
+            p.cone = Cone {
+                axis: s,
+                cos_cutoff: spot.cos_cutoff,
+                inv_width,
+                exponent: Exponent::new(spot.exponent),
+            };
             k |= key::CONE;
         }
         match light.source {
@@ -212,12 +171,13 @@ impl LightPlan {
                     }
                     Kind::Windowed { radius, inv_radius } => {
                         k |= key::ATT_WINDOW;
-                        // The squared reach (`cull::reach`'s padded radius) for the kernels'
-                        // skip (`shade::beyond_reach`); `+∞` where it overflows, and where it
+                        // The squared reach (the padded radius of `Attenuation::reach`, as
+                        // culling takes it) for the kernels' skip (`terms::beyond_reach`); `+∞`
+                        // where it overflows, and where it
                         // is not a normal number (a radius below about 2⁻⁶³: a subnormal or
                         // zero square has lost the precision the padding allows for, and
                         // `0 >= 0` would skip the light at its own position).
-                        let reach = radius * crate::cull::PAD;
+                        let reach = radius * WINDOW_PAD;
                         let reach2 = reach * reach;
                         let reach2 = if reach2 >= f32::MIN_POSITIVE {
                             reach2
@@ -232,12 +192,12 @@ impl LightPlan {
                 let l = normalize_robust(d).unwrap_or(Vec3::ZERO);
                 p.at = l;
                 if let (Eye::Infinite(v), false) = (pre.eye, pre.phong) {
-                    p.h = crate::half_vector(l, v);
+                    p.h = half_vector(l, v);
                     k |= key::HALF;
                 }
                 // -L·S is the same everywhere: fold the spot factor into the colors.
                 if has(k, key::CONE) {
-                    let f = crate::shade::cone_factor(&p, k, -l.dot(p.cone.0));
+                    let f = cone_factor(&p.cone, k, -l.dot(p.cone.axis));
                     p.ambient *= f;
                     p.diffuse *= f;
                     p.specular *= f;

@@ -1,0 +1,370 @@
+//! The kernel loops: lane groups loaded from the [`Surfaces`], run through the lights with the
+//! model's terms, and handed to a [`Sink`]. [`run`] prepares the scene and picks the kernel: one
+//! fully specialized for a scene of one kind of light ([`AllLights`] with `K = FIXED | key`),
+//! the general one ([`AllLights`] with `K = 0`), or, past [`CHUNK`] lights, [`Blocked`].
+//!
+//! Each kernel is a [`Body`]: [`Exec::run`] compiles it for the instruction set it runs at
+//! ([`crate::lanes`]), so nothing here may use a closure that touches lanes (see `lanes::run`).
+
+use super::sink::Sink;
+use super::surfaces::Surfaces;
+use crate::lanes::{Body, COMPACT, Exec, Lane, Vec3x};
+use crate::model::prepare::{LightPlan, Prepared};
+use crate::model::specialize::{light_kernel, specialized};
+use crate::model::terms::{
+    At, Highlight, Sums, add_highlight, add_light_deferred, begin, beyond_reach, finish,
+};
+use crate::types::{Light, Material, Scene};
+
+/// Lights prepared at once; more lights are taken in chunks of this many.
+const CHUNK: usize = 16;
+/// Lane groups per block when the lights come in several chunks.
+const BLOCK: usize = 8;
+
+/// Lanes from `src` at `at`: a full group (`FULL`) or the zero-padded tail.
+#[inline(always)]
+fn get<L: Lane, const FULL: bool>(src: &[f32], at: usize) -> L {
+    if FULL {
+        L::load_full(src, at)
+    } else {
+        L::load_at(src, at)
+    }
+}
+
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn get3<L: Lane, const FULL: bool>(src: [&[f32]; 3], at: usize) -> Vec3x<L> {
+    Vec3x::new(
+        get::<L, FULL>(src[0], at),
+        get::<L, FULL>(src[1], at),
+        get::<L, FULL>(src[2], at),
+    )
+}
+
+/// Loads and starts lane group `at`.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> At<L> {
+    begin(
+        pre,
+        get3::<L, FULL>(s.position, at),
+        get3::<L, FULL>(s.normal, at),
+    )
+    .with_specular(
+        s.specular_amount.map(|a| get::<L, FULL>(a, at)),
+        s.specular_power.map(|n| get::<L, FULL>(n, at)),
+    )
+}
+
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn albedo<L: Lane, const FULL: bool>(s: &Surfaces, at: usize) -> Vec3x<L> {
+    match s.albedo {
+        Some(a) => get3::<L, FULL>(a, at),
+        None => Vec3x::splat(glam::Vec3::ONE),
+    }
+}
+
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn visibility<L: Lane, const FULL: bool>(s: &Surfaces, light: usize, at: usize) -> Option<L> {
+    let v = s.visibility?;
+    Some(get::<L, FULL>(v.get(light)?, at))
+}
+
+/// Prepares `lights` into `plans` (the rest `OFF`), returning how many.
+fn prepare(pre: &Prepared, lights: &[Light], plans: &mut [LightPlan; CHUNK]) -> usize {
+    let mut k = 0;
+    for (p, l) in plans.iter_mut().zip(lights) {
+        *p = LightPlan::new(l, pre);
+        k += 1;
+    }
+    k
+}
+
+/// Every lane group through `plans` with the kernel `K`: the full groups, then the tail. A
+/// [`Body`], so it is compiled for each instruction set, and each kernel (`L`, `S`, `K`) is a
+/// function of its own (and, unoptimized, a stack frame of its own).
+struct AllLights<'a, 'o, S, const K: u32> {
+    pre: &'a Prepared,
+    plans: &'a [LightPlan],
+    s: &'a Surfaces<'a>,
+    n: usize,
+    sink: &'o mut S,
+}
+
+impl<S: Sink, const K: u32> Body for AllLights<'_, '_, S, K> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        all_lights_body::<L, S, K>(self.pre, self.plans, self.s, self.n, self.sink);
+    }
+}
+
+/// The loop of [`AllLights`].
+#[inline(always)]
+fn all_lights_body<L: Lane, S: Sink, const K: u32>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    // Every slice has length `n` (validated); saying so here, once, lets the compiler drop the
+    // bounds checks of the full groups' loads.
+    let lens_ok = s.position.iter().chain(&s.normal).all(|c| c.len() == n)
+        && s.albedo.is_none_or(|a| a.iter().all(|c| c.len() == n))
+        && s.specular_amount.is_none_or(|c| c.len() == n)
+        && s.specular_power.is_none_or(|c| c.len() == n)
+        && sink.len_is(n);
+    if !lens_ok {
+        return;
+    }
+    let local = Surfaces {
+        position: s.position.map(|c| c.get(..n).unwrap_or(&[])),
+        normal: s.normal.map(|c| c.get(..n).unwrap_or(&[])),
+        albedo: s.albedo.map(|a| a.map(|c| c.get(..n).unwrap_or(&[]))),
+        specular_amount: s.specular_amount.map(|c| c.get(..n).unwrap_or(&[])),
+        specular_power: s.specular_power.map(|c| c.get(..n).unwrap_or(&[])),
+        ..*s
+    };
+    let mut at = 0;
+    while at + L::LANES <= n {
+        group::<L, S, K, true>(pre, plans, &local, at, sink);
+        at += L::LANES;
+    }
+    if at < n {
+        tail_group::<L, S, K>(pre, plans, &local, at, sink);
+    }
+}
+
+/// The most lanes of any lane type.
+const MAX_LANES: usize = 16;
+
+/// The partial lane group at `at` (the last `n - at < L::LANES` points): copied into zero-padded
+/// buffers of a full group, through the full group's kernel (the same values as a partial
+/// load's, so the same results; one compilation of the kernel instead of two), and the real
+/// lanes written back.
+#[cfg_attr(debug_assertions, inline(never))]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn tail_group<L: Lane, S: Sink, const K: u32>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    sink: &mut S,
+) {
+    let lanes = L::LANES.min(MAX_LANES);
+    let pad = |src: &[f32], buf: &mut [f32; MAX_LANES]| {
+        for (d, v) in buf.iter_mut().zip(src.get(at..).unwrap_or(&[])) {
+            *d = *v;
+        }
+    };
+    let mut buf = [[0.0; MAX_LANES]; 11];
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp] = &mut buf;
+    for (src, b) in s
+        .position
+        .iter()
+        .chain(&s.normal)
+        .zip([p0, p1, p2, n0, n1, n2])
+    {
+        pad(src, b);
+    }
+    if let Some(a) = s.albedo {
+        for (src, b) in a.iter().zip([a0, a1, a2]) {
+            pad(src, b);
+        }
+    }
+    for (src, b) in [(s.specular_amount, sa), (s.specular_power, sp)] {
+        if let Some(src) = src {
+            pad(src, b);
+        }
+    }
+    let mut vis_buf = [[0.0; MAX_LANES]; CHUNK];
+    let mut vis_refs: [&[f32]; CHUNK] = [&[]; CHUNK];
+    if let Some(v) = s.visibility {
+        for (src, b) in v.iter().zip(vis_buf.iter_mut()) {
+            pad(src, b);
+        }
+    }
+    for (r, b) in vis_refs.iter_mut().zip(&vis_buf) {
+        *r = first(b, lanes);
+    }
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp] = &buf;
+    let cut = |b| first(b, lanes);
+    let padded = Surfaces {
+        position: [cut(p0), cut(p1), cut(p2)],
+        normal: [cut(n0), cut(n1), cut(n2)],
+        albedo: s.albedo.map(|_| [cut(a0), cut(a1), cut(a2)]),
+        visibility: s.visibility.map(|v| vis_refs.get(..v.len()).unwrap_or(&[])),
+        specular_amount: s.specular_amount.map(|_| cut(sa)),
+        specular_power: s.specular_power.map(|_| cut(sp)),
+    };
+    let (primary, secondary) = eval::<L, K, true>(pre, plans, &padded, 0);
+    sink.put::<L, false>(at, primary, secondary);
+}
+
+/// `b[..lanes]`.
+#[inline(always)]
+fn first(b: &[f32; MAX_LANES], lanes: usize) -> &[f32] {
+    b.get(..lanes).unwrap_or(&[])
+}
+
+/// Lane group `at` through `plans` with the kernel `K` (`FULL`: all its lanes exist).
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn group<L: Lane, S: Sink, const K: u32, const FULL: bool>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    sink: &mut S,
+) {
+    let (primary, secondary) = eval::<L, K, FULL>(pre, plans, s, at);
+    sink.put::<L, FULL>(at, primary, secondary);
+}
+
+/// The primary and secondary colors of lane group `at` through `plans` with the kernel `K`.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn eval<L: Lane, const K: u32, const FULL: bool>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+) -> (Vec3x<L>, Vec3x<L>) {
+    let p = load::<L, FULL>(pre, s, at);
+    let mut sums = Sums::zero();
+    // A windowed light beyond every lane's reach is skipped (its terms are exactly zero there:
+    // `beyond_reach`); not with visibility, whose NaNs would otherwise reach the sums.
+    if K == 0 {
+        for (i, light) in plans.iter().enumerate() {
+            let vis = visibility::<L, FULL>(s, i, at);
+            if vis.is_none() && beyond_reach(light, light.key, &p) {
+                continue;
+            }
+            light_kernel(pre, light, &p, vis, &mut sums);
+        }
+    } else {
+        // Software-pipelined: each light's geometry is issued before the previous light's
+        // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
+        let mut pending: Option<Highlight<L>> = None;
+        for (i, light) in plans.iter().enumerate() {
+            let vis = visibility::<L, FULL>(s, i, at);
+            if vis.is_none() && beyond_reach(light, K, &p) {
+                continue;
+            }
+            let next = add_light_deferred::<L, K>(light, &p, vis, &mut sums);
+            if let Some(h) = pending {
+                add_highlight::<L, K>(pre, &p, h, &mut sums);
+            }
+            pending = next;
+        }
+        if let Some(h) = pending {
+            add_highlight::<L, K>(pre, &p, h, &mut sums);
+        }
+    }
+    finish(pre, &p, albedo::<L, FULL>(s, at), &sums)
+}
+
+/// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),
+/// then the material, on `exec` (a [`crate::dispatch::Level`], or the lanes of
+/// `shade_lanes::<L>`). Up to [`CHUNK`] lights are prepared once; more are prepared a chunk at a
+/// time for blocks of [`BLOCK`] groups, whose state waits between chunks.
+pub(crate) fn run<E: Exec, S: Sink>(
+    exec: E,
+    scene: &Scene,
+    material: &Material,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    let pre = Prepared::new(scene, material);
+    // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
+    // kernel.)
+    if !COMPACT && scene.lights.len() <= CHUNK {
+        let mut plans = [LightPlan::OFF; CHUNK];
+        let count = prepare(&pre, scene.lights, &mut plans);
+        let plans = plans.get(..count).unwrap_or(&[]);
+        use crate::model::bits::{flags::*, key::*};
+        // One kind of light, no visibility, one exponent: a kernel with every test resolved.
+        let uniform = plans
+            .first()
+            .map(|p| p.key)
+            .filter(|&k0| plans.iter().all(|p| p.key == k0))
+            .filter(|_| s.visibility.is_none() && !pre.back_exponent);
+        let pre = &pre;
+        macro_rules! uniform {
+            ($($k:expr),*) => {
+                match uniform {
+                    $( Some(x) if x == $k => return exec.run(AllLights::<S, { FIXED | $k }> { pre, plans, s, n, sink }), )*
+                    _ => return exec.run(AllLights::<S, 0> { pre, plans, s, n, sink }),
+                }
+            };
+        }
+        specialized!(uniform);
+    }
+    exec.run(Blocked {
+        scene,
+        pre: &pre,
+        s,
+        n,
+        sink,
+    });
+}
+
+/// Any number of lights, each tested at run time (the general kernel): blocks of [`BLOCK`]
+/// lane groups, through the lights a chunk of [`CHUNK`] at a time.
+struct Blocked<'a, 'o, S> {
+    scene: &'a Scene<'a>,
+    pre: &'a Prepared,
+    s: &'a Surfaces<'a>,
+    n: usize,
+    sink: &'o mut S,
+}
+
+impl<S: Sink> Body for Blocked<'_, '_, S> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        blocked_body::<L, S>(self.scene, self.pre, self.s, self.n, self.sink);
+    }
+}
+
+/// The loop of [`Blocked`].
+#[inline(always)]
+fn blocked_body<L: Lane, S: Sink>(
+    scene: &Scene,
+    pre: &Prepared,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
+    let mut plans = [LightPlan::OFF; CHUNK];
+    let mut state = [(load::<L, false>(pre, s, n), Sums::<L>::zero()); BLOCK];
+    let mut at = 0;
+    while at < n {
+        let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
+        let block = state.get_mut(..groups).unwrap_or(&mut []);
+        for (g, st) in block.iter_mut().enumerate() {
+            *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
+        }
+        for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
+            let k = prepare(pre, chunk, &mut plans);
+            for (g, (p, sums)) in block.iter_mut().enumerate() {
+                let o = at + g * L::LANES;
+                for (i, light) in plans.iter().take(k).enumerate() {
+                    let vis = visibility::<L, false>(s, c * CHUNK + i, o);
+                    if vis.is_none() && beyond_reach(light, light.key, p) {
+                        continue;
+                    }
+                    light_kernel(pre, light, p, vis, sums);
+                }
+            }
+        }
+        for (g, (p, sums)) in block.iter().enumerate() {
+            let o = at + g * L::LANES;
+            let (primary, secondary) = finish(pre, p, albedo::<L, false>(s, o), sums);
+            sink.put::<L, false>(o, primary, secondary);
+        }
+        at += groups * L::LANES;
+    }
+}

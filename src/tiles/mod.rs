@@ -1,0 +1,163 @@
+//! Tiled shading: many local lights over an image of surface points (a deferred renderer's
+//! G-buffer), each tile shaded with only the lights that can reach it.
+//!
+//! ```
+//! use phong::glam::Vec3;
+//! use phong::batch::{self, Surfaces};
+//! use phong::{Attenuation, Light, Material, Scene, Viewer, tiles};
+//!
+//! // A 40 × 3 image of points on the plane z = 0, facing +z, and two small lights far apart.
+//! let (w, h) = (40, 3);
+//! let x: Vec<f32> = (0..w * h).map(|i| (i % w) as f32 * 0.25).collect();
+//! let y: Vec<f32> = (0..w * h).map(|i| (i / w) as f32 * 0.25).collect();
+//! let (zero, one) = (vec![0.0; w * h], vec![1.0; w * h]);
+//! let surfaces = Surfaces::new([&x, &y, &zero], [&zero, &zero, &one]);
+//! let lights = [
+//!     Light::point(Vec3::new(0.5, 0.25, 0.5), Vec3::ONE, Attenuation::windowed(1.0)?),
+//!     Light::point(Vec3::new(9.0, 0.25, 0.5), Vec3::ONE, Attenuation::windowed(1.0)?),
+//! ];
+//! let scene = Scene::new(&lights, Viewer::Local(Vec3::new(5.0, 0.5, 10.0)));
+//! let m = Material::from_coefficients(Vec3::ONE, 0.1, 0.8, 0.3, 16.0);
+//! let mut tiled = [vec![0.0; w * h], vec![0.0; w * h], vec![0.0; w * h]];
+//! tiles::shade(&scene, &m, &surfaces, w, tiled.each_mut().map(|c| &mut c[..]))?;
+//! // The same as every light at every point (here bit for bit: one pass per tile).
+//! let mut all = [vec![0.0; w * h], vec![0.0; w * h], vec![0.0; w * h]];
+//! batch::shade(&scene, &m, &surfaces, all.each_mut().map(|c| &mut c[..]))?;
+//! assert_eq!(tiled, all);
+//! // A length that is not whole rows is an error, and nothing is written.
+//! assert!(tiles::shade(&scene, &m, &surfaces, 7, tiled.each_mut().map(|c| &mut c[..])).is_err());
+//! # Ok::<(), phong::Error>(())
+//! ```
+//!
+//! # The algorithm
+//! The image is cut into tiles of [`TILE_WIDTH`] × [`TILE_HEIGHT`] points (clipped at the right
+//! and bottom edges). For each tile:
+//!
+//! 1. its points are copied into contiguous buffers on the stack, and bounded by the box
+//!    `[min p, max p]` of their positions;
+//! 2. every light whose [`crate::cull::reach`] sphere misses that box ([`crate::cull::sphere_intersects_box`])
+//!    is skipped, and so is a spot light whose cone misses it (a conservative test of the
+//!    box's bounding sphere against the cone, with a margin for rounding; outside its cone a
+//!    spot's every term is exactly zero), whatever its attenuation; other lights of unbounded
+//!    reach ([`Reach::Everywhere`](crate::cull::Reach::Everywhere): directional, or polynomial or no attenuation) are kept.
+//!    The survivors go, in scene order, into a list of [`MAX_TILE_LIGHTS`] lights on the stack;
+//! 3. the tile is shaded by [`batch::shade`]'s kernels with the survivors. A tile with more
+//!    survivors than the list holds is shaded in several passes of up to [`MAX_TILE_LIGHTS`]
+//!    lights (up to 8 when `visibility` is given, whose slices are copied too); the first pass
+//!    adds the emission and the global ambient term, the others only their lights' terms, and
+//!    the passes' results are added.
+//!
+//! A tile keeps **every** light if any of its points has a non-finite position or normal, or
+//! a normal longer than `√1.01` (outside the domain where a skipped light is exactly zero in
+//! [`batch::shade`] too: there, a far light's `0 · pow(...)` can be `0 · ∞`), so such a point
+//! gets what [`batch::shade`] gives it (NaN, where that is NaN).
+//!
+//! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
+//! the stack; more lights are tested one by one), and tested against a tile's box a lane group
+//! at a time, with the operations of [`crate::cull::sphere_intersects_box`] (so the same answers).
+//! Nothing is allocated: about 35 KiB of buffers live on the stack of the call (the point
+//! buffers, the light list and the reach spheres).
+//!
+//! # Accuracy against `batch::shade`
+//! Culling is exact: a skipped light adds exactly zero to [`batch::shade`]'s sums at every
+//! point of the tile ([`crate::cull`]), and the survivors are summed in scene order. So:
+//!
+//! - where a tile's survivors fit one pass, each output is **bit-identical** to
+//!   [`batch::shade`]'s (a zero's sign aside);
+//! - a tile shaded in `p > 1` passes has the same terms (each light's, bit for bit), summed
+//!   in the same order but restarted at each pass, each pass's sums times the material, and
+//!   the passes added: it differs from [`batch::shade`] by the rounding of those sums and
+//!   products only, at most `(2k + 3p) · 2⁻²⁴ · S` per channel (the worst case of the two
+//!   summations of `k` survivors, plus the material products and the additions of the
+//!   passes), `S` the sum of the magnitudes of the terms. In practice a few ulps of `S`.
+//!
+//! So [`shade`] is within [`batch::shade`]'s bound of [`crate::shade_point`]
+//! (`2⁻¹⁶ · S + 2⁻³² · C`, see [`batch`]), plus `(2k + 3p) · 2⁻²⁴ · S` in multi-pass tiles.
+//! `tests/tiles.rs` checks both statements over random scenes, depths, lights straddling tile
+//! edges and the near plane, and image sizes from 1 × 1 up (bit-identity where every tile takes
+//! one pass, the bound with `k` the number of lights and `p` its passes otherwise).
+//!
+//! Per-point specular data ([`Surfaces::specular_amount`], [`Surfaces::specular_power`]) is
+//! copied with the tile and shaded as [`batch::shade`] shades it.
+
+#[cfg(feature = "rayon")]
+mod par;
+mod tile;
+
+#[cfg(feature = "rayon")]
+pub use par::par_shade;
+
+use crate::batch::{self, Surfaces};
+use crate::cull::LightCull;
+use crate::lanes::dispatch::Level;
+use crate::types::checks::{OUT, check_out};
+use crate::types::{Error, Material, Scene};
+use tile::{Buffers, Image};
+
+/// The width of a tile, in points: tiles are `TILE_WIDTH × TILE_HEIGHT` = `32 × 4`. Of the
+/// shapes measured on `examples/deferred.rs`'s frame (1024 lights; `BENCHMARKS.md`), from
+/// `16 × 16` (ISPC's) and `32 × 32` down to `64 × 2` and `16 × 4`, it was the fastest: small
+/// enough that few lights reach a tile's box (21 per point against 23.5 for `16 × 16`), large
+/// enough (128 points, 8 groups of 16 lanes) to amortize the per-tile culling and preparation;
+/// and wide and short, so each tile reads few rows of the image.
+pub const TILE_WIDTH: usize = 32;
+/// The height of a tile, in points (see [`TILE_WIDTH`]).
+pub const TILE_HEIGHT: usize = 4;
+
+/// The lights one pass over a tile takes: the length of the per-tile light list on the stack.
+pub const MAX_TILE_LIGHTS: usize = 64;
+
+/// The lights one pass takes when `visibility` is given (their slices are copied per tile).
+const VIS_LIGHTS: usize = 8;
+
+/// Shades an image of surface points: `surfaces` holds `width × height` points in row-major
+/// order (point `(x, y)` at index `y · width + x`, `height = len / width`), and `out` gets
+/// [`batch::shade`]'s result (linear RGB) for each, within the bound of the [module
+/// docs](self), from only the lights that can reach each tile.
+///
+/// # Errors
+/// Before anything is written: every error of [`batch::shade`] (scene, material, slice
+/// lengths, visibility), then [`Error::ZeroWidth`] for `width == 0` and
+/// [`Error::NotRectangular`] for a length that is not a multiple of `width`.
+pub fn shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let mut out = out;
+    let height = check(scene, material, surfaces, width, &out)?;
+    let cull = LightCull::new(scene.lights);
+    let level = Level::detect_or_baseline();
+    let image = Image::new(level, scene, material, surfaces, width, &cull);
+    image.band(0, height, &mut out, &mut Buffers::new());
+    Ok(())
+}
+
+/// The checks of [`shade`] and `par_shade`: returns the height.
+fn check(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: &[&mut [f32]; 3],
+) -> Result<usize, Error> {
+    let n = batch::check(scene, material, surfaces)?;
+    check_out(out, OUT, n)?;
+    let height = n.checked_div(width).ok_or(Error::ZeroWidth)?;
+    if height.saturating_mul(width) != n {
+        return Err(Error::NotRectangular { len: n, width });
+    }
+    Ok(height)
+}
+
+#[cfg(test)]
+mod tests {
+    /// The stack the module docs state: about 35 KiB of buffers.
+    #[test]
+    fn the_buffers_are_about_35_kib() {
+        let bytes = size_of::<super::Buffers>() + size_of::<super::LightCull>();
+        assert!((32 * 1024..=38 * 1024).contains(&bytes), "{bytes} B");
+    }
+}

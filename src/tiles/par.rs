@@ -1,0 +1,44 @@
+//! [`par_shade`]: an image's rows of tiles across threads (feature `rayon`).
+
+use super::tile::{Buffers, Image};
+use super::{TILE_HEIGHT, check};
+use crate::batch::Surfaces;
+use crate::cull::LightCull;
+use crate::lanes::dispatch::Level;
+use crate::types::{Error, Material, Scene};
+
+/// [`shade`](super::shade) across threads (feature `rayon`): bands of [`TILE_HEIGHT`](super::TILE_HEIGHT) rows (one row of tiles) shaded in
+/// parallel on rayon's global pool, each with its own buffers. The same tiles, lights and
+/// passes as [`shade`](super::shade), so the same results, bit for bit.
+///
+/// # Errors
+/// As [`shade`](super::shade), before any thread starts.
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
+pub fn par_shade(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let height = check(scene, material, surfaces, width, &out)?;
+    if height == 0 {
+        return Ok(());
+    }
+    let band_len = width * TILE_HEIGHT;
+    let cull = std::boxed::Box::new(LightCull::new(scene.lights));
+    let level = Level::detect_or_baseline();
+    let image = Image::new(level, scene, material, surfaces, width, &cull);
+    let [r, g, bl] = out;
+    r.par_chunks_mut(band_len)
+        .zip(g.par_chunks_mut(band_len))
+        .zip(bl.par_chunks_mut(band_len))
+        .enumerate()
+        .for_each(|(i, ((r, g), bl))| {
+            let rows = r.len() / width;
+            let mut b = std::boxed::Box::new(Buffers::new());
+            image.band(i * TILE_HEIGHT, rows, &mut [r, g, bl], &mut b);
+        });
+    Ok(())
+}

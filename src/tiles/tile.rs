@@ -1,0 +1,252 @@
+//! One tile of an image: its points gathered into stack buffers ([`Buffers`]), its box culled
+//! against the lights ([`crate::cull`]), shaded in passes through [`crate::batch`]'s kernels,
+//! and its results scattered back.
+
+use glam::Vec3;
+
+use super::{MAX_TILE_LIGHTS, TILE_HEIGHT, TILE_WIDTH, VIS_LIGHTS};
+use crate::batch::{self, Surfaces};
+use crate::cull::{self, LightCull};
+use crate::lanes::dispatch::Level;
+use crate::types::{Light, Material, Scene};
+
+/// The points of a tile.
+const POINTS: usize = TILE_WIDTH * TILE_HEIGHT;
+
+/// One column of a tile.
+type Col = [f32; POINTS];
+
+/// The per-call buffers: a tile's points, its light list, its results.
+pub(super) struct Buffers {
+    position: [Col; 3],
+    normal: [Col; 3],
+    albedo: [Col; 3],
+    /// Per-point specular amount and power.
+    specular: [Col; 2],
+    visibility: [Col; VIS_LIGHTS],
+    out: [Col; 3],
+    pass: [Col; 3],
+    lights: [Light; MAX_TILE_LIGHTS],
+    index: [usize; MAX_TILE_LIGHTS],
+}
+
+impl Buffers {
+    pub(super) fn new() -> Self {
+        const Z: Col = [0.0; POINTS];
+        Buffers {
+            position: [Z; 3],
+            normal: [Z; 3],
+            albedo: [Z; 3],
+            specular: [Z; 2],
+            visibility: [Z; VIS_LIGHTS],
+            out: [Z; 3],
+            pass: [Z; 3],
+            lights: [Light::directional(Vec3::Z, Vec3::ZERO); MAX_TILE_LIGHTS],
+            index: [0; MAX_TILE_LIGHTS],
+        }
+    }
+}
+
+/// An image being shaded: the call's checked inputs, the level its kernels run at and the
+/// lights' cull, shared by every tile.
+pub(super) struct Image<'a> {
+    level: Level,
+    scene: &'a Scene<'a>,
+    material: &'a Material,
+    surfaces: &'a Surfaces<'a>,
+    width: usize,
+    cull: &'a LightCull<'a>,
+}
+
+impl<'a> Image<'a> {
+    /// The image of `width × len / width` points `surfaces` (checked), shaded at `level`.
+    pub(super) fn new(
+        level: Level,
+        scene: &'a Scene<'a>,
+        material: &'a Material,
+        surfaces: &'a Surfaces<'a>,
+        width: usize,
+        cull: &'a LightCull<'a>,
+    ) -> Self {
+        Image {
+            level,
+            scene,
+            material,
+            surfaces,
+            width,
+            cull,
+        }
+    }
+
+    /// Rows `y0..y0 + rows` of the image, tile by tile. `out` holds those rows only (its index
+    /// 0 is point `y0 · width`).
+    pub(super) fn band(&self, y0: usize, rows: usize, out: &mut [&mut [f32]; 3], b: &mut Buffers) {
+        let mut ty = 0;
+        while ty < rows {
+            let th = (rows - ty).min(TILE_HEIGHT);
+            let mut tx = 0;
+            while tx < self.width {
+                let tw = (self.width - tx).min(TILE_WIDTH);
+                let tile = Rect {
+                    x: tx,
+                    y: y0 + ty,
+                    w: tw,
+                    h: th,
+                };
+                self.tile(tile, ty, out, b);
+                tx += tw;
+            }
+            ty += th;
+        }
+    }
+
+    /// Shades one tile: gather, bound, cull, shade in passes, scatter. `ty` is the tile's
+    /// first row within `out`.
+    fn tile(&self, t: Rect, ty: usize, out: &mut [&mut [f32]; 3], b: &mut Buffers) {
+        let (s, width) = (self.surfaces, self.width);
+        let n = t.w * t.h;
+        for (d, src) in b.position.iter_mut().zip(s.position) {
+            gather(d, src, width, t);
+        }
+        for (d, src) in b.normal.iter_mut().zip(s.normal) {
+            gather(d, src, width, t);
+        }
+        if let Some(a) = s.albedo {
+            for (d, src) in b.albedo.iter_mut().zip(a) {
+                gather(d, src, width, t);
+            }
+        }
+        let [amount, power] = &mut b.specular;
+        if let Some(a) = s.specular_amount {
+            gather(amount, a, width, t);
+        }
+        if let Some(p) = s.specular_power {
+            gather(power, p, width, t);
+        }
+        let bounds = cull::tile_box(cut(&b.position, n), cut(&b.normal, n), n);
+        let cap = if s.visibility.is_some() {
+            VIS_LIGHTS
+        } else {
+            MAX_TILE_LIGHTS
+        };
+        // The survivors, in scene order, a pass whenever the list is full.
+        let mut k = 0;
+        let mut first = true;
+        for i in self.cull.survivors(bounds) {
+            if let (Some(l), Some(x), Some(light)) = (
+                b.lights.get_mut(k),
+                b.index.get_mut(k),
+                self.scene.lights.get(i),
+            ) {
+                *l = *light;
+                *x = i;
+                k += 1;
+            }
+            if k >= cap {
+                self.pass(t, n, k, first, b);
+                first = false;
+                k = 0;
+            }
+        }
+        if k > 0 || first {
+            self.pass(t, n, k, first, b);
+        }
+        let y0 = t.y - ty;
+        for (d, src) in out.iter_mut().zip(&b.out) {
+            scatter(d, src, width, t, y0);
+        }
+    }
+
+    /// One pass over the tile's `n` gathered points with the first `k` lights of the list: into
+    /// `b.out` for the `first` pass (with the emission and the global ambient), added to it for
+    /// the others (their lights' terms only).
+    fn pass(&self, t: Rect, n: usize, k: usize, first: bool, b: &mut Buffers) {
+        let (scene, material, s) = (self.scene, self.material, self.surfaces);
+        let lights = b.lights.get(..k).unwrap_or(&[]);
+        // Visibility: the pass's lights' slices, gathered for the tile.
+        let mut vis: [&[f32]; VIS_LIGHTS] = [&[]; VIS_LIGHTS];
+        if let Some(v) = s.visibility {
+            for (d, &i) in b.visibility.iter_mut().zip(b.index.get(..k).unwrap_or(&[])) {
+                gather(d, v.get(i).copied().unwrap_or(&[]), self.width, t);
+            }
+            for (r, c) in vis.iter_mut().zip(&b.visibility) {
+                *r = c.get(..n).unwrap_or(&[]);
+            }
+        }
+        let [amount, power] = &b.specular;
+        let tile = Surfaces {
+            albedo: s.albedo.map(|_| cut(&b.albedo, n)),
+            visibility: s.visibility.map(|_| vis.get(..k).unwrap_or(&[])),
+            specular_amount: s.specular_amount.map(|_| amount.get(..n).unwrap_or(&[])),
+            specular_power: s.specular_power.map(|_| power.get(..n).unwrap_or(&[])),
+            ..Surfaces::new(cut(&b.position, n), cut(&b.normal, n))
+        };
+        if first {
+            let scene = Scene { lights, ..*scene };
+            let o = b.out.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+            batch::shade_checked(self.level, &scene, material, &tile, n, o);
+        } else {
+            // The lights' terms only: no emission, no global ambient (the first pass has them).
+            let dark = |m: &Material| Material {
+                emissive: Vec3::ZERO,
+                ..*m
+            };
+            let scene = Scene {
+                lights,
+                ambient: Vec3::ZERO,
+                back: scene.back.as_ref().map(dark),
+                ..*scene
+            };
+            let p = b.pass.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+            batch::shade_checked(self.level, &scene, &dark(material), &tile, n, p);
+            for (o, p) in b.out.iter_mut().zip(&b.pass) {
+                for (o, p) in o.iter_mut().zip(p).take(n) {
+                    *o += *p;
+                }
+            }
+        }
+    }
+}
+
+/// A tile: its first column and row, width and height.
+#[derive(Clone, Copy)]
+struct Rect {
+    x: usize,
+    y: usize,
+    w: usize,
+    h: usize,
+}
+
+/// Copies the tile's points of `src` (the whole image) into `dst` (row after row).
+fn gather(dst: &mut [f32], src: &[f32], width: usize, t: Rect) {
+    for r in 0..t.h {
+        let from = (t.y + r) * width + t.x;
+        let row = src.get(from..from + t.w).unwrap_or(&[]);
+        let to = dst.get_mut(r * t.w..).unwrap_or(&mut []);
+        for (d, s) in to.iter_mut().zip(row) {
+            *d = *s;
+        }
+    }
+}
+
+/// Copies the tile's results `src` (row after row) into `dst`, whose row 0 is image row `y0`.
+fn scatter(dst: &mut [f32], src: &[f32], width: usize, t: Rect, y0: usize) {
+    for r in 0..t.h {
+        let to = (t.y - y0 + r) * width + t.x;
+        let row = dst.get_mut(to..to + t.w).unwrap_or(&mut []);
+        let from = src.get(r * t.w..).unwrap_or(&[]);
+        for (d, s) in row.iter_mut().zip(from) {
+            *d = *s;
+        }
+    }
+}
+
+/// The first `n` points of three columns.
+fn cut(c: &[Col; 3], n: usize) -> [&[f32]; 3] {
+    let [x, y, z] = c;
+    [
+        x.get(..n).unwrap_or(&[]),
+        y.get(..n).unwrap_or(&[]),
+        z.get(..n).unwrap_or(&[]),
+    ]
+}
