@@ -480,4 +480,48 @@ mod tests {
             }
         }
     }
+
+    /// The survivors of a box are the lights that meet it by the scalar tests (the reach
+    /// sphere, then the cone), in scene order, also past the cache of [`CACHED`] lights; and
+    /// without a box, every light.
+    #[test]
+    fn the_survivors_are_the_lights_the_scalar_tests_keep() {
+        let mut state = 0x5eed_0f_c0_11_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
+        };
+        let mut lights = [Light::directional(Vec3::Z, Vec3::ONE); CACHED + 77];
+        for (i, l) in lights.iter_mut().enumerate() {
+            let c = Vec3::new(next(), next(), next());
+            let r = (next() + 4.0) * 0.2 + 0.01;
+            *l = match i % 5 {
+                0 => Light::directional(c, Vec3::ONE),
+                1 => Light::point(c, Vec3::ONE, Attenuation::NONE),
+                _ => Light::point(c, Vec3::ONE, Attenuation::windowed(r).unwrap()),
+            };
+            if i % 3 == 0 {
+                let spot = crate::Spot::from_degrees(Vec3::new(next(), next(), -4.5), 30.0, 1.0);
+                *l = l.with_spot(spot.unwrap());
+            }
+        }
+        let cull = LightCull::new(&lights);
+        let all: std::vec::Vec<usize> = cull.survivors(None).collect();
+        assert_eq!(all, (0..lights.len()).collect::<std::vec::Vec<_>>());
+        let mut kept = 0;
+        for _ in 0..200 {
+            let lo = Vec3::new(next(), next(), next());
+            let hi = lo + Vec3::new(next(), next(), next()).abs() * 0.3;
+            let got: std::vec::Vec<usize> = cull.survivors(Some((lo, hi))).collect();
+            let want: std::vec::Vec<usize> = (0..lights.len())
+                .filter(|&i| keep(&lights[i], Some((lo, hi))) && cone_meets(&lights[i], lo, hi))
+                .collect();
+            assert_eq!(got, want, "box {lo} {hi}");
+            kept += got.len();
+        }
+        // The boxes neither keep every light nor none.
+        assert!(kept > 200 && kept < 200 * lights.len() / 2, "{kept}");
+    }
 }
