@@ -1,18 +1,17 @@
 //! Replays the committed fuzz corpus through the fuzz targets' own checks, on stable and without
 //! libFuzzer: every file of `fuzz/corpus/<target>/` is decoded and checked exactly as
-//! `cargo +nightly fuzz run <target>` does (`fuzz/checks.rs`), so an input that once broke a
-//! property keeps being checked by plain `cargo test`.
+//! `cargo +nightly fuzz run <target>` does (`fuzz/checks/<target>.rs`), so an input that once
+//! broke a property keeps being checked by plain `cargo test`. The targets are the checks'
+//! own list (`checks::TARGETS`): a new one is replayed here without a change to this file.
 //!
 //! Inputs that once found a bug are kept in the corpus under a name that says what it was
 //! (`fuzz/corpus/batch_shade/blinn-opposite-nan`, ...).
 
-#[path = "../fuzz/checks.rs"]
+#[path = "../fuzz/checks/mod.rs"]
 mod checks;
 
 use std::panic;
 use std::path::{Path, PathBuf};
-
-const TARGETS: [&str; 3] = ["batch_shade", "normal_matrix", "attenuation"];
 
 /// The files of `dir`, sorted, without dotfiles (libFuzzer's temporary files).
 fn files(dir: &Path) -> Vec<PathBuf> {
@@ -49,35 +48,43 @@ fn replay(root: &str, target: &str) -> (usize, Vec<String>) {
     (files.len(), failed)
 }
 
-fn corpus(target: &str) {
-    let (ran, failed) = replay("fuzz/corpus", target);
-    assert!(ran > 0, "no corpus files for {target}");
-    assert!(
-        failed.is_empty(),
-        "{target}: failing corpus files: {failed:#?}"
-    );
-    println!("{target}: {ran} corpus files pass");
+/// Every target's corpus passes its checks (all targets run, then every failure is reported).
+#[test]
+fn every_target_replays_its_corpus() {
+    let mut problems = Vec::new();
+    for (target, _) in checks::TARGETS {
+        let (ran, failed) = replay("fuzz/corpus", target);
+        if ran == 0 {
+            problems.push(format!("no corpus files for {target}"));
+        } else if failed.is_empty() {
+            println!("{target}: {ran} corpus files pass");
+        } else {
+            problems.push(format!("{target}: failing corpus files: {failed:#?}"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
+/// Every corpus directory belongs to a target (a renamed target leaves none behind unchecked).
 #[test]
-fn batch_shade_corpus() {
-    corpus("batch_shade");
-}
-
-#[test]
-fn normal_matrix_corpus() {
-    corpus("normal_matrix");
-}
-
-#[test]
-fn attenuation_corpus() {
-    corpus("attenuation");
+fn every_corpus_has_a_target() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus");
+    for dir in std::fs::read_dir(&root).expect("fuzz/corpus") {
+        let path = dir.expect("an entry").path();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if path.is_dir() && !name.starts_with('.') {
+            assert!(
+                checks::TARGETS.iter().any(|(t, _)| *t == name),
+                "fuzz/corpus/{name} has no target in fuzz/checks/mod.rs"
+            );
+        }
+    }
 }
 
 /// The `empty` seed of each target decodes (all bytes zero) to a valid, in-domain input.
 #[test]
 fn empty_input_is_checked() {
-    for target in TARGETS {
+    for (target, _) in checks::TARGETS {
         checks::run(target, &[]);
     }
 }

@@ -1,8 +1,8 @@
-//! Fuzz target `attenuation`: the properties are in `fuzz/checks.rs` (`checks::attenuation`), shared with
+//! Fuzz target `attenuation`: its properties are in `fuzz/checks/attenuation.rs`, shared with
 //! `tests/fuzz_corpus.rs`, which replays the committed corpus under plain `cargo test`.
 #![no_main]
 
-#[path = "../checks.rs"]
+#[path = "../checks/mod.rs"]
 mod checks;
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::attenuation(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::attenuation::check(data));

@@ -1,8 +1,8 @@
-//! Fuzz target `batch_shade`: the properties are in `fuzz/checks.rs` (`checks::batch_shade`), shared with
+//! Fuzz target `batch_shade`: its properties are in `fuzz/checks/batch_shade.rs`, shared with
 //! `tests/fuzz_corpus.rs`, which replays the committed corpus under plain `cargo test`.
 #![no_main]
 
-#[path = "../checks.rs"]
+#[path = "../checks/mod.rs"]
 mod checks;
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::batch_shade(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::batch_shade::check(data));

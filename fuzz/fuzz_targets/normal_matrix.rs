@@ -1,8 +1,8 @@
-//! Fuzz target `normal_matrix`: the properties are in `fuzz/checks.rs` (`checks::normal_matrix`), shared with
+//! Fuzz target `normal_matrix`: its properties are in `fuzz/checks/normal_matrix.rs`, shared with
 //! `tests/fuzz_corpus.rs`, which replays the committed corpus under plain `cargo test`.
 #![no_main]
 
-#[path = "../checks.rs"]
+#[path = "../checks/mod.rs"]
 mod checks;
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::normal_matrix(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::normal_matrix::check(data));

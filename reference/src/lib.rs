@@ -1,5 +1,5 @@
 //! The `f64` reference model of `phong`, the one its tests (`tests/common`), its accuracy
-//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks.rs`) compare against, as
+//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks/`) compare against, as
 //! `libm-test` is `libm`'s: the shading equation transcribed plainly from its sources,
 //! independent of the crate's code, evaluated in `f64` from the same `f32` inputs.
 //!
@@ -26,12 +26,35 @@
 
 //!
 //! [`tolerance`] names every bound the checks enforce, next to the documented statement it
-//! enforces.
+//! enforces. [`fixtures`] holds what the tests, benches, examples and fuzz checks share besides
+//! the model: inputs (the reference workload, the G-buffer scene, a deterministic generator),
+//! built with the crate's own types, and small helpers; the model itself uses none of it.
 
 #![allow(clippy::needless_range_loop, clippy::should_implement_trait)]
 
 use phong::glam::{DVec3, Vec3};
 use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
+
+pub mod fixtures;
+
+/// The range table `Attenuation::for_range` documents and reproduces exactly, `[range, c2, c3]`
+/// per row (`c1 = 1`): the published table (Ogre3D wiki, "Point Light Attenuation", reproduced by
+/// learnopengl.com), copied here independently of the crate's own copy, so that a mistyped entry
+/// in either shows.
+pub const RANGE_TABLE: [[f32; 3]; 12] = [
+    [7.0, 0.7, 1.8],
+    [13.0, 0.35, 0.44],
+    [20.0, 0.22, 0.20],
+    [32.0, 0.14, 0.07],
+    [50.0, 0.09, 0.032],
+    [65.0, 0.07, 0.017],
+    [100.0, 0.045, 0.0075],
+    [160.0, 0.027, 0.0028],
+    [200.0, 0.022, 0.0019],
+    [325.0, 0.014, 0.0007],
+    [600.0, 0.007, 0.0002],
+    [3250.0, 0.0014, 0.000007],
+];
 
 /// `2⁻¹²⁰`: a squared distance at most this is "at the point" (`phong`'s conventions).
 const NEAR2: f64 = 7.523_163_845_262_64e-37;

@@ -1,0 +1,51 @@
+//! The properties the fuzz targets check, shared by `fuzz/fuzz_targets/*.rs` (libFuzzer) and by
+//! `tests/fuzz_corpus.rs` (plain `cargo test`, replaying `fuzz/corpus/*/`), so that an input
+//! that once broke a property stays in the corpus and keeps being checked on stable.
+//!
+//! One module per target ([`batch_shade`], [`normal_matrix`], [`attenuation`]), each with a
+//! `check(data)` entry point that decodes arbitrary bytes with the readers of [`read`] into
+//! parameters of every kind, valid and invalid, and panics if a property fails; each module's
+//! docs say which properties, and for which inputs.
+//!
+//! A new target is a new module here, its line in [`TARGETS`], and (outside this folder) its
+//! `fuzz_targets/<name>.rs`, its `[[bin]]` in `fuzz/Cargo.toml` and its seed corpus
+//! `fuzz/corpus/<name>/`, which `tests/fuzz_corpus.rs` then replays.
+
+#![allow(
+    dead_code,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::type_complexity
+)]
+
+pub mod attenuation;
+pub mod batch_shade;
+pub mod normal_matrix;
+pub mod read;
+
+use phong::glam::Vec3;
+
+/// Every target: its name (the corpus directory's and the fuzz binary's) and its check.
+pub const TARGETS: &[(&str, fn(&[u8]))] = &[
+    ("batch_shade", batch_shade::check),
+    ("normal_matrix", normal_matrix::check),
+    ("attenuation", attenuation::check),
+];
+
+/// Runs the check named by a corpus directory (one of [`TARGETS`]).
+pub fn run(target: &str, data: &[u8]) {
+    match TARGETS.iter().find(|(name, _)| *name == target) {
+        Some((_, check)) => check(data),
+        None => panic!("unknown fuzz target {target}"),
+    }
+}
+
+/// The same `f32`, bit for bit (any NaN equals any NaN).
+pub fn same(a: f32, b: f32) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+/// [`same`] for every component.
+pub fn same3(a: Vec3, b: Vec3) -> bool {
+    (0..3).all(|c| same(a[c], b[c]))
+}
