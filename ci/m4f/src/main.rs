@@ -117,6 +117,8 @@ fn workload_points() -> [[[f32; N]; 3]; 3] {
     out
 }
 
+/// Calibrates SysTick against `asm::delay`, then prints the instruction table of the reference
+/// workload.
 fn timing(out: &mut Out, syst: &mut SYST) -> fmt::Result {
     syst.set_clock_source(SystClkSource::Core);
     syst.set_reload(RELOAD);
@@ -165,39 +167,38 @@ fn timing(out: &mut Out, syst: &mut SYST) -> fmt::Result {
         let m = material(shininess);
         // Warm up once (nothing is cached in QEMU, but keep the two measurements alike).
         batch::shade(&scene, &m, &surf, [&mut r, &mut g, &mut b]).map_err(|_| fmt::Error)?;
-        let t = ticks(|| {
-            let res = batch::shade(
-                black_box(&scene),
-                black_box(&m),
-                black_box(&surf),
-                [&mut r, &mut g, &mut b],
-            );
-            black_box(res).ok();
-        });
-        let insn = f64::from(t) * per_tick;
-        writeln!(
-            out,
-            "# | batch::shade | {shininess} | {:.0} | {:.0} |",
-            insn / N as f64,
-            insn / lane_lights
-        )?;
-        let t = ticks(|| {
-            let res = batch::shade_lanes::<f32>(
-                black_box(&scene),
-                black_box(&m),
-                black_box(&surf),
-                [&mut r, &mut g, &mut b],
-            );
-            black_box(res).ok();
-        });
-        let insn = f64::from(t) * per_tick;
-        writeln!(
-            out,
-            "# | batch::shade_lanes::<f32> | {shininess} | {:.0} | {:.0} |",
-            insn / N as f64,
-            insn / lane_lights
-        )?;
-        let t = ticks(|| {
+        // A row of the table: the instructions `$f` executes, per point and per lane-light.
+        // (Macros, not functions: the code the firmware runs between two measurements stays
+        // what it was, so the SysTick phase, and the figures, do too.)
+        macro_rules! row {
+            ($name:expr, $f:expr) => {
+                let insn = f64::from(ticks($f)) * per_tick;
+                writeln!(
+                    out,
+                    concat!("# | ", $name, " | {} | {:.0} | {:.0} |"),
+                    shininess,
+                    insn / N as f64,
+                    insn / lane_lights
+                )?;
+            };
+        }
+        // A batch entry point on the workload.
+        macro_rules! batch_row {
+            ($entry:path) => {
+                row!(stringify!($entry), || {
+                    let res = $entry(
+                        black_box(&scene),
+                        black_box(&m),
+                        black_box(&surf),
+                        [&mut r, &mut g, &mut b],
+                    );
+                    black_box(res).ok();
+                });
+            };
+        }
+        batch_row!(batch::shade);
+        batch_row!(batch::shade_lanes::<f32>);
+        row!("shade_point", || {
             for i in 0..N {
                 let pos = Vec3::new(p[0][i], p[1][i], p[2][i]);
                 let nn = Vec3::new(n[0][i], n[1][i], n[2][i]);
@@ -205,13 +206,6 @@ fn timing(out: &mut Out, syst: &mut SYST) -> fmt::Result {
                 black_box(phong::shade_point(black_box(&scene), &m, pos, nn, alb));
             }
         });
-        let insn = f64::from(t) * per_tick;
-        writeln!(
-            out,
-            "# | shade_point | {shininess} | {:.0} | {:.0} |",
-            insn / N as f64,
-            insn / lane_lights
-        )?;
     }
     Ok(())
 }
