@@ -5,167 +5,65 @@
 //! `Throughput::Elements` counts lane-lights: points × lights. Every kernel of a group runs in
 //! the same process on the same data, so the ratios between them are what to read.
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+};
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
 use phong::dispatch::{Isa, Level};
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Attenuation, Lane, Light, Material, NormalMatrix, Scene, Viewer};
+use phong_reference::fixtures::workload::{
+    self, AMBIENT, C, EMISSIVE, EYE, K, LIGHTS, Points, lights, material,
+};
+use phong_reference::fixtures::{lane_name, soa};
 use std::hint::black_box;
 
-/// A small deterministic generator (xorshift64*), so every run shades the same points.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32) / (1u64 << 24) as f32
-    }
-    fn signed(&mut self) -> f32 {
-        2.0 * self.next() - 1.0
-    }
-}
-
-/// The workload's points, structure of arrays.
-struct Points {
-    p: [Vec<f32>; 3],
-    n: [Vec<f32>; 3],
-    c: [Vec<f32>; 3],
-}
-
-impl Points {
-    fn new(count: usize) -> Self {
-        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
-        let mut p = [vec![], vec![], vec![]];
-        let mut n = [vec![], vec![], vec![]];
-        let mut c = [vec![], vec![], vec![]];
-        for _ in 0..count {
-            for a in &mut p {
-                a.push(r.signed());
-            }
-            // Uniform unit normals by rejection from the cube.
-            let v = loop {
-                let v = Vec3::new(r.signed(), r.signed(), r.signed());
-                if (0.01..=1.0).contains(&v.length_squared()) {
-                    break v.normalize();
-                }
-            };
-            n[0].push(v.x);
-            n[1].push(v.y);
-            n[2].push(v.z);
-            for a in &mut c {
-                a.push(r.next());
-            }
-        }
-        Points { p, n, c }
-    }
-
-    /// The same points as an array of structs, for the glam baselines.
-    fn aos(&self) -> Vec<Aos> {
-        let at = |a: &[Vec<f32>; 3], i: usize| Vec3::new(a[0][i], a[1][i], a[2][i]);
-        (0..self.p[0].len())
-            .map(|i| Aos {
-                p: at(&self.p, i),
-                n: at(&self.n, i),
-                c: at(&self.c, i),
-            })
-            .collect()
-    }
-
-    fn surfaces(&self) -> Surfaces<'_> {
-        fn s(a: &[Vec<f32>; 3]) -> [&[f32]; 3] {
-            [a[0].as_slice(), a[1].as_slice(), a[2].as_slice()]
-        }
-        Surfaces {
-            albedo: Some(s(&self.c)),
-            ..Surfaces::new(s(&self.p), s(&self.n))
-        }
-    }
-}
-
-const EYE: Vec3 = Vec3::new(0.0, 0.0, 5.0);
-const LIGHTS: [(Vec3, Vec3); 4] = [
-    (Vec3::new(2.0, 2.0, 2.0), Vec3::new(1.0, 1.0, 1.0)),
-    (Vec3::new(-2.0, 1.0, 3.0), Vec3::new(1.0, 0.6, 0.3)),
-    (Vec3::new(0.0, -3.0, 1.0), Vec3::new(0.3, 0.5, 1.0)),
-    (Vec3::new(1.0, 0.0, -2.5), Vec3::new(0.8, 0.8, 0.2)),
-];
-const C: (f32, f32, f32) = (1.0, 0.09, 0.032);
-const K: (f32, f32, f32) = (0.1, 0.7, 0.5);
-
-fn lights() -> Vec<Light> {
-    let att = Attenuation::new(C.0, C.1, C.2).unwrap();
-    LIGHTS
-        .iter()
-        .map(|&(p, c)| Light::point(p, c, att))
+/// The workload's points as an array of structs, for the glam baselines.
+fn aos(pts: &Points) -> Vec<Aos> {
+    (0..pts.len())
+        .map(|i| {
+            let (p, n, c) = pts.point(i);
+            Aos { p, n, c }
+        })
         .collect()
-}
-
-/// The workload's scene: its lights, global ambient 0.2, the local viewer at `EYE`.
-fn scene(lights: &[Light]) -> Scene<'_> {
-    Scene {
-        ambient: Vec3::splat(0.2),
-        ..Scene::new(lights, Viewer::Local(EYE))
-    }
-}
-
-fn material(shininess: f32) -> Material {
-    Material {
-        emissive: Vec3::splat(0.01),
-        ..Material::from_coefficients(Vec3::ONE, K.0, K.1, K.2, shininess)
-    }
 }
 
 /// The baseline a user writes without this crate: glam `Vec3`, array of structs, `f32::powf`.
 struct Aos {
+    /// Position.
     p: Vec3,
+    /// Unit normal.
     n: Vec3,
+    /// Albedo.
     c: Vec3,
 }
 
-fn glam_loop(points: &[Aos], out: &mut [Vec3], shininess: f32) {
+/// The baseline a user writes without this crate, in two forms: with `LITERAL`, the workload's
+/// formula transcribed literally (BENCHMARKS.md, "The workload": every light's `max(N·L, 0)`
+/// and `gate · max(N·H, 0)^n` computed, no early out); without, the faster loop that skips the
+/// lights behind the surface, which the ratios are stated against.
+fn glam_loop<const LITERAL: bool>(points: &[Aos], out: &mut [Vec3], shininess: f32) {
     let (ka, kd, ks) = K;
-    let ambient = Vec3::splat(0.2);
+    let ambient = Vec3::splat(AMBIENT);
     for (pt, o) in points.iter().zip(out.iter_mut()) {
         let v = (EYE - pt.p).normalize();
-        let mut color = Vec3::splat(0.01) + ambient * ka * pt.c;
+        let mut color = Vec3::splat(EMISSIVE) + ambient * ka * pt.c;
         for &(pos, col) in &LIGHTS {
             let d = pos - pt.p;
             let dist = d.length();
             let l = d / dist;
             let ndl = pt.n.dot(l);
-            if ndl > 0.0 {
-                let att = (1.0 / (C.0 + C.1 * dist + C.2 * dist * dist)).min(1.0);
-                let h = (l + v).normalize();
-                let spec = pt.n.dot(h).max(0.0).powf(shininess);
-                color += att * col * (kd * pt.c * ndl + Vec3::splat(ks * spec));
+            let att = || (1.0 / (C.0 + C.1 * dist + C.2 * dist * dist)).min(1.0);
+            let spec = || pt.n.dot((l + v).normalize()).max(0.0).powf(shininess);
+            if LITERAL {
+                let gate = if ndl > 0.0 { 1.0 } else { 0.0 };
+                let spec = gate * spec();
+                color += att() * col * (kd * pt.c * ndl.max(0.0) + Vec3::splat(ks * spec));
+            } else if ndl > 0.0 {
+                color += att() * col * (kd * pt.c * ndl + Vec3::splat(ks * spec()));
             }
-        }
-        *o = color;
-    }
-}
-
-/// The workload's formula transcribed literally (BENCHMARKS.md, "The workload"): every light's
-/// `max(N·L, 0)` and `gate · max(N·H, 0)^n` computed, no early out. Slower than
-/// [`glam_loop`], which skips the lights behind the surface; ratios are stated against the
-/// faster one.
-fn glam_literal(points: &[Aos], out: &mut [Vec3], shininess: f32) {
-    let (ka, kd, ks) = K;
-    let ambient = Vec3::splat(0.2);
-    for (pt, o) in points.iter().zip(out.iter_mut()) {
-        let v = (EYE - pt.p).normalize();
-        let mut color = Vec3::splat(0.01) + ambient * ka * pt.c;
-        for &(pos, col) in &LIGHTS {
-            let d = pos - pt.p;
-            let dist = d.length();
-            let l = d / dist;
-            let h = (l + v).normalize();
-            let ndl = pt.n.dot(l);
-            let gate = if ndl > 0.0 { 1.0 } else { 0.0 };
-            let att = (1.0 / (C.0 + C.1 * dist + C.2 * dist * dist)).min(1.0);
-            let spec = gate * pt.n.dot(h).max(0.0).powf(shininess);
-            color += att * col * (kd * pt.c * ndl.max(0.0) + Vec3::splat(ks * spec));
         }
         *o = color;
     }
@@ -191,11 +89,11 @@ fn wide_f32x16(pts: &Points, out: &mut [Vec<f32>; 3], shininess: f32) {
         );
         let inv_v = F::splat(1.0) / (vx * vx + vy * vy + vz * vz).sqrt();
         let (vx, vy, vz) = (vx * inv_v, vy * inv_v, vz * inv_v);
-        let base = F::splat(0.2 * ka);
+        let base = F::splat(AMBIENT * ka);
         let (mut r, mut g, mut b) = (
-            F::splat(0.01) + base * cr,
-            F::splat(0.01) + base * cg,
-            F::splat(0.01) + base * cb,
+            F::splat(EMISSIVE) + base * cr,
+            F::splat(EMISSIVE) + base * cg,
+            F::splat(EMISSIVE) + base * cb,
         );
         for &(pos, col) in &LIGHTS {
             let (dx, dy, dz) = (
@@ -226,87 +124,127 @@ fn wide_f32x16(pts: &Points, out: &mut [Vec<f32>; 3], shininess: f32) {
     }
 }
 
-fn out_buffers(n: usize) -> [Vec<f32>; 3] {
-    [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
-}
-
-fn lanes<L: Lane>(scene: &Scene, m: &Material, s: &Surfaces, out: &mut [Vec<f32>; 3]) {
-    let [r, g, b] = out;
-    batch::shade_lanes::<L>(scene, m, s, [r, g, b]).unwrap();
-}
-
-fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool) {
-    let pts = Points::new(count);
-    let aos = pts.aos();
-    let lights = lights();
-    let scene = scene(&lights);
-    let m = material(shininess);
-    let s = pts.surfaces();
-    let mut out = out_buffers(count);
-    let mut aos_out = vec![Vec3::ZERO; count];
-
-    let mut g = c.benchmark_group(name);
-    g.throughput(Throughput::Elements((count * lights.len()) as u64));
-    if count > 100_000 {
-        g.sample_size(20);
-    }
-    g.bench_function("batch::shade", |b| {
-        b.iter(|| {
-            let [r, gg, bb] = &mut out;
-            batch::shade(&scene, &m, black_box(&s), [r, gg, bb]).unwrap()
-        })
+/// Registers `batch::shade_lanes::<L>` of `scene`, `m` and `s`, into `out`, as
+/// `shade_lanes/<L>`.
+fn bench_lanes<L: Lane>(
+    g: &mut Group,
+    (scene, m, s): (&Scene, &Material, &Surfaces),
+    out: &mut [Vec<f32>; 3],
+) {
+    g.bench_function(BenchmarkId::new("shade_lanes", lane_name::<L>()), |b| {
+        b.iter(|| batch::shade_lanes::<L>(scene, m, black_box(s), soa::slices_mut(out)).unwrap())
     });
-    #[cfg(feature = "rayon")]
-    g.bench_function("batch::par_shade", |b| {
+}
+
+/// A group of criterion benches.
+type Group<'a> = BenchmarkGroup<'a, WallTime>;
+
+/// Registers `batch::shade` (or, given a level, `batch::shade_with` at it) of `scene`, `m`
+/// and `s`, into `out`, as `name`.
+fn bench_shade(
+    g: &mut Group,
+    name: &str,
+    level: Option<Level>,
+    (scene, m, s): (&Scene, &Material, &Surfaces),
+    out: &mut [Vec<f32>; 3],
+) {
+    g.bench_function(name, |b| {
         b.iter(|| {
-            batch::par_shade(
-                &scene,
-                &m,
-                black_box(&s),
-                out.each_mut().map(|c| &mut c[..]),
-            )
+            match level {
+                None => batch::shade(scene, m, black_box(s), soa::slices_mut(out)),
+                Some(l) => batch::shade_with(l, scene, m, black_box(s), soa::slices_mut(out)),
+            }
             .unwrap()
         })
     });
+}
+
+/// Registers the glam baselines at `shininess`: the loop a user writes and, with `literal`,
+/// the workload's formula transcribed literally.
+fn bench_glam(g: &mut Group, aos: &[Aos], out: &mut [Vec3], shininess: f32, literal: bool) {
+    g.bench_function("glam AoS loop (baseline)", |b| {
+        b.iter(|| glam_loop::<false>(black_box(aos), out, shininess))
+    });
+    if literal {
+        g.bench_function("glam AoS loop, workload formula literally", |b| {
+            b.iter(|| glam_loop::<true>(black_box(aos), out, shininess))
+        });
+    }
+}
+
+/// The workload's points, their glam copy and its lights, with outputs for them.
+struct Setup {
+    /// The points.
+    pts: Points,
+    /// The same points as an array of structs.
+    aos: Vec<Aos>,
+    /// The workload's lights.
+    lights: Vec<Light>,
+    /// The batch entry points' output.
+    out: [Vec<f32>; 3],
+    /// The AoS loops' output.
+    aos_out: Vec<Vec3>,
+}
+
+impl Setup {
+    /// The workload's first `count` points.
+    fn new(count: usize) -> Self {
+        let pts = Points::new(count);
+        Setup {
+            aos: aos(&pts),
+            pts,
+            lights: lights(),
+            out: soa::zeros(count),
+            aos_out: vec![Vec3::ZERO; count],
+        }
+    }
+}
+
+/// One group of the workload: `count` points at `shininess`; with `all`, every lane type and
+/// the scalar loops too.
+fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool) {
+    let mut w = Setup::new(count);
+    let scene = workload::scene(&w.lights);
+    let m = material(shininess);
+    let s = w.pts.surfaces();
+    let job = (&scene, &m, &s);
+
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements((count * w.lights.len()) as u64));
+    if count > 100_000 {
+        g.sample_size(20);
+    }
+    bench_shade(&mut g, "batch::shade", None, job, &mut w.out);
+    #[cfg(feature = "rayon")]
+    g.bench_function("batch::par_shade", |b| {
+        b.iter(|| batch::par_shade(&scene, &m, black_box(&s), soa::slices_mut(&mut w.out)).unwrap())
+    });
     if all {
-        g.bench_function(BenchmarkId::new("shade_lanes", "f32x16"), |b| {
-            b.iter(|| lanes::<f32x16>(&scene, &m, black_box(&s), &mut out))
-        });
-        g.bench_function(BenchmarkId::new("shade_lanes", "f32x8"), |b| {
-            b.iter(|| lanes::<f32x8>(&scene, &m, black_box(&s), &mut out))
-        });
-        g.bench_function(BenchmarkId::new("shade_lanes", "f32x4"), |b| {
-            b.iter(|| lanes::<f32x4>(&scene, &m, black_box(&s), &mut out))
-        });
-        g.bench_function(BenchmarkId::new("shade_lanes", "f32"), |b| {
-            b.iter(|| lanes::<f32>(&scene, &m, black_box(&s), &mut out))
-        });
+        bench_lanes::<f32x16>(&mut g, job, &mut w.out);
+        bench_lanes::<f32x8>(&mut g, job, &mut w.out);
+        bench_lanes::<f32x4>(&mut g, job, &mut w.out);
+        bench_lanes::<f32>(&mut g, job, &mut w.out);
         let shader = phong::Shader::new(&scene, &m).unwrap();
         g.bench_function("Shader::shade loop", |b| {
             b.iter(|| {
-                for (i, o) in aos_out.iter_mut().enumerate() {
-                    let a = &aos[i];
+                for (i, o) in w.aos_out.iter_mut().enumerate() {
+                    let a = &w.aos[i];
                     *o = black_box(&shader).shade(a.p, a.n, a.c);
                 }
-                black_box(&aos_out);
+                black_box(&w.aos_out);
             })
         });
         g.bench_function("shade_point loop", |b| {
             b.iter(|| {
-                for (i, o) in aos_out.iter_mut().enumerate() {
-                    let a = &aos[i];
+                for (i, o) in w.aos_out.iter_mut().enumerate() {
+                    let a = &w.aos[i];
                     *o = phong::shade_point(&scene, &m, a.p, a.n, a.c);
                 }
-                black_box(&aos_out);
+                black_box(&w.aos_out);
             })
         });
     }
-    g.bench_function("glam AoS loop (baseline)", |b| {
-        b.iter(|| glam_loop(black_box(&aos), &mut aos_out, shininess))
-    });
-    g.bench_function("glam AoS loop, workload formula literally", |b| {
-        b.iter(|| glam_literal(black_box(&aos), &mut aos_out, shininess))
-    });
+    bench_glam(&mut g, &w.aos, &mut w.aos_out, shininess, true);
     g.finish();
 }
 
@@ -315,76 +253,48 @@ fn group(c: &mut Criterion, name: &str, count: usize, shininess: f32, all: bool)
 /// no subnormal slow path (Intel cores take a microcode assist for every subnormal result).
 fn sweep(c: &mut Criterion) {
     let count = 16_384;
-    let pts = Points::new(count);
-    let aos = pts.aos();
-    let lights = lights();
-    let scene = scene(&lights);
-    let s = pts.surfaces();
-    let mut out = out_buffers(count);
-    let mut aos_out = vec![Vec3::ZERO; count];
+    let mut w = Setup::new(count);
+    let scene = workload::scene(&w.lights);
+    let s = w.pts.surfaces();
     for n in [1.0, 4.0, 16.0, 31.0, 32.0, 64.0, 128.0, 32.5, 100.5] {
         let m = material(n);
+        let job = (&scene, &m, &s);
         // The hand kernel computes the same workload: check it once, so the baseline is honest.
         {
-            let [r, gg, bb] = &mut out;
-            batch::shade(&scene, &m, &s, [r, gg, bb]).unwrap();
-            let want = out.clone();
-            wide_f32x16(&pts, &mut out, n);
-            for (w, o) in want.iter().flatten().zip(out.iter().flatten()) {
+            batch::shade(&scene, &m, &s, soa::slices_mut(&mut w.out)).unwrap();
+            let want = w.out.clone();
+            wide_f32x16(&w.pts, &mut w.out, n);
+            for (e, o) in want.iter().flatten().zip(w.out.iter().flatten()) {
                 assert!(
-                    (w - o).abs() <= 1e-3 * w.abs().max(1.0),
-                    "hand kernel: {o} vs {w}"
+                    (e - o).abs() <= 1e-3 * e.abs().max(1.0),
+                    "hand kernel: {o} vs {e}"
                 );
             }
         }
         let mut g = c.benchmark_group(format!("sweep/16k/n={n}"));
-        g.throughput(Throughput::Elements((count * lights.len()) as u64));
-        g.bench_function("batch::shade", |b| {
-            b.iter(|| {
-                batch::shade(
-                    &scene,
-                    &m,
-                    black_box(&s),
-                    out.each_mut().map(|c| &mut c[..]),
-                )
-                .unwrap()
-            })
-        });
-        g.bench_function("batch::shade_with(BASELINE)", |b| {
-            b.iter(|| {
-                batch::shade_with(
-                    Level::BASELINE,
-                    &scene,
-                    &m,
-                    black_box(&s),
-                    out.each_mut().map(|c| &mut c[..]),
-                )
-                .unwrap()
-            })
-        });
+        g.throughput(Throughput::Elements((count * w.lights.len()) as u64));
+        bench_shade(&mut g, "batch::shade", None, job, &mut w.out);
+        let baseline = Some(Level::BASELINE);
+        bench_shade(
+            &mut g,
+            "batch::shade_with(BASELINE)",
+            baseline,
+            job,
+            &mut w.out,
+        );
         // The AVX2 + FMA kernels (the best level of a CPU without AVX-512), where the CPU has them.
-        g.bench_function("batch::shade_with(AVX2)", |b| {
-            b.iter(|| {
-                batch::shade_with(
-                    Level::detect().at_most(Isa::Avx2Fma),
-                    &scene,
-                    &m,
-                    black_box(&s),
-                    out.each_mut().map(|c| &mut c[..]),
-                )
-                .unwrap()
-            })
-        });
+        let avx2 = Some(Level::detect().at_most(Isa::Avx2Fma));
+        bench_shade(&mut g, "batch::shade_with(AVX2)", avx2, job, &mut w.out);
         g.bench_function("wide::f32x16 hand kernel", |b| {
-            b.iter(|| wide_f32x16(black_box(&pts), &mut out, n))
+            b.iter(|| wide_f32x16(black_box(&w.pts), &mut w.out, n))
         });
-        g.bench_function("glam AoS loop (baseline)", |b| {
-            b.iter(|| glam_loop(black_box(&aos), &mut aos_out, n))
-        });
+        bench_glam(&mut g, &w.aos, &mut w.aos_out, n, false);
         g.finish();
     }
 }
 
+/// The workload's groups: 16k points at shininess 32 (squaring) and 32.5 (the `pow`
+/// polynomial), and 1M points at 32.
 fn workload(c: &mut Criterion) {
     group(c, "shade/16k/n=32", 16_384, 32.0, true);
     group(c, "shade/16k/n=32.5", 16_384, 32.5, true);
@@ -403,8 +313,8 @@ fn options(c: &mut Criterion) {
     let surf = pts.surfaces();
     let ones = vec![1.0f32; count];
     let vis: Vec<&[f32]> = (0..base.len()).map(|_| ones.as_slice()).collect();
-    let mut out = out_buffers(count);
-    let mut second = out_buffers(count);
+    let mut out = soa::zeros(count);
+    let mut second = soa::zeros(count);
     let mut g = c.benchmark_group("options/16k");
     g.throughput(Throughput::Elements((count * base.len()) as u64));
     let spot = phong::Spot::from_degrees(-Vec3::Y, 60.0, 8.0).unwrap();
@@ -489,40 +399,29 @@ fn options(c: &mut Criterion) {
         ),
     ];
     for (name, lights, f) in &variants {
-        let scene = f(Scene {
-            ambient: Vec3::splat(0.2),
-            ..Scene::new(lights, Viewer::Local(EYE))
-        });
-        g.bench_function(*name, |b| {
-            b.iter(|| {
-                let [r, gg, bb] = &mut out;
-                batch::shade(&scene, &m, black_box(&surf), [r, gg, bb]).unwrap()
-            })
-        });
+        let scene = f(workload::scene(lights));
+        bench_shade(&mut g, name, None, (&scene, &m, &surf), &mut out);
     }
-    let scene = Scene {
-        ambient: Vec3::splat(0.2),
-        ..Scene::new(&base, Viewer::Local(EYE))
-    };
+    let scene = workload::scene(&base);
     let with_vis = Surfaces {
         visibility: Some(&vis),
         ..surf
     };
-    g.bench_function("visibility", |b| {
-        b.iter(|| {
-            let [r, gg, bb] = &mut out;
-            batch::shade(&scene, &m, black_box(&with_vis), [r, gg, bb]).unwrap()
-        })
-    });
+    bench_shade(
+        &mut g,
+        "visibility",
+        None,
+        (&scene, &m, &with_vis),
+        &mut out,
+    );
     g.bench_function("separate specular (shade_split)", |b| {
         b.iter(|| {
-            let [r2, g2, b2] = &mut second;
             batch::shade_split(
                 &scene,
                 &m,
                 black_box(&surf),
-                out.each_mut().map(|c| &mut c[..]),
-                [r2, g2, b2],
+                soa::slices_mut(&mut out),
+                soa::slices_mut(&mut second),
             )
             .unwrap()
         })

@@ -1,5 +1,5 @@
 //! Tiled deferred shading (BENCHMARKS.md, "Tiled deferred shading"): `examples/deferred.rs`'s
-//! 1280 × 720 G-buffer (spheres on a ground plane, decoded to view space) with the first 64,
+//! 1280 × 720 G-buffer (`phong_reference::fixtures::gbuffer`) (spheres on a ground plane, decoded to view space) with the first 64,
 //! 256 or 1024 of its colored point lights of windowed reach (radius 0.5 to 2, in a scene
 //! about 18 units deep), shaded by
 //!
@@ -19,18 +19,9 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use phong::batch;
-use phong::{Light, Material, Scene, Viewer, tiles};
-
-#[path = "../examples/gbuffer/mod.rs"]
-mod gbuffer;
-
-use gbuffer::{Decoded, H, W};
-
-/// The material and global ambient of the example.
-fn material() -> Material {
-    Material::from_coefficients(Vec3::ONE, 0.5, 0.9, 0.35, 32.0)
-}
-const AMBIENT: f32 = 0.02;
+use phong::{Light, Material, tiles};
+use phong_reference::fixtures::gbuffer::{self, AMBIENT, Decoded, H, W};
+use phong_reference::fixtures::soa;
 
 /// A light of the port: position, color, radius.
 #[derive(Clone, Copy)]
@@ -45,7 +36,7 @@ struct PortLight {
 /// `clamp(1 - (d/r)⁴, 0, 1)² / (d² + 1)` for each point and surviving light, `f32::powf`.
 fn scalar_tiled(d: &Decoded, lights: &[PortLight], m: &Material, out: &mut [Vec<f32>; 3]) {
     let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
-    let at = |a: &[Vec<f32>; 3], k: usize| Vec3::new(a[0][k], a[1][k], a[2][k]);
+    let at = soa::at;
     let mut list: Vec<PortLight> = Vec::with_capacity(lights.len());
     for ty in (0..H).step_by(th) {
         for tx in (0..W).step_by(tw) {
@@ -120,21 +111,18 @@ fn bench(c: &mut Criterion) {
     d.decode(&g, gbuffer::projection().inverse())
         .expect("decode");
     let all = gbuffer::lights();
-    let m = material();
+    let m = gbuffer::material();
     let n = W * H;
-    let mut out = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
-    let mut check = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+    let mut out = soa::zeros(n);
+    let mut check = soa::zeros(n);
     for count in [64usize, 256, 1024] {
         let lights = &all[..count];
         let port = port_lights(lights);
-        let scene = Scene {
-            ambient: Vec3::splat(AMBIENT),
-            ..Scene::new(lights, Viewer::Local(Vec3::ZERO))
-        };
+        let scene = gbuffer::scene(lights);
         let surfaces = d.surfaces();
         // The port is honest: it computes what the crate does (the specular gate and the
         // windowed falloff as the crate has them), within f32 rounding.
-        tiles::shade(&scene, &m, &surfaces, W, out.each_mut().map(|c| &mut c[..])).unwrap();
+        tiles::shade(&scene, &m, &surfaces, W, soa::slices_mut(&mut out)).unwrap();
         scalar_tiled(&d, &port, &m, &mut check);
         let diff = (0..3)
             .flat_map(|c| (0..n).map(move |k| (c, k)))
@@ -155,7 +143,7 @@ fn bench(c: &mut Criterion) {
                     &m,
                     black_box(&surfaces),
                     W,
-                    out.each_mut().map(|c| &mut c[..]),
+                    soa::slices_mut(&mut out),
                 )
                 .unwrap()
             })
@@ -177,7 +165,7 @@ fn bench(c: &mut Criterion) {
                             &m,
                             black_box(&surfaces),
                             W,
-                            out.each_mut().map(|c| &mut c[..]),
+                            soa::slices_mut(&mut out),
                         )
                         .unwrap()
                     })
@@ -187,13 +175,8 @@ fn bench(c: &mut Criterion) {
         if std::env::var_os("TILES_BENCH_SKIP_BRUTE").is_none() {
             group.bench_function("batch::shade, every light", |b| {
                 b.iter(|| {
-                    batch::shade(
-                        &scene,
-                        &m,
-                        black_box(&surfaces),
-                        out.each_mut().map(|c| &mut c[..]),
-                    )
-                    .unwrap()
+                    batch::shade(&scene, &m, black_box(&surfaces), soa::slices_mut(&mut out))
+                        .unwrap()
                 })
             });
         }

@@ -22,11 +22,13 @@ use std::fmt::Write as _;
 
 use glam::{DMat3, DQuat, DVec3, Vec3};
 use phong::batch::{self, Surfaces};
+use phong::strategies::SceneSpec;
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{
     Attenuation, Exponent, Lane, Light, Material, NormalMatrix, Scene, Source, Specular, Spot,
     SpotEdge, Vec3x, Viewer,
 };
+use phong_reference::fixtures::{Rng, lane_name, soa};
 
 /// `f32`'s unit roundoff `2⁻²⁴`.
 const U: f64 = 1.0 / 16_777_216.0;
@@ -48,65 +50,53 @@ const SLACKS: [i32; 5] = [-19, -20, -21, -22, -23];
 // ---------------------------------------------------------------------------------------------
 // Deterministic inputs.
 
-/// xorshift64*: small, fast, deterministic.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    /// Uniform in `[0, 1)`.
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Uniform in `[a, b]` (as `f32`).
-    fn range(&mut self, a: f32, b: f32) -> f32 {
-        (f64::from(a) + (f64::from(b) - f64::from(a)) * self.unit()) as f32
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn coin(&mut self) -> bool {
-        self.next() & 1 == 1
-    }
+/// What the report draws beyond `fixtures::Rng`'s uniform numbers (xorshift64*, fixed seeds).
+trait Draw {
     /// Uniform on the sphere, normalized in `f32`.
+    fn unit_vector(&mut self) -> Vec3;
+    /// Uniform in the cube `[-half, half]³`.
+    fn in_box(&mut self, half: f32) -> Vec3;
+    /// Uniform in `[0, 1]³`.
+    fn color(&mut self) -> Vec3;
+    /// `x` in `[0, 1]`: a third uniform, a third log-uniform down to `2⁻³⁰`, a third near 1.
+    fn cosine(&mut self) -> f32;
+    /// Exponents in `[0, 128]` as the crate's strategies draw them: integers and fractions, and
+    /// the ends.
+    fn exponent(&mut self) -> f32;
+}
+
+impl Draw for Rng {
     fn unit_vector(&mut self) -> Vec3 {
-        let z = self.range(-1.0, 1.0);
-        let phi = self.range(0.0, std::f32::consts::TAU);
+        let z = self.uniform(-1.0, 1.0);
+        let phi = self.uniform(0.0, std::f32::consts::TAU);
         let r = (1.0 - z * z).max(0.0).sqrt();
         Vec3::new(r * phi.cos(), r * phi.sin(), z).normalize()
     }
     fn in_box(&mut self, half: f32) -> Vec3 {
         Vec3::new(
-            self.range(-half, half),
-            self.range(-half, half),
-            self.range(-half, half),
+            self.uniform(-half, half),
+            self.uniform(-half, half),
+            self.uniform(-half, half),
         )
     }
     fn color(&mut self) -> Vec3 {
         Vec3::new(
-            self.range(0.0, 1.0),
-            self.range(0.0, 1.0),
-            self.range(0.0, 1.0),
+            self.uniform(0.0, 1.0),
+            self.uniform(0.0, 1.0),
+            self.uniform(0.0, 1.0),
         )
     }
-    /// `x` in `[0, 1]`: a third uniform, a third log-uniform down to `2⁻³⁰`, a third near 1.
     fn cosine(&mut self) -> f32 {
         match self.below(3) {
-            0 => self.range(0.0, 1.0),
+            0 => self.uniform(0.0, 1.0),
             1 => (-30.0 * self.unit()).exp2() as f32,
             _ => 1.0 - (-24.0 * self.unit()).exp2() as f32,
         }
     }
-    /// Exponents in `[0, 128]` as the crate's strategies draw them: integers and fractions, and
-    /// the ends.
     fn exponent(&mut self) -> f32 {
         match self.below(6) {
             0 | 1 => self.below(129) as f32,
-            2 | 3 => self.range(0.0, 128.0),
+            2 | 3 => self.uniform(0.0, 128.0),
             4 => 0.0,
             _ => 128.0,
         }
@@ -116,7 +106,11 @@ impl Rng {
 fn material(r: &mut Rng) -> Material {
     if r.coin() {
         let c = r.color();
-        let (ka, kd, ks) = (r.range(0.0, 1.0), r.range(0.0, 1.0), r.range(0.0, 1.0));
+        let (ka, kd, ks) = (
+            r.uniform(0.0, 1.0),
+            r.uniform(0.0, 1.0),
+            r.uniform(0.0, 1.0),
+        );
         Material::from_coefficients(c, ka, kd, ks, r.exponent())
     } else {
         Material {
@@ -130,7 +124,13 @@ fn material(r: &mut Rng) -> Material {
 }
 
 fn attenuation(r: &mut Rng) -> Attenuation {
-    let c = |r: &mut Rng| (r.range(0.05, 2.0), r.range(0.0, 1.0), r.range(0.0, 1.0));
+    let c = |r: &mut Rng| {
+        (
+            r.uniform(0.05, 2.0),
+            r.uniform(0.0, 1.0),
+            r.uniform(0.0, 1.0),
+        )
+    };
     let a = match r.below(5) {
         0 => Ok(Attenuation::NONE),
         1 => {
@@ -141,8 +141,8 @@ fn attenuation(r: &mut Rng) -> Attenuation {
             let (a, b, q) = c(r);
             Attenuation::unclamped(a, b, q)
         }
-        3 => Attenuation::for_range(r.range(1.0, 4000.0)),
-        _ => Attenuation::windowed(r.range(0.5, 20.0)),
+        3 => Attenuation::for_range(r.uniform(1.0, 4000.0)),
+        _ => Attenuation::windowed(r.uniform(0.5, 20.0)),
     };
     a.unwrap_or(Attenuation::NONE)
 }
@@ -166,10 +166,10 @@ fn light(r: &mut Rng) -> Light {
         spot_edge: SpotEdge::Hard,
     };
     if r.coin() {
-        let (axis, cut, e) = (r.unit_vector(), r.range(0.0, 90.0), r.exponent());
+        let (axis, cut, e) = (r.unit_vector(), r.uniform(0.0, 90.0), r.exponent());
         if let Ok(s) = Spot::from_degrees(axis, cut, e) {
             l.spot = Some(s);
-            let t = r.range(0.0, 1.0);
+            let t = r.uniform(0.0, 1.0);
             let inner = (s.cos_cutoff + t.max(0.01) * (1.0 - s.cos_cutoff)).min(1.0);
             if r.coin() && inner > s.cos_cutoff {
                 l.spot_edge = SpotEdge::Smooth { cos_inner: inner };
@@ -179,47 +179,25 @@ fn light(r: &mut Rng) -> Light {
     l
 }
 
-/// A scene's owned parts.
-struct Setup {
-    lights: Vec<Light>,
-    ambient: Vec3,
-    viewer: Viewer,
-    specular: Specular,
-    two_sided: bool,
-    back: Option<Material>,
-    material: Material,
-}
-
-impl Setup {
-    fn random(r: &mut Rng) -> Setup {
-        let n = 1 + r.below(8) as usize;
-        Setup {
-            lights: (0..n).map(|_| light(r)).collect(),
-            ambient: r.color() * 0.3,
-            viewer: if r.coin() {
-                Viewer::Local(r.in_box(6.0))
-            } else {
-                Viewer::Infinite(r.unit_vector())
-            },
-            specular: [
-                Specular::BlinnPhong,
-                Specular::Phong,
-                Specular::NormalizedBlinnPhong,
-            ][r.below(3) as usize],
-            two_sided: r.coin(),
-            back: r.coin().then(|| material(r)),
-            material: material(r),
-        }
-    }
-    fn scene(&self) -> Scene<'_> {
-        Scene {
-            lights: &self.lights,
-            ambient: self.ambient,
-            viewer: self.viewer,
-            specular: self.specular,
-            two_sided: self.two_sided,
-            back: self.back,
-        }
+/// A random scene: 1 to 8 lights of every kind, any viewer, specular model and sides.
+fn random_scene(r: &mut Rng) -> SceneSpec {
+    let n = 1 + r.below(8) as usize;
+    SceneSpec {
+        lights: (0..n).map(|_| light(r)).collect(),
+        ambient: r.color() * 0.3,
+        viewer: if r.coin() {
+            Viewer::Local(r.in_box(6.0))
+        } else {
+            Viewer::Infinite(r.unit_vector())
+        },
+        specular: [
+            Specular::BlinnPhong,
+            Specular::Phong,
+            Specular::NormalizedBlinnPhong,
+        ][r.below(3) as usize],
+        two_sided: r.coin(),
+        back: r.coin().then(|| material(r)),
+        material: material(r),
     }
 }
 
@@ -265,15 +243,6 @@ impl Stat {
         for c in 0..3 {
             self.add(g[c], r[c], m, None);
         }
-    }
-}
-
-fn lane_name<L: Lane>() -> &'static str {
-    match L::LANES {
-        1 => "f32",
-        4 => "f32x4",
-        8 => "f32x8",
-        _ => "f32x16",
     }
 }
 
@@ -499,8 +468,7 @@ struct ShadeStats {
 }
 
 fn shade_lanes_into<L: Lane>(scene: &Scene, m: &Material, s: &Surfaces, out: &mut [Vec<f32>; 3]) {
-    let [r, g, b] = out;
-    batch::shade_lanes::<L>(scene, m, s, [r, g, b]).expect("valid scene");
+    batch::shade_lanes::<L>(scene, m, s, soa::slices_mut(out)).expect("valid scene");
 }
 
 /// Every path over random scenes: `shade_point` (the `f32` row) and `shade_lanes` for the SIMD
@@ -516,24 +484,21 @@ fn shade_terms(r: &mut Rng, rows: &mut Rows, b: &mut Bounds) {
     let names = ["f32", "f32x4", "f32x8", "f32x16"];
     let mut lanes_ratio = [0.0f64; 4];
     for _ in 0..SCENES {
-        let setup = Setup::random(r);
+        let setup = random_scene(r);
         let scene = setup.scene();
         let m = setup.material;
         let pts: Vec<(Vec3, Vec3, Vec3)> = (0..POINTS)
             .map(|_| (r.in_box(1.0), r.unit_vector(), r.color()))
             .collect();
-        let soa = |f: &dyn Fn(&(Vec3, Vec3, Vec3)) -> Vec3| -> [Vec<f32>; 3] {
-            [0, 1, 2].map(|c| pts.iter().map(|t| f(t)[c]).collect())
+        let channels = |f: fn(&(Vec3, Vec3, Vec3)) -> Vec3| {
+            soa::from_points(&pts.iter().map(f).collect::<Vec<Vec3>>())
         };
-        let (pos, nrm, alb) = (soa(&|t| t.0), soa(&|t| t.1), soa(&|t| t.2));
+        let (pos, nrm, alb) = (channels(|t| t.0), channels(|t| t.1), channels(|t| t.2));
         let surfaces = Surfaces {
-            albedo: Some([&alb[0], &alb[1], &alb[2]]),
-            ..Surfaces::new([&pos[0], &pos[1], &pos[2]], [&nrm[0], &nrm[1], &nrm[2]])
+            albedo: Some(soa::slices(&alb)),
+            ..Surfaces::new(soa::slices(&pos), soa::slices(&nrm))
         };
-        let mut outs: [[Vec<f32>; 3]; 4] = Default::default();
-        for o in &mut outs {
-            *o = [0, 1, 2].map(|_| vec![0.0; POINTS]);
-        }
+        let mut outs: [[Vec<f32>; 3]; 4] = core::array::from_fn(|_| soa::zeros(POINTS));
         shade_lanes_into::<f32>(&scene, &m, &surfaces, &mut outs[0]);
         shade_lanes_into::<f32x4>(&scene, &m, &surfaces, &mut outs[1]);
         shade_lanes_into::<f32x8>(&scene, &m, &surfaces, &mut outs[2]);
@@ -752,7 +717,7 @@ fn main() -> std::io::Result<()> {
         .chain([0.0, 1.0].into_iter().cycle().take(16))
         .collect();
     let fractions: Vec<f32> = (0..POW_FRACTIONS)
-        .map(|_| r.range(0.0, 128.0))
+        .map(|_| r.uniform(0.0, 128.0))
         .filter(|n| n.fract() != 0.0)
         .collect();
     pow_terms::<f32>(&xs, &fractions, &mut rows, &mut bounds);

@@ -12,6 +12,9 @@
 //! `FRAMES` frames, default 5, of decode + shade + encode, and of the shading alone) and how
 //! many light-point evaluations the culling saved. `--brute` also times `batch::shade` over
 //! every light at every point and prints the largest difference.
+//!
+//! The scene (G-buffer, lights, material) is `phong_reference::fixtures::gbuffer`, which
+//! `benches/tiles.rs` times too.
 
 use std::time::Instant;
 
@@ -19,12 +22,9 @@ use glam::Vec3;
 use phong::batch;
 use phong::cull::{self, Reach};
 use phong::encode::{self, ToneMap};
-use phong::{Light, Material, Scene, Viewer, tiles};
-
-#[path = "gbuffer/mod.rs"]
-mod gbuffer;
-
-use gbuffer::{Decoded, H, W};
+use phong::{Light, tiles};
+use phong_reference::fixtures::gbuffer::{self, Decoded, H, W};
+use phong_reference::fixtures::soa;
 
 /// The light-point evaluations tiled shading makes: per tile (as `tiles`), its points times
 /// the lights whose reach meets the box of its points; and how many of those pairs have the
@@ -39,7 +39,7 @@ fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
             for y in ty..(ty + th).min(H) {
                 for x in tx..(tx + tw).min(W) {
                     let k = y * W + x;
-                    let p = Vec3::new(pos[0][k], pos[1][k], pos[2][k]);
+                    let p = soa::at(pos, k);
                     lo = lo.min(p);
                     hi = hi.max(p);
                     count += 1;
@@ -59,7 +59,7 @@ fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
             for y in ty..(ty + th).min(H) {
                 for x in tx..(tx + tw).min(W) {
                     let k = y * W + x;
-                    let p = Vec3::new(pos[0][k], pos[1][k], pos[2][k]);
+                    let p = soa::at(pos, k);
                     reached += kept
                         .iter()
                         .filter(|r| match **r {
@@ -92,15 +92,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let inv = gbuffer::projection().inverse();
     let lights = gbuffer::lights();
-    let scene = Scene {
-        ambient: Vec3::splat(0.02),
-        ..Scene::new(&lights, Viewer::Local(Vec3::ZERO))
-    };
-    let material = Material::from_coefficients(Vec3::ONE, 0.5, 0.9, 0.35, 32.0);
+    let scene = gbuffer::scene(&lights);
+    let material = gbuffer::material();
 
     let n = W * H;
     let mut d = Decoded::new();
-    let mut color = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+    let mut color = soa::zeros(n);
     let mut pixels = vec![[0u8; 4]; n];
     let (mut total, mut shading) = (0.0f64, 0.0f64);
     for _ in 0..frames.max(1) {
@@ -112,7 +109,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &material,
             &d.surfaces(),
             W,
-            color.each_mut().map(|c| &mut c[..]),
+            soa::slices_mut(&mut color),
         )?;
         shading += s.elapsed().as_secs_f64();
         encode::rgba8(
@@ -143,13 +140,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     if brute {
-        let mut every = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+        let mut every = soa::zeros(n);
         let s = Instant::now();
         batch::shade(
             &scene,
             &material,
             &d.surfaces(),
-            every.each_mut().map(|c| &mut c[..]),
+            soa::slices_mut(&mut every),
         )?;
         let brute_s = s.elapsed().as_secs_f64();
         let diff = (0..3)

@@ -13,6 +13,8 @@ use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Error, Lane, NormalMatrix};
 use proptest::prelude::*;
 
+use common::fixtures::strategies::with_surfaces;
+
 /// The documented bound between the SIMD lanes and `shade_point`: `2⁻¹⁶ · S` per channel.
 const BOUND: f64 = common::tolerance::LANES;
 
@@ -151,30 +153,21 @@ macro_rules! per_lane {
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(300))]
                 #[test]
-                fn matches_shade_point((s, b) in scene(0..=8).prop_flat_map(|s| {
-                    let k = s.lights.len();
-                    (Just(s), surfaces(0..=67, k))
-                })) {
+                fn matches_shade_point((s, b) in with_surfaces(scene(0..=8), 0..=67)) {
                     set();
                     check_against_scalar::<$lane>(&s, &b)?;
                 }
 
                 /// More lights than one prepared chunk (16): the blocked path.
                 #[test]
-                fn many_lights((s, b) in scene(17..=40).prop_flat_map(|s| {
-                    let k = s.lights.len();
-                    (Just(s), surfaces(0..=67, k))
-                })) {
+                fn many_lights((s, b) in with_surfaces(scene(17..=40), 0..=67)) {
                     set();
                     check_against_scalar::<$lane>(&s, &b)?;
                 }
 
                 /// A NaN, an infinity or a zero normal in one point changes only that point.
                 #[test]
-                fn lanes_are_independent((s, b, at, what) in scene(1..=8).prop_flat_map(|s| {
-                    let k = s.lights.len();
-                    (Just(s), surfaces(1..=67, k))
-                }).prop_flat_map(|(s, b)| {
+                fn lanes_are_independent((s, b, at, what) in with_surfaces(scene(1..=8), 1..=67).prop_flat_map(|(s, b)| {
                     let n = b.len();
                     (Just(s), Just(b), 0..n, 0usize..8)
                 })) {

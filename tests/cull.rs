@@ -4,31 +4,17 @@
 use glam::{Mat4, Vec3};
 use phong::batch::{self, Surfaces};
 use phong::cull::{self, Frustum, Reach};
+use phong::decode::DepthRange;
 use phong::{Attenuation, Light, Material, Scene, Viewer};
 use proptest::prelude::*;
+
+mod common;
+use common::fixtures::{self, soa};
 
 /// OpenGL's perspective projection (`gluPerspective`): vertical field of view `fovy` radians,
 /// right-handed, looking down -z, depth to `[-1, 1]`.
 fn perspective(fovy: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
-    let f = 1.0 / (fovy / 2.0).tan();
-    Mat4::from_cols_array(&[
-        f / aspect,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        f,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        (far + near) / (near - far),
-        -1.0,
-        0.0,
-        0.0,
-        2.0 * far * near / (near - far),
-        0.0,
-    ])
+    fixtures::perspective(fovy, aspect, near, far, DepthRange::MinusOneToOne)
 }
 
 /// Shades `points` with only `light` (no global ambient, no emission), on the batch kernels.
@@ -36,27 +22,12 @@ fn lit(light: Light, points: &[Vec3], n: Vec3) -> Vec<Vec3> {
     let lights = [light.with_ambient(Vec3::splat(0.5))];
     let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, 9.0)));
     let m = Material::from_coefficients(Vec3::ONE, 0.3, 0.7, 0.5, 8.0);
-    let col = |f: fn(Vec3) -> f32, v: &[Vec3]| v.iter().map(|p| f(*p)).collect::<Vec<f32>>();
-    let (x, y, z) = (
-        col(|p| p.x, points),
-        col(|p| p.y, points),
-        col(|p| p.z, points),
-    );
-    let (nx, ny, nz) = (
-        vec![n.x; points.len()],
-        vec![n.y; points.len()],
-        vec![n.z; points.len()],
-    );
-    let s = Surfaces::new([&x, &y, &z], [&nx, &ny, &nz]);
-    let mut out = [
-        vec![0.0; points.len()],
-        vec![0.0; points.len()],
-        vec![0.0; points.len()],
-    ];
-    batch::shade(&scene, &m, &s, out.each_mut().map(|c| &mut c[..])).unwrap();
-    (0..points.len())
-        .map(|i| Vec3::new(out[0][i], out[1][i], out[2][i]))
-        .collect()
+    let pos = soa::from_points(points);
+    let nrm = soa::from_points(&vec![n; points.len()]);
+    let s = Surfaces::new(soa::slices(&pos), soa::slices(&nrm));
+    let mut out = soa::zeros(points.len());
+    batch::shade(&scene, &m, &s, soa::slices_mut(&mut out)).unwrap();
+    (0..points.len()).map(|i| soa::at(&out, i)).collect()
 }
 
 proptest! {

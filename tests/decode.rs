@@ -6,6 +6,9 @@ use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Error, Lane, Vec3x};
 use proptest::prelude::*;
 
+mod common;
+use common::fixtures;
+
 /// `f32`'s unit roundoff.
 const U: f64 = 1.0 / 16_777_216.0;
 
@@ -215,9 +218,9 @@ proptest! {
         gl in any::<bool>(),
         seed in any::<u64>(),
     ) {
-        let proj = perspective(fovy, aspect, near, far, gl);
-        let inv = proj.inverse();
         let range = if gl { DepthRange::MinusOneToOne } else { DepthRange::ZeroToOne };
+        let proj = fixtures::perspective(fovy, aspect, near, far, range);
+        let inv = proj.inverse();
         let n = w * h;
         let mut state = seed | 1;
         let depth: Vec<f32> = (0..n).map(|_| {
@@ -251,35 +254,6 @@ proptest! {
         }
         let _ = DMat4::IDENTITY;
     }
-}
-
-/// A right-handed perspective projection looking down -z: OpenGL's (`gluPerspective`, depth
-/// to `[-1, 1]`) or the `[0, 1]` one of Direct3D/Vulkan/wgpu.
-fn perspective(fovy: f32, aspect: f32, near: f32, far: f32, gl: bool) -> Mat4 {
-    let f = 1.0 / (fovy / 2.0).tan();
-    let (a, b) = if gl {
-        ((far + near) / (near - far), 2.0 * far * near / (near - far))
-    } else {
-        (far / (near - far), far * near / (near - far))
-    };
-    Mat4::from_cols_array(&[
-        f / aspect,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        f,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        a,
-        -1.0,
-        0.0,
-        0.0,
-        b,
-        0.0,
-    ])
 }
 
 #[test]

@@ -4,8 +4,11 @@
 use phong::batch;
 use phong::dispatch::{Isa, Level};
 use phong::lanes::Widest;
-use phong::strategies::{SceneSpec, SurfaceBatch, scene, surfaces};
+use phong::strategies::{SceneSpec, SurfaceBatch, scene};
 use proptest::prelude::*;
+
+mod common;
+use common::fixtures::strategies::with_surfaces;
 
 /// `batch::shade_with(level)`'s output bits, or `batch::shade_lanes::<Widest>`'s for `None`.
 fn bits(level: Option<Level>, s: &SceneSpec, b: &SurfaceBatch) -> Vec<u32> {
@@ -94,21 +97,14 @@ proptest! {
 
     /// The baseline level is `shade_lanes::<Widest>`, bit for bit.
     #[test]
-    fn baseline_is_the_widest_lanes((s, b) in scene(0..=20).prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(0..=67, k))
-    })) {
+    fn baseline_is_the_widest_lanes((s, b) in with_surfaces(scene(0..=20), 0..=67)) {
         prop_assert_eq!(bits(Some(Level::BASELINE), &s, &b), bits(None, &s, &b));
     }
 
     /// With integer exponents every level gives the same bits: only the `pow` polynomial may
     /// round differently between them.
     #[test]
-    fn levels_agree_bit_for_bit_without_the_polynomial((s, b) in scene(0..=20).prop_flat_map(|s| {
-        let s = integer_exponents(s);
-        let k = s.lights.len();
-        (Just(s), surfaces(0..=67, k))
-    })) {
+    fn levels_agree_bit_for_bit_without_the_polynomial((s, b) in with_surfaces(scene(0..=20).prop_map(integer_exponents), 0..=67)) {
         let want = bits(Some(Level::BASELINE), &s, &b);
         for l in levels() {
             prop_assert_eq!(&bits(Some(l), &s, &b), &want, "level {:?}", l.isa());

@@ -17,11 +17,13 @@ mod common;
 use approx::assert_relative_eq;
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
-use phong::strategies::{SceneSpec, scene_with, signed_color, surface_point, surfaces};
+use phong::strategies::{SceneSpec, scene_with, signed_color, surface_point};
 use phong::{
     Attenuation, Error, Light, Material, Param, Scene, Source, Specular, Spot, SpotEdge, Viewer,
 };
 use proptest::prelude::*;
+
+use common::fixtures::strategies::with_surfaces;
 
 /// The strategies' scenes restricted to what OpenGL 2.1 has: hard spot edges, polynomial
 /// attenuation, Blinn-Phong; GL's viewers (eye at the origin, or `(0, 0, 1)`).
@@ -67,10 +69,7 @@ proptest! {
     }
 
     #[test]
-    fn batch_matches_the_gl_equation((s, b) in gl_scene().prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(1..=40, k))
-    })) {
+    fn batch_matches_the_gl_equation((s, b) in with_surfaces(gl_scene(), 1..=40)) {
         let scene = s.scene();
         let n = b.len();
         let mut b = b;
@@ -351,21 +350,7 @@ fn normalized_blinn_phong_scales_the_highlight() {
 
 #[test]
 fn attenuation_for_range_reproduces_the_table() {
-    let rows = [
-        (7.0, 0.7, 1.8),
-        (13.0, 0.35, 0.44),
-        (20.0, 0.22, 0.20),
-        (32.0, 0.14, 0.07),
-        (50.0, 0.09, 0.032),
-        (65.0, 0.07, 0.017),
-        (100.0, 0.045, 0.0075),
-        (160.0, 0.027, 0.0028),
-        (200.0, 0.022, 0.0019),
-        (325.0, 0.014, 0.0007),
-        (600.0, 0.007, 0.0002),
-        (3250.0, 0.0014, 0.000007),
-    ];
-    for (r, l, q) in rows {
+    for [r, l, q] in common::RANGE_TABLE {
         assert_eq!(
             Attenuation::for_range(r).unwrap().coefficients(),
             Some([1.0, l, q])

@@ -2,16 +2,16 @@
 #![cfg(feature = "rayon")]
 
 use phong::batch;
-use phong::strategies::{scene, surfaces};
+use phong::strategies::scene;
 use proptest::prelude::*;
+
+mod common;
+use common::fixtures::strategies::with_surfaces;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]
-    fn par_shade_is_shade((s, b) in scene(0..=8).prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(0..=20_000, k))
-    })) {
+    fn par_shade_is_shade((s, b) in with_surfaces(scene(0..=8), 0..=20_000)) {
         let n = b.len();
         let vis = b.visibility_slices();
         let surf = b.surfaces(vis.as_deref());

@@ -3,18 +3,18 @@
 
 use glam::Vec3;
 use phong::batch;
-use phong::strategies::{scene, surfaces};
+use phong::strategies::scene;
 use phong::{Error, Light, Material, Scene, Shader, Viewer};
 use proptest::prelude::*;
+
+mod common;
+use common::fixtures::strategies::with_surfaces;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
     #[test]
-    fn shader_is_bit_identical_to_shade_point_and_f32_lanes((s, b) in scene(0..=20).prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(1..=9, k))
-    })) {
+    fn shader_is_bit_identical_to_shade_point_and_f32_lanes((s, b) in with_surfaces(scene(0..=20), 1..=9)) {
         let sc = s.scene();
         let shader = Shader::new(&sc, &s.material).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let n = b.len();
@@ -48,7 +48,7 @@ proptest! {
 
     /// Every light of one kind (the uniform, pipelined kernel): still `shade_point`'s bits.
     #[test]
-    fn uniform_lights_are_bit_identical_to_shade_point((s, b) in scene(1..=20).prop_map(|mut s| {
+    fn uniform_lights_are_bit_identical_to_shade_point((s, b) in with_surfaces(scene(1..=20).prop_map(|mut s| {
         let first = s.lights[0];
         for (i, l) in s.lights.iter_mut().enumerate() {
             // The same kind: positions moved, colors kept (each light keeps its own values).
@@ -60,10 +60,7 @@ proptest! {
         }
         s.back = None;
         s
-    }).prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(1..=9, k))
-    })) {
+    }), 1..=9)) {
         let sc = s.scene();
         let shader = Shader::new(&sc, &s.material).map_err(|e| TestCaseError::fail(e.to_string()))?;
         for i in 0..b.len() {

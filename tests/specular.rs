@@ -4,9 +4,10 @@
 mod common;
 
 use common::PerPoint;
+use common::fixtures::strategies::with_surfaces;
 use glam::Vec3;
 use phong::batch::{self, Surfaces};
-use phong::strategies::{SceneSpec, SurfaceBatch, exponent, scene, surfaces};
+use phong::strategies::{SceneSpec, SurfaceBatch, exponent, scene};
 use phong::wide::{f32x4, f32x8, f32x16};
 use phong::{Error, Lane, Material};
 use proptest::prelude::*;
@@ -55,16 +56,14 @@ fn check<L: Lane>(
             amount: amount.map(|a| a[i]),
             power: power.map(|p| p[i]),
         };
-        let r = common::reference_per_point(
-            &scene,
-            &s.material,
-            pos,
-            nrm,
+        let at = common::Point {
+            p: pos,
+            n: nrm,
             albedo,
-            v.as_deref(),
-            pp,
-            common::tolerance::SCALAR,
-        );
+            visibility: v.as_deref(),
+            per_point: pp,
+        };
+        let r = common::reference_per_point(&scene, &s.material, at, common::tolerance::SCALAR);
         let flush = common::flush_magnitude_per_point(&scene, &s.material, albedo, pp);
         for c in 0..3 {
             let got = out[c][i];
@@ -92,17 +91,14 @@ fn check<L: Lane>(
 type Case = (SceneSpec, SurfaceBatch, (Vec<f32>, Vec<f32>), (bool, bool));
 
 fn case() -> impl Strategy<Value = Case> {
-    scene(0..=6).prop_flat_map(|s| {
-        let k = s.lights.len();
-        (Just(s), surfaces(0..=40, k)).prop_flat_map(|(s, b)| {
-            let n = b.len();
-            (
-                Just(s),
-                Just(b),
-                per_point(n),
-                (any::<bool>(), any::<bool>()),
-            )
-        })
+    with_surfaces(scene(0..=6), 0..=40).prop_flat_map(|(s, b)| {
+        let n = b.len();
+        (
+            Just(s),
+            Just(b),
+            per_point(n),
+            (any::<bool>(), any::<bool>()),
+        )
     })
 }
 
@@ -158,15 +154,24 @@ proptest! {
     }
 }
 
+/// One white point light at `(x, 1, 1)`, not attenuated, and a white material of shininess
+/// `n`: the fixed scene of the tests below (seen from [`EYE`]).
+fn one_light(x: f32, n: f32) -> ([phong::Light; 1], Material) {
+    let at = Vec3::new(x, 1.0, 1.0);
+    let light = phong::Light::point(at, Vec3::ONE, phong::Attenuation::NONE);
+    (
+        [light],
+        Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, n),
+    )
+}
+
+/// The eye of [`one_light`]'s scene.
+const EYE: phong::Viewer = phong::Viewer::Local(Vec3::new(0.0, 0.0, 3.0));
+
 #[test]
 fn specular_data_is_validated_before_anything_is_written() {
-    let lights = [phong::Light::point(
-        Vec3::new(0.0, 1.0, 1.0),
-        Vec3::ONE,
-        phong::Attenuation::NONE,
-    )];
-    let scene = phong::Scene::new(&lights, phong::Viewer::Local(Vec3::new(0.0, 0.0, 3.0)));
-    let m = Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, 16.0);
+    let (lights, m) = one_light(0.0, 16.0);
+    let scene = phong::Scene::new(&lights, EYE);
     let (z, one) = ([0.0f32; 4], [1.0f32; 4]);
     let base = Surfaces::new([&z, &z, &z], [&z, &z, &one]);
     let run = |s: &Surfaces| {
@@ -263,13 +268,8 @@ fn specular_data_is_validated_before_anything_is_written() {
 /// No per-point data: the same bits as before (the field defaults change nothing).
 #[test]
 fn without_per_point_data_nothing_changes() {
-    let lights = [phong::Light::point(
-        Vec3::new(0.3, 1.0, 1.0),
-        Vec3::ONE,
-        phong::Attenuation::NONE,
-    )];
-    let scene = phong::Scene::new(&lights, phong::Viewer::Local(Vec3::new(0.0, 0.0, 3.0)));
-    let m = Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, 16.5);
+    let (lights, m) = one_light(0.3, 16.5);
+    let scene = phong::Scene::new(&lights, EYE);
     let x: Vec<f32> = (0..37).map(|i| i as f32 * 0.03).collect();
     let (z, one) = (vec![0.0f32; 37], vec![1.0f32; 37]);
     let base = Surfaces::new([&x, &z, &z], [&z, &z, &one]);

@@ -138,6 +138,7 @@ fn scene_with_local(local: std::ops::Range<usize>) -> impl Strategy<Value = Scen
 /// `tiles::shade` or `tiles::par_shade`.
 type Tiled = fn(&Scene, &Material, &Surfaces, usize, [&mut [f32]; 3]) -> Result<(), Error>;
 
+/// The image shaded by `tiled` and by `batch::shade` over every light (brute force).
 fn shade_both(s: &SceneSpec, img: &Image, tiled: Tiled) -> ([Vec<f32>; 3], [Vec<f32>; 3]) {
     let n = img.len();
     let vis = img.vis();
@@ -155,6 +156,19 @@ fn shade_both(s: &SceneSpec, img: &Image, tiled: Tiled) -> ([Vec<f32>; 3], [Vec<
     .unwrap();
     batch::shade(&scene, &s.material, &surf, b.each_mut().map(|c| &mut c[..])).unwrap();
     (t, b)
+}
+
+/// A scene of [`scene_with_local`]`(local)` and an image of `width × height` pixels (each
+/// drawn from its range) with visibility, when it has some, for that scene's lights.
+fn scene_and_image(
+    width: std::ops::Range<usize>,
+    height: std::ops::Range<usize>,
+    local: std::ops::Range<usize>,
+) -> impl Strategy<Value = (SceneSpec, Image)> {
+    (width, height, scene_with_local(local)).prop_flat_map(|(w, h, s)| {
+        let k = s.lights.len();
+        (Just(s), image(w, h, k))
+    })
 }
 
 /// The tiled result against brute force: equal where one pass suffices for every tile
@@ -215,8 +229,7 @@ proptest! {
     /// Random scenes with up to 40 local lights: one pass per tile, so bit for bit.
     #[test]
     fn tiled_equals_brute_force(
-        (s, img) in (1usize..40, 1usize..40, scene_with_local(0..40))
-            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+        (s, img) in scene_and_image(1usize..40, 1usize..40, 0..40)
     ) {
         let (t, b) = shade_both(&s, &img, tiles::shade);
         check(&s, &img, &t, &b)?;
@@ -225,8 +238,7 @@ proptest! {
     /// More lights than a tile's list holds: several passes, within the rounding bound.
     #[test]
     fn many_lights_take_several_passes(
-        (s, img) in (1usize..34, 1usize..34, scene_with_local(60..200))
-            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+        (s, img) in scene_and_image(1usize..34, 1usize..34, 60..200)
     ) {
         let (t, b) = shade_both(&s, &img, tiles::shade);
         check(&s, &img, &t, &b)?;
@@ -240,8 +252,7 @@ proptest! {
     /// `par_shade` is `shade`, bit for bit.
     #[test]
     fn par_shade_is_shade(
-        (s, img) in (1usize..40, 1usize..70, scene_with_local(0..120))
-            .prop_flat_map(|(w, h, s)| { let k = s.lights.len(); (Just(s), image(w, h, k)) })
+        (s, img) in scene_and_image(1usize..40, 1usize..70, 0..120)
     ) {
         let (t, _) = shade_both(&s, &img, tiles::shade);
         let (p, _) = shade_both(&s, &img, tiles::par_shade);

@@ -300,30 +300,46 @@ pub fn reference(
     visibility: Option<&[f32]>,
     slack: f64,
 ) -> Reference {
-    reference_per_point(
-        scene,
-        material,
+    let at = Point {
         p,
         n,
         albedo,
         visibility,
-        PerPoint::default(),
-        slack,
-    )
+        per_point: PerPoint::default(),
+    };
+    reference_per_point(scene, material, at, slack)
 }
 
-/// [`reference`] with per-point specular intensity and exponent.
-#[allow(clippy::too_many_arguments)]
+/// One point's inputs besides the scene and the material, for [`reference_per_point`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Point<'a> {
+    /// The position.
+    pub p: Vec3,
+    /// The normal.
+    pub n: Vec3,
+    /// The albedo (it scales the ambient and diffuse colors of the material).
+    pub albedo: Vec3,
+    /// Each light's visibility (it scales its diffuse and specular terms), if any.
+    pub visibility: Option<&'a [f32]>,
+    /// The per-point specular intensity and exponent.
+    pub per_point: PerPoint,
+}
+
+/// [`reference`] with per-point specular intensity and exponent (the point's inputs as a
+/// [`Point`]).
 pub fn reference_per_point(
     scene: &Scene,
     material: &Material,
-    p: Vec3,
-    n: Vec3,
-    albedo: Vec3,
-    visibility: Option<&[f32]>,
-    per_point: PerPoint,
+    at: Point<'_>,
     slack: f64,
 ) -> Reference {
+    let Point {
+        p,
+        n,
+        albedo,
+        visibility,
+        per_point,
+    } = at;
     let (p, n0) = (d(p), d(n));
     let s = slack * U;
     let v_raw = match scene.viewer {
