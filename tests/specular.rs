@@ -186,22 +186,17 @@ fn specular_data_is_validated_before_anything_is_written() {
         r
     };
     let short = [1.0f32; 3];
-    assert!(matches!(
-        run(&base.with_specular(&short, &one)),
-        Err(Error::LengthMismatch {
-            slice: "specular_amount",
+    for (surf, slice) in [
+        (base.with_specular(&short, &one), "specular_amount"),
+        (base.with_specular(&one, &short), "specular_power"),
+    ] {
+        let want = Error::LengthMismatch {
+            slice,
             expected: 4,
-            found: 3
-        })
-    ));
-    assert!(matches!(
-        run(&base.with_specular(&one, &short)),
-        Err(Error::LengthMismatch {
-            slice: "specular_power",
-            expected: 4,
-            found: 3
-        })
-    ));
+            found: 3,
+        };
+        assert_eq!(run(&surf), Err(want), "{slice}");
+    }
     for (bad, slice, value, max) in [
         ([1.0, -0.5, 1.0, 1.0], "specular_amount", -0.5, f32::MAX),
         (

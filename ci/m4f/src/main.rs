@@ -89,7 +89,8 @@ fn ticks(f: impl FnOnce()) -> u32 {
 /// Points of the reference workload.
 const N: usize = 64;
 
-/// The reference workload's points (`benches/shade.rs`'s generator): `[p, n, albedo]`, SoA.
+/// The reference workload's points (`phong_reference::fixtures::workload::Points`, whose
+/// generator this `no_std` firmware copies): `[p, n, albedo]`, SoA.
 fn workload_points() -> [[[f32; N]; 3]; 3] {
     let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut next = move || {
