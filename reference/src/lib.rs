@@ -325,7 +325,7 @@ pub struct Point<'a> {
     pub per_point: PerPoint,
 }
 
-/// [`reference`] with per-point specular intensity and exponent (the point's inputs as a
+/// [`reference()`] with per-point specular intensity and exponent (the point's inputs as a
 /// [`Point`]).
 pub fn reference_per_point(
     scene: &Scene,
