@@ -1,5 +1,5 @@
 //! The `f64` reference model of `phong`, the one its tests (`tests/common`), its accuracy
-//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks.rs`) compare against, as
+//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks/`) compare against, as
 //! `libm-test` is `libm`'s: the shading equation transcribed plainly from its sources,
 //! independent of the crate's code, evaluated in `f64` from the same `f32` inputs.
 //!
@@ -26,12 +26,35 @@
 
 //!
 //! [`tolerance`] names every bound the checks enforce, next to the documented statement it
-//! enforces.
+//! enforces. [`fixtures`] holds what the tests, benches, examples and fuzz checks share besides
+//! the model: inputs (the reference workload, the G-buffer scene, a deterministic generator),
+//! built with the crate's own types, and small helpers; the model itself uses none of it.
 
 #![allow(clippy::needless_range_loop, clippy::should_implement_trait)]
 
 use phong::glam::{DVec3, Vec3};
 use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
+
+pub mod fixtures;
+
+/// The range table `Attenuation::for_range` documents and reproduces exactly, `[range, c2, c3]`
+/// per row (`c1 = 1`): the published table (Ogre3D wiki, "Point Light Attenuation", reproduced by
+/// learnopengl.com), copied here independently of the crate's own copy, so that a mistyped entry
+/// in either shows.
+pub const RANGE_TABLE: [[f32; 3]; 12] = [
+    [7.0, 0.7, 1.8],
+    [13.0, 0.35, 0.44],
+    [20.0, 0.22, 0.20],
+    [32.0, 0.14, 0.07],
+    [50.0, 0.09, 0.032],
+    [65.0, 0.07, 0.017],
+    [100.0, 0.045, 0.0075],
+    [160.0, 0.027, 0.0028],
+    [200.0, 0.022, 0.0019],
+    [325.0, 0.014, 0.0007],
+    [600.0, 0.007, 0.0002],
+    [3250.0, 0.0014, 0.000007],
+];
 
 /// `2⁻¹²⁰`: a squared distance at most this is "at the point" (`phong`'s conventions).
 const NEAR2: f64 = 7.523_163_845_262_64e-37;
@@ -277,30 +300,46 @@ pub fn reference(
     visibility: Option<&[f32]>,
     slack: f64,
 ) -> Reference {
-    reference_per_point(
-        scene,
-        material,
+    let at = Point {
         p,
         n,
         albedo,
         visibility,
-        PerPoint::default(),
-        slack,
-    )
+        per_point: PerPoint::default(),
+    };
+    reference_per_point(scene, material, at, slack)
 }
 
-/// [`reference`] with per-point specular intensity and exponent.
-#[allow(clippy::too_many_arguments)]
+/// One point's inputs besides the scene and the material, for [`reference_per_point`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Point<'a> {
+    /// The position.
+    pub p: Vec3,
+    /// The normal.
+    pub n: Vec3,
+    /// The albedo (it scales the ambient and diffuse colors of the material).
+    pub albedo: Vec3,
+    /// Each light's visibility (it scales its diffuse and specular terms), if any.
+    pub visibility: Option<&'a [f32]>,
+    /// The per-point specular intensity and exponent.
+    pub per_point: PerPoint,
+}
+
+/// [`reference()`] with per-point specular intensity and exponent (the point's inputs as a
+/// [`Point`]).
 pub fn reference_per_point(
     scene: &Scene,
     material: &Material,
-    p: Vec3,
-    n: Vec3,
-    albedo: Vec3,
-    visibility: Option<&[f32]>,
-    per_point: PerPoint,
+    at: Point<'_>,
     slack: f64,
 ) -> Reference {
+    let Point {
+        p,
+        n,
+        albedo,
+        visibility,
+        per_point,
+    } = at;
     let (p, n0) = (d(p), d(n));
     let s = slack * U;
     let v_raw = match scene.viewer {
