@@ -486,7 +486,7 @@ mod tests {
     /// without a box, every light.
     #[test]
     fn the_survivors_are_the_lights_the_scalar_tests_keep() {
-        let mut state = 0x5eed_0f_c0_11_u64;
+        let mut state = 0x5eed_0fc0_1100_u64;
         let mut next = move || {
             state ^= state << 13;
             state ^= state >> 7;
