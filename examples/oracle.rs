@@ -73,12 +73,8 @@ fn main() -> Result<(), phong::Error> {
 
     // Expected: the oracle.
     let mut out = [vec![0.0; POINTS], vec![0.0; POINTS], vec![0.0; POINTS]];
-    batch::shade(
-        &scene,
-        &material,
-        &surfaces,
-        out.each_mut().map(Vec::as_mut_slice),
-    )?;
+    let rgb = out.each_mut().map(Vec::as_mut_slice);
+    batch::shade(&scene, &material, &surfaces, rgb)?;
 
     println!(
         "{POINTS} points against batch::shade, tolerance {TOLERANCE:e} · max(1, |expected|) per \

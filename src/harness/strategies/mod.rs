@@ -295,15 +295,14 @@ pub fn light_from(
                     }
                     _ => SpotEdge::Hard,
                 };
-                Light {
-                    source,
+                let light = Light {
                     ambient,
-                    diffuse,
                     specular,
-                    attenuation,
                     spot,
                     spot_edge,
-                }
+                    ..Light::point(Vec3::ZERO, diffuse, attenuation)
+                };
+                Light { source, ..light }
             },
         )
         .boxed()
