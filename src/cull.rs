@@ -143,16 +143,10 @@ pub(crate) fn tile_box(
     let mut bad = Fast::splat(0.0).gt(zero);
     let mut at = 0;
     while at < full {
-        let p = Vec3x::new(
-            Fast::load_at(px, at),
-            Fast::load_at(py, at),
-            Fast::load_at(pz, at),
-        );
-        let nn = Vec3x::new(
-            Fast::load_at(nx, at),
-            Fast::load_at(ny, at),
-            Fast::load_at(nz, at),
-        );
+        // Full groups only (`at + LANES <= full <= n`): loads with no partial path.
+        let load = |c: &[f32]| Fast::load_full(c, at);
+        let p = Vec3x::new(load(px), load(py), load(pz));
+        let nn = Vec3x::new(load(nx), load(ny), load(nz));
         // 0 · x is ±0 for finite x, NaN for ±∞ and NaN.
         let finite = Fast::and(
             Fast::and((p.x * zero).eq(zero), (p.y * zero).eq(zero)),
@@ -227,15 +221,22 @@ impl Spheres {
     /// [`sphere_intersects_box`] for lights `at..at + L::LANES` and the box `[lo, hi]`,
     /// the same operations in the same order (so the same answers): the squared distance
     /// `Σ max(lo - c, 0, c - hi)²` is not above the limit.
-    #[inline(always)]
+    #[cfg(test)]
     fn meets<L: Lane>(&self, at: usize, lo: Vec3, hi: Vec3) -> L::Mask {
+        self.meets_box::<L>(at, Vec3x::splat(lo), Vec3x::splat(hi))
+    }
+
+    /// [`Spheres::meets`] with the box already in every lane.
+    #[inline(always)]
+    fn meets_box<L: Lane>(&self, at: usize, lo: Vec3x<L>, hi: Vec3x<L>) -> L::Mask {
         let z = L::splat(0.0);
-        let axis = |c: L, lo: f32, hi: f32| (L::splat(lo) - c).max(z) + (c - L::splat(hi)).max(z);
-        let dx = axis(L::load_at(&self.x, at), lo.x, hi.x);
-        let dy = axis(L::load_at(&self.y, at), lo.y, hi.y);
-        let dz = axis(L::load_at(&self.z, at), lo.z, hi.z);
+        let axis = |c: L, lo: L, hi: L| (lo - c).max(z) + (c - hi).max(z);
+        // `at` is a group start below `CACHED` (a multiple of every lane count): full loads.
+        let dx = axis(L::load_full(&self.x, at), lo.x, hi.x);
+        let dy = axis(L::load_full(&self.y, at), lo.y, hi.y);
+        let dz = axis(L::load_full(&self.z, at), lo.z, hi.z);
         let d2 = dx * dx + dy * dy + dz * dz;
-        L::not(d2.gt(L::load_at(&self.limit, at)))
+        L::not(d2.gt(L::load_full(&self.limit, at)))
     }
 }
 
@@ -299,9 +300,12 @@ impl<'a> LightCull<'a> {
     /// answer) and, for a spot light, whose cone may meet it. Every other light's terms are
     /// exactly zero at every point of the box whose normal is at most `√1.01` long.
     pub(crate) fn survivors(&self, bounds: Option<(Vec3, Vec3)>) -> Survivors<'_, 'a> {
+        let splat = |(lo, hi)| (Vec3x::splat(lo), Vec3x::splat(hi));
         Survivors {
             cull: self,
             bounds,
+            lanes: bounds.map(splat),
+            cached: self.spheres.len.min(self.lights.len()),
             next: 0,
             base: 0,
             pending: 0,
@@ -313,6 +317,10 @@ impl<'a> LightCull<'a> {
 pub(crate) struct Survivors<'c, 'a> {
     cull: &'c LightCull<'a>,
     bounds: Option<(Vec3, Vec3)>,
+    /// `bounds` in every lane.
+    lanes: Option<(Vec3x<Fast>, Vec3x<Fast>)>,
+    /// The lights of the cache (`min(CACHED, lights)`).
+    cached: usize,
     /// The next light not yet tested (a lane group start while in the cache).
     next: usize,
     /// The first light of the group whose survivors `pending` holds.
@@ -323,6 +331,7 @@ pub(crate) struct Survivors<'c, 'a> {
 
 impl Survivors<'_, '_> {
     /// Whether light `i`'s cone may meet the box (always, without a box or a cone).
+    #[inline]
     fn cone_ok(&self, i: usize) -> bool {
         match (self.bounds, self.cull.lights.get(i)) {
             (Some((lo, hi)), Some(light)) => cone_meets(light, lo, hi),
@@ -331,39 +340,27 @@ impl Survivors<'_, '_> {
     }
 
     /// The survivors of the cached group at `at` (its lanes below `cached`), as bits.
-    fn group(&self, at: usize, cached: usize) -> u32 {
+    #[inline]
+    fn group(&self, at: usize) -> u32 {
         let lanes = <Fast as Lane>::LANES;
-        let real = cached.saturating_sub(at).min(lanes);
+        let real = self.cached.saturating_sub(at).min(lanes);
         let all = if real >= 32 {
             u32::MAX
         } else {
             (1u32 << real) - 1
         };
-        let Some((lo, hi)) = self.bounds else {
+        let Some((lo, hi)) = self.lanes else {
             return all;
         };
-        let meets = self.cull.spheres.meets::<Fast>(at, lo, hi);
-        if !Fast::any(meets) {
-            return 0;
-        }
-        let mut m = [0.0f32; 16];
-        Fast::select(meets, Fast::splat(1.0), Fast::splat(0.0)).store(&mut m);
-        let mut bits = 0;
-        for (lane, v) in m.iter().enumerate().take(lanes) {
-            if *v != 0.0 {
-                bits |= 1 << lane;
-            }
-        }
-        bits & all
+        Fast::mask_bits(self.cull.spheres.meets_box::<Fast>(at, lo, hi)) & all
     }
 }
 
 impl Iterator for Survivors<'_, '_> {
     type Item = usize;
 
+    #[inline]
     fn next(&mut self) -> Option<usize> {
-        let lights = self.cull.lights;
-        let cached = self.cull.spheres.len.min(lights.len());
         loop {
             if self.pending != 0 {
                 let lane = self.pending.trailing_zeros() as usize;
@@ -372,15 +369,15 @@ impl Iterator for Survivors<'_, '_> {
                 if self.cone_ok(i) {
                     return Some(i);
                 }
-            } else if self.next < cached {
+            } else if self.next < self.cached {
                 // The cached spheres, a lane group at a time.
                 self.base = self.next;
-                self.pending = self.group(self.next, cached);
-                self.next = (self.next + <Fast as Lane>::LANES).min(cached);
+                self.pending = self.group(self.next);
+                self.next = (self.next + <Fast as Lane>::LANES).min(self.cached);
             } else {
                 // The lights past the cache, one by one.
                 let i = self.next;
-                let light = lights.get(i)?;
+                let light = self.cull.lights.get(i)?;
                 self.next += 1;
                 if keep(light, self.bounds) && self.cone_ok(i) {
                     return Some(i);

@@ -64,6 +64,11 @@ pub(crate) mod sealed {
             self.store(dst.get_mut(at..).unwrap_or(&mut []));
         }
 
+        /// The lanes of the mask `m` as bits: bit `i` set where lane `i` is.
+        fn mask_bits(m: <Self as super::Lane>::Mask) -> u32
+        where
+            Self: super::Lane;
+
         /// The low byte of each lane's bits (`to_bits() as u8`) into `dst[..LANES]`, or as
         /// much of it as there is: [`crate::encode`]'s codes, narrowed on the lanes.
         fn low_bytes(self, dst: &mut [u8]);

@@ -29,6 +29,10 @@ impl sealed::Sealed for f32 {
         }
     }
     #[inline(always)]
+    fn mask_bits(m: bool) -> u32 {
+        u32::from(m)
+    }
+    #[inline(always)]
     fn low_bytes(self, dst: &mut [u8]) {
         if let Some(d) = dst.first_mut() {
             *d = self.to_bits() as u8;

@@ -29,6 +29,11 @@ macro_rules! wide_lane {
             }
             simd_common!(sealed, $n);
             #[inline(always)]
+            fn mask_bits(m: Self) -> u32 {
+                // (`u32` in wide 1.7, a narrower integer in 1.8.)
+                u32::from(m.to_bitmask())
+            }
+            #[inline(always)]
             fn low_bytes(self, dst: &mut [u8]) {
                 let b = self.to_array().map(|v| v.to_bits() as u8);
                 match dst.first_chunk_mut::<$n>() {
@@ -129,3 +134,36 @@ macro_rules! wide_lane {
 wide_lane!(f32x4, u32x4, i32x4, 4);
 wide_lane!(f32x8, u32x8, i32x8, 8);
 wide_lane!(f32x16, u32x16, i32x16, 16);
+
+#[cfg(test)]
+mod tests {
+    use super::super::lane::Lane;
+
+    /// `mask_bits` has bit `i` set exactly where lane `i` of the mask is, for every lane type.
+    fn mask_bits_are_the_lanes<L: Lane>() {
+        let x: [f32; 16] = core::array::from_fn(|i| i as f32);
+        for k in 0..=L::LANES {
+            for pattern in [0x5555_u32, 0xaaaa, 0xffff, 0x8001, 0] {
+                // Lane i is set where bit i of the pattern is and i < k.
+                let t: [f32; 16] = core::array::from_fn(|i| {
+                    if pattern >> i & 1 == 1 && i < k {
+                        -1.0
+                    } else {
+                        99.0
+                    }
+                });
+                let m = L::load(&x).gt(L::load(&t));
+                let want = pattern & ((1u32 << k) - 1);
+                assert_eq!(L::mask_bits(m), want, "{} lanes, k = {k}", L::LANES);
+            }
+        }
+    }
+
+    #[test]
+    fn mask_bits_of_every_lane_type() {
+        mask_bits_are_the_lanes::<f32>();
+        mask_bits_are_the_lanes::<wide::f32x4>();
+        mask_bits_are_the_lanes::<wide::f32x8>();
+        mask_bits_are_the_lanes::<wide::f32x16>();
+    }
+}

@@ -174,6 +174,10 @@ impl Sealed for Z16 {
     }
     simd_common!(sealed, 16);
     #[inline(always)]
+    fn mask_bits(m: __mmask16) -> u32 {
+        u32::from(m)
+    }
+    #[inline(always)]
     fn low_bytes(self, dst: &mut [u8]) {
         // `vpmovdb`: each lane truncated to its low byte. SAFETY: AVX-512 F (module docs).
         store_bytes(unsafe { _mm512_cvtepi32_epi8(self.bits()) }, dst);
@@ -361,6 +365,13 @@ impl Sealed for Y16 {
         }))
     }
     simd_common!(sealed, 16);
+    #[inline(always)]
+    fn mask_bits(m: M16) -> u32 {
+        let [lo, hi] = m.0;
+        // SAFETY: AVX (module docs).
+        let (lo, hi) = unsafe { (_mm256_movemask_ps(lo), _mm256_movemask_ps(hi)) };
+        (lo as u32) | (hi as u32) << 8
+    }
     #[inline(always)]
     fn low_bytes(self, dst: &mut [u8]) {
         // SAFETY (each block): AVX2 integer lanes (module docs).
