@@ -112,8 +112,9 @@ pub(crate) struct LightPlan {
     pub(crate) h: Vec3,
     /// Polynomial coefficients `c1, c2, c3` and the clamp; or `1/radius` first.
     pub(crate) att: [f32; 4],
-    /// The spot cone (with [`key::CONE`]).
+    /// The spot cone (with [`key::CONE`]) and its exponent.
     pub(crate) cone: Cone,
+    pub(crate) cone_exponent: Exponent,
     pub(crate) ambient: Vec3,
     pub(crate) diffuse: Vec3,
     pub(crate) specular: Vec3,
@@ -127,6 +128,7 @@ impl LightPlan {
         h: Vec3::ZERO,
         att: [1.0, 0.0, 0.0, 1.0],
         cone: Cone::NONE,
+        cone_exponent: Exponent::ZERO,
         ambient: Vec3::ZERO,
         diffuse: Vec3::ZERO,
         specular: Vec3::ZERO,
@@ -155,8 +157,8 @@ impl LightPlan {
                 axis: s,
                 cos_cutoff: spot.cos_cutoff,
                 inv_width,
-                exponent: Exponent::new(spot.exponent),
             };
+            p.cone_exponent = Exponent::new(spot.exponent);
             k |= key::CONE;
         }
         match light.source {
@@ -197,7 +199,7 @@ impl LightPlan {
                 }
                 // -L·S is the same everywhere: fold the spot factor into the colors.
                 if has(k, key::CONE) {
-                    let f = cone_factor(&p.cone, k, -l.dot(p.cone.axis));
+                    let f = cone_factor(&p.cone, &p.cone_exponent, k, -l.dot(p.cone.axis));
                     p.ambient *= f;
                     p.diffuse *= f;
                     p.specular *= f;

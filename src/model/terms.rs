@@ -155,7 +155,12 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
             T::splat(1.0)
         };
         if has(k, key::CONE) {
-            let c = cone_factor(&light.cone, k, -d.dot(Vec3x::splat(light.cone.axis)) * inv);
+            let c = cone_factor(
+                &light.cone,
+                &light.cone_exponent,
+                k,
+                -d.dot(Vec3x::splat(light.cone.axis)) * inv,
+            );
             w = (w * c.flush_weight()).flush_weight();
         }
         let y = if !spec {
