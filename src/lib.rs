@@ -256,11 +256,12 @@ pub use wide;
 pub use lanes::{Lane, exponent::Exponent, vec3::Vec3x};
 #[doc(inline)]
 pub use lanes::{dispatch, pow};
-pub use model::{shade_point, shade_point_split};
+pub use model::{shade_point, shade_point_split, shade_point_with};
 pub use shader::{MAX_PREPARED_LIGHTS, Shader};
 pub use types::{
-    Attenuation, Error, Light, Material, NormalMatrix, Param, Scene, Source, Specular, Spot,
-    SpotEdge, Viewer, blinn_phong_specular, half_vector, lambert, phong_specular, reflect,
+    Attenuation, ColorMaterial, Error, GlLight, Light, Material, NormalMatrix, Param, PointInputs,
+    Scene, Source, Specular, Spot, SpotEdge, Viewer, blinn_phong_specular, half_vector, lambert,
+    phong_specular, reflect,
 };
 
 #[cfg(feature = "proptest")]

@@ -3,10 +3,11 @@
 use glam::Vec3;
 
 use crate::lanes::COMPACT;
+use crate::model::point::start;
 use crate::model::prepare::{LightPlan, Prepared};
 use crate::model::specialize::{light_kernel, specialized};
-use crate::model::terms::{At, Highlight, Sums, add_highlight, add_light_deferred, begin, finish};
-use crate::types::{Error, Light, Material, Scene};
+use crate::model::terms::{At, Highlight, Sums, add_highlight, add_light_deferred, finish, total};
+use crate::types::{Error, Light, Material, PointInputs, Scene};
 
 /// Lights a [`Shader`] prepares up front; lights past these are prepared at each call.
 pub const MAX_PREPARED_LIGHTS: usize = 16;
@@ -17,7 +18,9 @@ pub const MAX_PREPARED_LIGHTS: usize = 16;
 /// [`crate::shade_point`] prepares the scene (the material's exponents, each light's plan) at
 /// every call; a `Shader` does it in [`Shader::new`], so [`Shader::shade`] is only the model's
 /// arithmetic. It also takes per-light visibility ([`Shader::shade_visible`]), the lecture's
-/// semi-local shadow test done by the caller. No allocation: the first
+/// semi-local shadow test done by the caller, and every other per-point input of
+/// [`crate::batch::Surfaces`] ([`Shader::shade_with`]: ambient occlusion, specular intensity
+/// and exponent). No allocation: the first
 /// [`MAX_PREPARED_LIGHTS`] lights are prepared into a fixed array inside the `Shader`, and any
 /// further ones are prepared again at each call (same results, slower), borrowing the scene's
 /// light slice for that.
@@ -86,8 +89,8 @@ impl<'a> Shader<'a> {
     #[inline]
     #[must_use]
     pub fn shade(&self, position: Vec3, normal: Vec3, albedo: Vec3) -> Vec3 {
-        let (p, s) = self.run(position, normal, albedo, None);
-        p + s
+        let (p, s) = self.run(position, normal, albedo, &PointInputs::NONE);
+        self.sum(p, s)
     }
 
     /// [`Shader::shade`] with per-light visibility: `visibility[i]` (in `[0, 1]`, computed by
@@ -111,8 +114,52 @@ impl<'a> Shader<'a> {
                 found: visibility.len(),
             });
         }
-        let (p, s) = self.run(position, normal, albedo, Some(visibility));
-        Ok(p + s)
+        let (p, s) = self.run(
+            position,
+            normal,
+            albedo,
+            &PointInputs::NONE.with_visibility(visibility),
+        );
+        Ok(self.sum(p, s))
+    }
+
+    /// [`Shader::shade`] with the point's optional inputs ([`PointInputs`]: ambient occlusion,
+    /// specular intensity and exponent, per-light visibility), checked first: bit-identical to
+    /// [`crate::shade_point_with`] and to [`crate::batch::shade_lanes`]`::<f32>` of the point with
+    /// the same per-point data. With [`PointInputs::NONE`] it equals [`Shader::shade`].
+    ///
+    /// # Errors
+    /// As [`PointInputs::validate`]: [`Error::PointOutOfRange`] for an occlusion outside
+    /// `[0, 1]`, a negative or non-finite specular amount, a specular power outside `[0, 4096]`
+    /// (NaN included); [`Error::VisibilityCount`] unless a visibility slice has one value per
+    /// light.
+    #[inline]
+    pub fn shade_with(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        inputs: &PointInputs,
+    ) -> Result<Vec3, Error> {
+        inputs.validate(self.lights.len())?;
+        let (p, s) = self.run(position, normal, albedo, inputs);
+        Ok(self.sum(p, s))
+    }
+
+    /// [`Shader::shade_with`] with the specular sum apart: `(primary, secondary)`.
+    ///
+    /// # Errors
+    /// As [`Shader::shade_with`].
+    #[inline]
+    pub fn shade_split_with(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        inputs: &PointInputs,
+    ) -> Result<(Vec3, Vec3), Error> {
+        inputs.validate(self.lights.len())?;
+        Ok(self.run(position, normal, albedo, inputs))
     }
 
     /// [`Shader::shade`] with the specular sum apart, as [`crate::shade_point_split`]:
@@ -120,13 +167,26 @@ impl<'a> Shader<'a> {
     #[inline]
     #[must_use]
     pub fn shade_split(&self, position: Vec3, normal: Vec3, albedo: Vec3) -> (Vec3, Vec3) {
-        self.run(position, normal, albedo, None)
+        self.run(position, normal, albedo, &PointInputs::NONE)
+    }
+
+    /// `primary + secondary`, clamped as the scene says.
+    #[inline]
+    fn sum(&self, p: Vec3, s: Vec3) -> Vec3 {
+        total::<f32>(self.pre.clamp, p.into(), s.into()).into()
     }
 
     #[inline]
-    fn run(&self, position: Vec3, normal: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> (Vec3, Vec3) {
+    fn run(
+        &self,
+        position: Vec3,
+        normal: Vec3,
+        albedo: Vec3,
+        inputs: &PointInputs,
+    ) -> (Vec3, Vec3) {
         let pre = &self.pre;
-        let at = begin::<f32>(pre, position.into(), normal.into());
+        let vis = inputs.visibility;
+        let at = start(pre, position, normal, inputs);
         let mut sums = Sums::zero();
         // (`COMPACT` is a constant: without SIMD the specialized kernels are not compiled.)
         if let (false, Some(k), None) = (COMPACT, self.uniform, vis) {

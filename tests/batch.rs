@@ -254,14 +254,11 @@ fn mismatched_lengths_write_nothing() {
     let vis_ok: [&[f32]; 1] = [&a];
     let vis_two: [&[f32]; 2] = [&a, &a];
     let vis_short: [&[f32]; 1] = [&short];
-    let base = Surfaces {
-        position: [&a, &a, &a],
-        normal: [&a, &a, &a],
-        albedo: Some([&a, &a, &a]),
-        visibility: Some(&vis_ok),
-        specular_amount: None,
-        specular_power: None,
-    };
+    let base = Surfaces::new([&a, &a, &a], [&a, &a, &a])
+        .with_albedo([&a, &a, &a])
+        .with_visibility(&vis_ok);
+    let over = [0.5f32, 0.25, 1.0, 0.0, 0.5, 0.5, 1.5, 0.5, 0.5, 0.5];
+    let nan = [0.5f32, f32::NAN, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
     let cases: Vec<(Surfaces, Error)> = vec![
         (
             Surfaces {
@@ -317,6 +314,24 @@ fn mismatched_lengths_write_nothing() {
                 found: 9,
             },
         ),
+        (
+            base.with_occlusion(&short),
+            Error::LengthMismatch {
+                slice: "occlusion",
+                expected: 10,
+                found: 9,
+            },
+        ),
+        (
+            base.with_occlusion(&over),
+            Error::PointOutOfRange {
+                slice: "occlusion",
+                index: 6,
+                value: 1.5,
+                min: 0.0,
+                max: 1.0,
+            },
+        ),
         // The short slice is blamed even when it is position[0], the one `len()` reads.
         (
             Surfaces {
@@ -337,6 +352,15 @@ fn mismatched_lengths_write_nothing() {
         assert!(untouched(&out));
         assert!(!err.to_string().is_empty());
     }
+    // A NaN occlusion is out of range too (its error holds the NaN, so no `==`).
+    let mut out = [vec![42.0; 10], vec![42.0; 10], vec![42.0; 10]];
+    let [o0, o1, o2] = &mut out;
+    let r = batch::shade(&scene, &m, &base.with_occlusion(&nan), [o0, o1, o2]);
+    assert!(
+        matches!(r, Err(Error::PointOutOfRange { slice: "occlusion", index: 1, value, .. }) if value.is_nan()),
+        "{r:?}"
+    );
+    assert!(untouched(&out));
     // Output slices of the wrong length, for both entry points.
     let mut out = [vec![42.0; 10], vec![42.0; 9], vec![42.0; 10]];
     assert_eq!(

@@ -17,6 +17,10 @@ const EXEMPT: &[(&str, &str)] = &[
         "feature `rayon` needs std and threads: not on a microcontroller",
     ),
     (
+        "par_shade_covered",
+        "feature `rayon` needs std and threads: not on a microcontroller",
+    ),
+    (
         "detect",
         "feature `std` (CPU detection): not on a microcontroller (detect_or_baseline is called)",
     ),

@@ -54,6 +54,7 @@ fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> A
         s.specular_amount.map(|a| get::<L, FULL>(a, at)),
         s.specular_power.map(|n| get::<L, FULL>(n, at)),
     )
+    .with_occlusion(s.occlusion.map(|o| get::<L, FULL>(o, at)))
 }
 
 #[cfg_attr(debug_assertions, inline)]
@@ -115,6 +116,7 @@ fn all_lights_body<L: Lane, S: Sink, const K: u32>(
         && s.albedo.is_none_or(|a| a.iter().all(|c| c.len() == n))
         && s.specular_amount.is_none_or(|c| c.len() == n)
         && s.specular_power.is_none_or(|c| c.len() == n)
+        && s.occlusion.is_none_or(|c| c.len() == n)
         && sink.len_is(n);
     if !lens_ok {
         return;
@@ -125,6 +127,7 @@ fn all_lights_body<L: Lane, S: Sink, const K: u32>(
         albedo: s.albedo.map(|a| a.map(|c| c.get(..n).unwrap_or(&[]))),
         specular_amount: s.specular_amount.map(|c| c.get(..n).unwrap_or(&[])),
         specular_power: s.specular_power.map(|c| c.get(..n).unwrap_or(&[])),
+        occlusion: s.occlusion.map(|c| c.get(..n).unwrap_or(&[])),
         ..*s
     };
     let mut at = 0;
@@ -159,8 +162,8 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
             *d = *v;
         }
     };
-    let mut buf = [[0.0; MAX_LANES]; 11];
-    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp] = &mut buf;
+    let mut buf = [[0.0; MAX_LANES]; 12];
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp, oc] = &mut buf;
     for (src, b) in s
         .position
         .iter()
@@ -174,7 +177,11 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
             pad(src, b);
         }
     }
-    for (src, b) in [(s.specular_amount, sa), (s.specular_power, sp)] {
+    for (src, b) in [
+        (s.specular_amount, sa),
+        (s.specular_power, sp),
+        (s.occlusion, oc),
+    ] {
         if let Some(src) = src {
             pad(src, b);
         }
@@ -189,7 +196,7 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
     for (r, b) in vis_refs.iter_mut().zip(&vis_buf) {
         *r = first(b, lanes);
     }
-    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp] = &buf;
+    let [p0, p1, p2, n0, n1, n2, a0, a1, a2, sa, sp, oc] = &buf;
     let cut = |b| first(b, lanes);
     let padded = Surfaces {
         position: [cut(p0), cut(p1), cut(p2)],
@@ -198,6 +205,7 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
         visibility: s.visibility.map(|v| vis_refs.get(..v.len()).unwrap_or(&[])),
         specular_amount: s.specular_amount.map(|_| cut(sa)),
         specular_power: s.specular_power.map(|_| cut(sp)),
+        occlusion: s.occlusion.map(|_| cut(oc)),
     };
     let (primary, secondary) = eval::<L, K, true>(pre, plans, &padded, 0);
     sink.put::<L, false>(at, primary, secondary);

@@ -90,7 +90,9 @@ use kernel::run;
 use sink::{Split, Sum, sum_sink};
 
 use crate::lanes::dispatch::Level;
-use crate::lanes::{Exec, Lane, On};
+use glam::Vec3;
+
+use crate::lanes::{Exec, Lane, On, Vec3x};
 use crate::types::checks::check_out;
 use crate::types::{Error, Material, Scene};
 
@@ -154,7 +156,50 @@ pub(crate) fn shade_checked(
     n: usize,
     out: [&mut [f32]; 3],
 ) {
-    run(level, scene, material, surfaces, n, &mut Sum(out));
+    run(
+        level,
+        scene,
+        material,
+        surfaces,
+        n,
+        &mut Sum::new(scene, out),
+    );
+}
+
+/// [`shade_checked`] into `primary` and `secondary` ([`shade_split`]'s outputs).
+pub(crate) fn shade_checked_split(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    n: usize,
+    primary: [&mut [f32]; 3],
+    secondary: [&mut [f32]; 3],
+) {
+    run(
+        level,
+        scene,
+        material,
+        surfaces,
+        n,
+        &mut Split(primary, secondary),
+    );
+}
+
+/// One channel of what [`shade`] writes from a point's `primary` and `secondary` parts
+/// ([`shade_split`]'s): their sum, clamped to `[0, 1]` with `clamp` (the scene's
+/// [`Scene::clamp_color`]; the parts clamped first, as GL does), with the lanes' operations.
+pub(crate) fn color_sum(clamp: bool, primary: f32, secondary: f32) -> f32 {
+    use crate::model::terms::{clamp01, total};
+    let (p, s) = (
+        Vec3x::<f32>::splat(Vec3::splat(primary)),
+        Vec3x::<f32>::splat(Vec3::splat(secondary)),
+    );
+    if clamp {
+        total(true, clamp01(p), clamp01(s)).x
+    } else {
+        total(false, p, s).x
+    }
 }
 
 /// [`shade`] with the specular sum apart (OpenGL's separate specular color): `primary` gets

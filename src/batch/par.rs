@@ -39,7 +39,8 @@ pub fn par_shade(
 ) -> Result<(), Error> {
     use rayon::prelude::*;
     let level = Level::detect();
-    let (n, Sum([r, g, b])) = sum_sink(scene, material, surfaces, out)?;
+    let (n, sum) = sum_sink(scene, material, surfaces, out)?;
+    let [r, g, b] = sum.out;
     let chunk = par_chunk(n, rayon::current_num_threads());
     r.par_chunks_mut(chunk)
         .zip(g.par_chunks_mut(chunk))
@@ -53,7 +54,14 @@ pub fn par_shade(
                     .collect()
             });
             let part = range(surfaces, start, len, vis.as_deref());
-            run(level, scene, material, &part, len, &mut Sum([r, g, b]));
+            run(
+                level,
+                scene,
+                material,
+                &part,
+                len,
+                &mut Sum::new(scene, [r, g, b]),
+            );
         });
     Ok(())
 }
@@ -74,5 +82,6 @@ fn range<'v>(
         visibility: vis,
         specular_amount: s.specular_amount.map(t),
         specular_power: s.specular_power.map(t),
+        occlusion: s.occlusion.map(t),
     }
 }

@@ -3,6 +3,7 @@
 
 use super::surfaces::{Surfaces, check};
 use crate::lanes::{Lane, Vec3x};
+use crate::model::terms::total;
 use crate::types::checks::{OUT, check_out};
 use crate::types::{Error, Material, Scene};
 
@@ -32,19 +33,33 @@ fn put3<L: Lane, const FULL: bool>(out: &mut [&mut [f32]; 3], at: usize, v: Vec3
     }
 }
 
-/// `primary + secondary` into one RGB array.
-pub(crate) struct Sum<'o>(pub(crate) [&'o mut [f32]; 3]);
+/// `primary + secondary` into one RGB array (clamped again where the scene clamps the lit
+/// color, as GL's color sum: `terms::total`).
+pub(crate) struct Sum<'o> {
+    pub(crate) out: [&'o mut [f32]; 3],
+    clamp: bool,
+}
+
+impl<'o> Sum<'o> {
+    /// The sum sink of `scene` into `out`.
+    pub(crate) fn new(scene: &Scene, out: [&'o mut [f32]; 3]) -> Self {
+        Sum {
+            out,
+            clamp: scene.clamp_color,
+        }
+    }
+}
 
 /// `primary` and `secondary` into two RGB arrays.
 pub(crate) struct Split<'o>(pub(crate) [&'o mut [f32]; 3], pub(crate) [&'o mut [f32]; 3]);
 
 impl Sink for Sum<'_> {
     fn len_is(&self, n: usize) -> bool {
-        self.0.iter().all(|c| c.len() == n)
+        self.out.iter().all(|c| c.len() == n)
     }
     #[inline(always)]
     fn put<L: Lane, const FULL: bool>(&mut self, at: usize, p: Vec3x<L>, s: Vec3x<L>) {
-        put3::<L, FULL>(&mut self.0, at, p + s);
+        put3::<L, FULL>(&mut self.out, at, total(self.clamp, p, s));
     }
 }
 
@@ -69,5 +84,5 @@ pub(crate) fn sum_sink<'o>(
 ) -> Result<(usize, Sum<'o>), Error> {
     let n = check(scene, material, surfaces)?;
     check_out(&out, OUT, n)?;
-    Ok((n, Sum(out)))
+    Ok((n, Sum::new(scene, out)))
 }

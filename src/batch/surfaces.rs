@@ -5,14 +5,29 @@ use crate::types::checks::same_length;
 use crate::types::{Error, Material, Scene};
 
 /// Surface points as structure-of-arrays slices, all of the same length `len = position[0].len()`.
+///
+/// Build them with [`Surfaces::new`] and the builders ([`Surfaces::with_albedo`],
+/// [`Surfaces::with_visibility`], [`Surfaces::with_occlusion`], [`Surfaces::with_specular`], ...)
+/// or `..Surfaces::new(..)`: a struct literal that names every field breaks when a field is added.
+///
+/// ```
+/// use phong::batch::Surfaces;
+///
+/// let (p, n) = ([0.0f32; 4], [1.0f32; 4]);
+/// let (albedo, ao) = ([0.5f32; 4], [1.0f32, 0.5, 0.25, 0.0]);
+/// let s = Surfaces::new([&p, &p, &p], [&p, &p, &n])
+///     .with_albedo([&albedo, &albedo, &albedo])
+///     .with_occlusion(&ao);
+/// assert_eq!(s.validate(0), Ok(4));
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Surfaces<'a> {
     /// Positions `p`: `[x, y, z]`.
     pub position: [&'a [f32]; 3],
     /// Normals `N` (used as given: pass unit normals): `[x, y, z]`.
     pub normal: [&'a [f32]; 3],
-    /// Per-point albedo `C_d`, multiplying the material's ambient and diffuse colors: `[r, g, b]`;
-    /// `None` is white.
+    /// Per-point albedo `C_d`, multiplying the material colors [`crate::Scene::color_material`]
+    /// says (by default the ambient and diffuse ones): `[r, g, b]`; `None` is white.
     pub albedo: Option<[&'a [f32]; 3]>,
     /// Per-light, per-point visibility in `[0, 1]` (the lecture's semi-local shadow test,
     /// computed by the caller): one slice per light, in the order of [`Scene::lights`]; it scales
@@ -28,6 +43,10 @@ pub struct Surfaces<'a> {
     /// (`2^(n·log2 x)`, with its bound and no subnormals: [`crate::pow`]); a uniform one keeps
     /// its fast path (squaring for integers).
     pub specular_power: Option<&'a [f32]>,
+    /// Per-point ambient occlusion in `[0, 1]` (a deferred renderer's SSAO or baked AO): it
+    /// multiplies every ambient term of the point, the global one and each light's,
+    /// `(I_a + Σ f_att spot I_a,l) · occlusion ∘ M_a`, and nothing else. `None` is 1.
+    pub occlusion: Option<&'a [f32]>,
 }
 
 impl<'a> Surfaces<'a> {
@@ -41,6 +60,54 @@ impl<'a> Surfaces<'a> {
             visibility: None,
             specular_amount: None,
             specular_power: None,
+            occlusion: None,
+        }
+    }
+
+    /// The same points with per-point albedo ([`Surfaces::albedo`]).
+    #[must_use]
+    pub fn with_albedo(self, albedo: [&'a [f32]; 3]) -> Self {
+        Surfaces {
+            albedo: Some(albedo),
+            ..self
+        }
+    }
+
+    /// The same points with per-light visibility ([`Surfaces::visibility`]: one slice per
+    /// light).
+    #[must_use]
+    pub fn with_visibility(self, visibility: &'a [&'a [f32]]) -> Self {
+        Surfaces {
+            visibility: Some(visibility),
+            ..self
+        }
+    }
+
+    /// The same points with per-point ambient occlusion ([`Surfaces::occlusion`]). Its length
+    /// and values (`[0, 1]`) are checked when the points are shaded ([`Surfaces::validate`]).
+    #[must_use]
+    pub fn with_occlusion(self, occlusion: &'a [f32]) -> Self {
+        Surfaces {
+            occlusion: Some(occlusion),
+            ..self
+        }
+    }
+
+    /// The same points with per-point specular intensity alone ([`Surfaces::specular_amount`]).
+    #[must_use]
+    pub fn with_specular_amount(self, amount: &'a [f32]) -> Self {
+        Surfaces {
+            specular_amount: Some(amount),
+            ..self
+        }
+    }
+
+    /// The same points with a per-point specular exponent alone ([`Surfaces::specular_power`]).
+    #[must_use]
+    pub fn with_specular_power(self, power: &'a [f32]) -> Self {
+        Surfaces {
+            specular_power: Some(power),
+            ..self
         }
     }
 
@@ -70,20 +137,23 @@ impl<'a> Surfaces<'a> {
     }
 
     /// Checks that every slice has the same length, that `visibility` has one slice per
-    /// light, each of that length, and the per-point specular values: every `specular_amount`
-    /// finite and `>= 0`, every `specular_power` in `[0, 4096]` ([`crate::pow::MAX_EXPONENT`]).
-    /// Returns the length.
+    /// light, each of that length, and the per-point values that have a range: every
+    /// `specular_amount` finite and `>= 0`, every `specular_power` in `[0, 4096]`
+    /// ([`crate::pow::MAX_EXPONENT`]), every `occlusion` in `[0, 1]` (NaN rejected). Returns the
+    /// length.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] naming the first slice whose length differs from the one most
     /// of the others share (so a short `position[0]` is blamed, not the slices that agree), or
     /// [`Error::VisibilityCount`], or [`Error::VisibilityLength`] naming the light, or
-    /// [`Error::PointOutOfRange`] naming the first bad specular value.
+    /// [`Error::PointOutOfRange`] naming the slice and the first bad value (the specular
+    /// amounts, then the powers, then the occlusion).
     pub fn validate(&self, lights: usize) -> Result<usize, Error> {
         let n = self.validate_lengths(lights)?;
         let amount = (self.specular_amount, "specular_amount", f32::MAX);
         let power = (self.specular_power, "specular_power", MAX_EXPONENT);
-        for (values, slice, max) in [amount, power] {
+        let occlusion = (self.occlusion, "occlusion", 1.0);
+        for (values, slice, max) in [amount, power, occlusion] {
             let values = values.unwrap_or(&[]);
             // `contains` is false for NaN.
             let bad = values.iter().position(|x| !(0.0..=max).contains(x));
@@ -113,13 +183,14 @@ impl<'a> Surfaces<'a> {
             ("normal[2]", n2),
         ];
         // The slices that are there vote (an absent optional one has no say).
-        let mut all = [("", 0usize); 11];
+        let mut all = [("", 0usize); 12];
         let optional = [
             self.albedo.map(|a| ("albedo[0]", a[0].len())),
             self.albedo.map(|a| ("albedo[1]", a[1].len())),
             self.albedo.map(|a| ("albedo[2]", a[2].len())),
             self.specular_amount.map(|a| ("specular_amount", a.len())),
             self.specular_power.map(|a| ("specular_power", a.len())),
+            self.occlusion.map(|a| ("occlusion", a.len())),
         ];
         let mut k = 0;
         for p in geometry.into_iter().map(Some).chain(optional).flatten() {

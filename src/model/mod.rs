@@ -12,4 +12,4 @@ pub(crate) mod prepare;
 pub(crate) mod specialize;
 pub(crate) mod terms;
 
-pub use point::{shade_point, shade_point_split};
+pub use point::{shade_point, shade_point_split, shade_point_with};

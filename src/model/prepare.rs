@@ -12,7 +12,7 @@ use super::cone::{Cone, cone_factor};
 use crate::lanes::Exponent;
 use crate::types::attenuation::{Kind, WINDOW_PAD};
 use crate::types::geometry::{half_vector, normalize_robust};
-use crate::types::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
+use crate::types::{ColorMaterial, Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
 
 /// A material ready to shade with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,6 +70,12 @@ pub(crate) struct Prepared {
     pub(crate) normalized: bool,
     /// Some material has a nonzero specular color.
     pub(crate) specular_on: bool,
+    /// Which material colors the albedo multiplies ([`Scene::color_material`]): `finish`
+    /// takes today's arithmetic, unchanged, for the default
+    /// ([`ColorMaterial::AmbientAndDiffuse`]).
+    pub(crate) color: ColorMaterial,
+    /// GL's clamp of the lit color ([`Scene::clamp_color`]).
+    pub(crate) clamp: bool,
 }
 
 impl Prepared {
@@ -98,6 +104,8 @@ impl Prepared {
             phong: scene.specular == Specular::Phong,
             normalized: scene.specular == Specular::NormalizedBlinnPhong,
             specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
+            color: scene.color_material,
+            clamp: scene.clamp_color,
         }
     }
 }

@@ -14,7 +14,7 @@ use super::bits::{flags, has, key};
 use super::cone::cone_factor;
 use super::prepare::{Eye, LightPlan, Prepared};
 use crate::lanes::{Lane, Vec3x};
-use crate::types::attenuation;
+use crate::types::{ColorMaterial, attenuation};
 
 /// A lane group of surface points, ready for the lights.
 #[derive(Clone, Copy, Debug)]
@@ -34,6 +34,8 @@ pub(crate) struct At<T: Lane> {
     amount: Option<T>,
     /// Per-point specular exponent `n` (`None`: the material's shininess), and `n / 2`.
     power: Option<(T, T)>,
+    /// Per-point ambient occlusion, scaling every ambient term (`None`: 1).
+    occlusion: Option<T>,
 }
 
 impl<T: Lane> At<T> {
@@ -43,6 +45,13 @@ impl<T: Lane> At<T> {
     pub(crate) fn with_specular(mut self, amount: Option<T>, power: Option<T>) -> Self {
         self.amount = amount;
         self.power = power.map(|n| (n, n * T::splat(0.5)));
+        self
+    }
+
+    /// The same lanes with per-point ambient occlusion ([`crate::batch::Surfaces::occlusion`]).
+    #[inline(always)]
+    pub(crate) fn with_occlusion(mut self, occlusion: Option<T>) -> Self {
+        self.occlusion = occlusion;
         self
     }
 }
@@ -109,6 +118,7 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
         back,
         amount: None,
         power: None,
+        occlusion: None,
     }
 }
 
@@ -304,10 +314,23 @@ fn phong_cos<T: Lane>(at: &At<T>, l: Vec3x<T>, ndl: T) -> T {
     (ndl + ndl).mul_add(at.ndv, -l.dot(at.v))
 }
 
-/// The material applied to the sums: `(primary, secondary)` with
-/// `primary = emissive + (I_a + A) ∘ ambient ∘ albedo + D ∘ diffuse ∘ albedo` and
-/// `secondary = (S ∘ specular) · amount` (GL's separate specular color; `amount` the per-point
-/// specular intensity, 1 without; `specular` normalized with the per-point exponent, if any).
+/// The material applied to the sums: `(primary, secondary)`. With `A = (I_a + Σ ambient_i) ·
+/// occlusion ∘ ambient` (the ambient terms), `D = Σ diffuse_i ∘ diffuse` (the diffuse terms),
+/// `E = emissive` and `S = (Σ specular_i ∘ specular) · amount`, per [`ColorMaterial`] mode
+/// (`C` the albedo):
+///
+/// ```text
+/// AmbientAndDiffuse   primary = (A + D) ∘ C + E          secondary = S
+/// Diffuse             primary = (D ∘ C + A) + E          secondary = S
+/// Ambient             primary = (A ∘ C + D) + E          secondary = S
+/// Emission            primary = E ∘ C + (A + D)          secondary = S
+/// Specular            primary = (A + D) + E              secondary = S ∘ C
+/// ```
+///
+/// each product and sum rounded as written (no fused multiply-add), then, with GL's clamp,
+/// each clamped to `[0, 1]`. The default mode is the arithmetic the crate always had.
+/// `amount` is the per-point specular intensity (1 without); `specular` is normalized with the
+/// per-point exponent, if any; `occlusion` is 1 without.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn finish<T: Lane>(
@@ -328,10 +351,20 @@ pub(crate) fn finish<T: Lane>(
     }
     let (f, b) = (&pre.front, &pre.back);
     let emissive = pick(pre, at, f.emissive, b.emissive);
-    let ambient =
-        (Vec3x::splat(pre.global) + sums.ambient).mul_elem(pick(pre, at, f.ambient, b.ambient));
-    let lit = ambient + sums.diffuse.mul_elem(pick(pre, at, f.diffuse, b.diffuse));
-    let primary = lit.mul_elem_add(albedo, emissive);
+    let lights = Vec3x::splat(pre.global) + sums.ambient;
+    let lights = match at.occlusion {
+        Some(o) => lights.scale(o),
+        None => lights,
+    };
+    let ambient = lights.mul_elem(pick(pre, at, f.ambient, b.ambient));
+    let diffuse = sums.diffuse.mul_elem(pick(pre, at, f.diffuse, b.diffuse));
+    let primary = match pre.color {
+        ColorMaterial::AmbientAndDiffuse => (ambient + diffuse).mul_elem_add(albedo, emissive),
+        ColorMaterial::Diffuse => diffuse.mul_elem_add(albedo, ambient) + emissive,
+        ColorMaterial::Ambient => ambient.mul_elem_add(albedo, diffuse) + emissive,
+        ColorMaterial::Emission => emissive.mul_elem_add(albedo, ambient + diffuse),
+        ColorMaterial::Specular => (ambient + diffuse) + emissive,
+    };
     let specular = match at.power {
         // Energy normalization with the per-point exponent: (n + 8)/(8π), as `MaterialPlan`
         // folds it for the material's shininess.
@@ -346,5 +379,36 @@ pub(crate) fn finish<T: Lane>(
         Some(a) => secondary.scale(a),
         None => secondary,
     };
-    (primary, secondary)
+    let secondary = if pre.color == ColorMaterial::Specular {
+        secondary.mul_elem(albedo)
+    } else {
+        secondary
+    };
+    if pre.clamp {
+        (clamp01(primary), clamp01(secondary))
+    } else {
+        (primary, secondary)
+    }
+}
+
+/// `min(1, max(0, c))` per channel (GL's clamp of the lit color): a NaN stays NaN (the lanes'
+/// `max` and `min` return their right operand where a comparison with NaN is false), `-0`
+/// stays `-0`.
+#[inline(always)]
+pub(crate) fn clamp01<T: Lane>(v: Vec3x<T>) -> Vec3x<T> {
+    // A function, not a closure (see `finish`).
+    #[inline(always)]
+    fn c<T: Lane>(x: T) -> T {
+        T::splat(1.0).min(T::splat(0.0).max(x))
+    }
+    Vec3x::new(c(v.x), c(v.y), c(v.z))
+}
+
+/// The color a sum sink writes: `primary + secondary`, and with GL's clamp (`finish` has
+/// clamped each) the sum clamped again, as GL's color sum does.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub(crate) fn total<T: Lane>(clamp: bool, primary: Vec3x<T>, secondary: Vec3x<T>) -> Vec3x<T> {
+    let sum = primary + secondary;
+    if clamp { clamp01(sum) } else { sum }
 }

@@ -55,7 +55,7 @@
 //! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
 //! the stack; more lights are tested one by one), and tested against a tile's box a lane group
 //! at a time, with the operations of [`crate::cull::sphere_intersects_box`] (so the same answers).
-//! Nothing is allocated: about 35 KiB of buffers live on the stack of the call (the point
+//! Nothing is allocated: about 39 KiB of buffers live on the stack of the call (the point
 //! buffers, the light list and the reach spheres).
 //!
 //! # Accuracy against `batch::shade`
@@ -77,20 +77,52 @@
 //! edges and the near plane, and image sizes from 1 × 1 up (bit-identity where every tile takes
 //! one pass, the bound with `k` the number of lights and `p` its passes otherwise).
 //!
-//! Per-point specular data ([`Surfaces::specular_amount`], [`Surfaces::specular_power`]) is
-//! copied with the tile and shaded as [`batch::shade`] shades it.
+//! Per-point specular data ([`Surfaces::specular_amount`], [`Surfaces::specular_power`]) and
+//! ambient occlusion ([`Surfaces::occlusion`]) are copied with the tile and shaded as
+//! [`batch::shade`] shades them. Where the scene clamps the lit color
+//! ([`crate::Scene::clamp_color`]), the passes add unclamped primary and secondary parts, and
+//! the tile clamps their sums as [`batch::shade`] does (so one-pass tiles stay bit-identical).
+//!
+//! # Background pixels
+//! [`shade_covered`] takes a coverage mask (`true` where a pixel has a surface:
+//! [`crate::decode::coverage`] makes one from a depth buffer) and shades only the covered
+//! points: the others' outputs are left untouched. A tile with no covered point costs a read
+//! of its mask (no gather, no culling, no shading, no write); a tile with some gathers and
+//! shades only those (compacted into full lane groups), so a frame with 40% sky costs about
+//! 60% of the frame. The covered points get what [`shade`] gives them, bit for bit where their
+//! tile takes one pass (the box of fewer points meets fewer lights: the culling is exact).
+//!
+//! ```
+//! use phong::glam::Vec3;
+//! use phong::batch::Surfaces;
+//! use phong::{Light, Material, Scene, Viewer, tiles};
+//!
+//! let (w, h) = (40, 2);
+//! let x: Vec<f32> = (0..w * h).map(|i| (i % w) as f32 * 0.1).collect();
+//! let (zero, one) = (vec![0.0; w * h], vec![1.0; w * h]);
+//! let surfaces = Surfaces::new([&x, &zero, &zero], [&zero, &zero, &one]);
+//! let lights = [Light::directional(Vec3::Z, Vec3::ONE)];
+//! let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+//! // The right half of the image is sky.
+//! let coverage: Vec<bool> = (0..w * h).map(|i| i % w < w / 2).collect();
+//! let mut rgb = [vec![-1.0; w * h], vec![-1.0; w * h], vec![-1.0; w * h]];
+//! tiles::shade_covered(&scene, &Material::GL_DEFAULT, &surfaces, w, &coverage, rgb.each_mut().map(|c| &mut c[..]))?;
+//! assert_eq!(rgb[0][0], 0.8); // GL's default diffuse, lit head-on
+//! assert_eq!(rgb[0][w - 1], -1.0); // untouched
+//! # Ok::<(), phong::Error>(())
+//! ```
 
 #[cfg(feature = "rayon")]
 mod par;
 mod tile;
 
 #[cfg(feature = "rayon")]
-pub use par::par_shade;
+pub use par::{par_shade, par_shade_covered};
 
 use crate::batch::{self, Surfaces};
 use crate::cull::LightCull;
 use crate::lanes::dispatch::Level;
-use crate::types::checks::{OUT, check_out};
+use crate::types::checks::{OUT, check_out, expect_len};
 use crate::types::{Error, Material, Scene};
 use tile::{Buffers, Image};
 
@@ -135,6 +167,32 @@ pub fn shade(
     Ok(())
 }
 
+/// [`shade`] of the points where `coverage` is `true` (a pixel with a surface; `false`: the
+/// background, whose outputs are left untouched and cost nothing to skip: see the [module
+/// docs](self#background-pixels)). `coverage` has one value per point, in the points' order.
+///
+/// # Errors
+/// Before anything is written: every error of [`shade`], then [`Error::LengthMismatch`]
+/// naming `coverage` if it is not as long as the points.
+pub fn shade_covered(
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    coverage: &[bool],
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let mut out = out;
+    let height = check(scene, material, surfaces, width, &out)?;
+    expect_len(surfaces.len(), "coverage", coverage.len())?;
+    let cull = LightCull::new(scene.lights);
+    let level = Level::detect_or_baseline();
+    let image = Image::new(level, scene, material, surfaces, width, &cull);
+    let image = image.with_coverage(Some(coverage));
+    image.band(0, height, &mut out, &mut Buffers::new());
+    Ok(())
+}
+
 /// The checks of [`shade`] and `par_shade`: returns the height.
 fn check(
     scene: &Scene,
@@ -154,10 +212,10 @@ fn check(
 
 #[cfg(test)]
 mod tests {
-    /// The stack the module docs state: about 35 KiB of buffers.
+    /// The stack the module docs state: about 39 KiB of buffers.
     #[test]
-    fn the_buffers_are_about_35_kib() {
+    fn the_buffers_are_about_39_kib() {
         let bytes = size_of::<super::Buffers>() + size_of::<super::LightCull>();
-        assert!((32 * 1024..=38 * 1024).contains(&bytes), "{bytes} B");
+        assert!((36 * 1024..=41 * 1024).contains(&bytes), "{bytes} B");
     }
 }

@@ -1,6 +1,6 @@
-//! One tile of an image: its points gathered into stack buffers ([`Buffers`]), its box culled
-//! against the lights ([`crate::cull`]), shaded in passes through [`crate::batch`]'s kernels,
-//! and its results scattered back.
+//! One tile of an image: its points gathered into stack buffers ([`Buffers`]) (only the covered
+//! ones, where a coverage mask is given), its box culled against the lights ([`crate::cull`]),
+//! shaded in passes through [`crate::batch`]'s kernels, and its results scattered back.
 
 use glam::Vec3;
 
@@ -23,9 +23,16 @@ pub(super) struct Buffers {
     albedo: [Col; 3],
     /// Per-point specular amount and power.
     specular: [Col; 2],
+    /// Per-point ambient occlusion.
+    occlusion: Col,
     visibility: [Col; VIS_LIGHTS],
+    /// The tile's results (its primary colors, where the lit color is clamped).
     out: [Col; 3],
+    /// A later pass's results (its primary colors, where the lit color is clamped).
     pass: [Col; 3],
+    /// Where the lit color is clamped: the secondary colors of the tile, and of a later pass
+    /// (GL clamps each sum over every light, so the passes add unclamped parts).
+    secondary: [[Col; 3]; 2],
     lights: [Light; MAX_TILE_LIGHTS],
     index: [usize; MAX_TILE_LIGHTS],
 }
@@ -38,9 +45,11 @@ impl Buffers {
             normal: [Z; 3],
             albedo: [Z; 3],
             specular: [Z; 2],
+            occlusion: Z,
             visibility: [Z; VIS_LIGHTS],
             out: [Z; 3],
             pass: [Z; 3],
+            secondary: [[Z; 3]; 2],
             lights: [Light::directional(Vec3::Z, Vec3::ZERO); MAX_TILE_LIGHTS],
             index: [0; MAX_TILE_LIGHTS],
         }
@@ -56,6 +65,8 @@ pub(super) struct Image<'a> {
     surfaces: &'a Surfaces<'a>,
     width: usize,
     cull: &'a LightCull<'a>,
+    /// Which points have a surface (checked: the points' length); `None`: all.
+    coverage: Option<&'a [bool]>,
 }
 
 impl<'a> Image<'a> {
@@ -75,7 +86,13 @@ impl<'a> Image<'a> {
             surfaces,
             width,
             cull,
+            coverage: None,
         }
+    }
+
+    /// The same image with only the points of `coverage` (checked: the points' length) shaded.
+    pub(super) fn with_coverage(self, coverage: Option<&'a [bool]>) -> Self {
+        Image { coverage, ..self }
     }
 
     /// Rows `y0..y0 + rows` of the image, tile by tile. `out` holds those rows only (its index
@@ -101,27 +118,42 @@ impl<'a> Image<'a> {
     }
 
     /// Shades one tile: gather, bound, cull, shade in passes, scatter. `ty` is the tile's
-    /// first row within `out`.
+    /// first row within `out`. A tile with no covered point is left as it is, at the cost of
+    /// reading its mask; a tile with some gathers, shades and writes only those.
     fn tile(&self, t: Rect, ty: usize, out: &mut [&mut [f32]; 3], b: &mut Buffers) {
         let (s, width) = (self.surfaces, self.width);
-        let n = t.w * t.h;
+        // The gathered points' places in the tile, where a coverage mask drops some.
+        let mut places = [0u8; POINTS];
+        let n = match self.coverage {
+            None => t.w * t.h,
+            Some(mask) => covered(mask, width, t, &mut places),
+        };
+        if n == 0 {
+            return;
+        }
+        // Every point of the tile, or the covered ones only.
+        let slots = (n < t.w * t.h).then(|| places.get(..n).unwrap_or(&[]));
+        let pick = Pick { width, t, slots };
         for (d, src) in b.position.iter_mut().zip(s.position) {
-            gather(d, src, width, t);
+            pick.gather(d, src);
         }
         for (d, src) in b.normal.iter_mut().zip(s.normal) {
-            gather(d, src, width, t);
+            pick.gather(d, src);
         }
         if let Some(a) = s.albedo {
             for (d, src) in b.albedo.iter_mut().zip(a) {
-                gather(d, src, width, t);
+                pick.gather(d, src);
             }
         }
         let [amount, power] = &mut b.specular;
         if let Some(a) = s.specular_amount {
-            gather(amount, a, width, t);
+            pick.gather(amount, a);
         }
         if let Some(p) = s.specular_power {
-            gather(power, p, width, t);
+            pick.gather(power, p);
+        }
+        if let Some(o) = s.occlusion {
+            pick.gather(&mut b.occlusion, o);
         }
         let bounds = cull::tile_box(cut(&b.position, n), cut(&b.normal, n), n);
         let cap = if s.visibility.is_some() {
@@ -143,31 +175,42 @@ impl<'a> Image<'a> {
                 k += 1;
             }
             if k >= cap {
-                self.pass(t, n, k, first, b);
+                self.pass(pick, n, k, first, b);
                 first = false;
                 k = 0;
             }
         }
         if k > 0 || first {
-            self.pass(t, n, k, first, b);
+            self.pass(pick, n, k, first, b);
+        }
+        if self.scene.clamp_color {
+            // GL's clamp of the sums over every light: each part, then their sum.
+            let [sec, _] = &b.secondary;
+            for (o, s) in b.out.iter_mut().zip(sec) {
+                for (o, s) in o.iter_mut().zip(s).take(n) {
+                    *o = batch::color_sum(true, *o, *s);
+                }
+            }
         }
         let y0 = t.y - ty;
         for (d, src) in out.iter_mut().zip(&b.out) {
-            scatter(d, src, width, t, y0);
+            pick.scatter(d, src, y0);
         }
     }
 
     /// One pass over the tile's `n` gathered points with the first `k` lights of the list: into
     /// `b.out` for the `first` pass (with the emission and the global ambient), added to it for
-    /// the others (their lights' terms only).
-    fn pass(&self, t: Rect, n: usize, k: usize, first: bool, b: &mut Buffers) {
+    /// the others (their lights' terms only). Where the scene clamps the lit color, the passes
+    /// are unclamped and split (primary into `b.out`, secondary into `b.secondary[0]`), and the
+    /// tile clamps their sums.
+    fn pass(&self, pick: Pick, n: usize, k: usize, first: bool, b: &mut Buffers) {
         let (scene, material, s) = (self.scene, self.material, self.surfaces);
         let lights = b.lights.get(..k).unwrap_or(&[]);
         // Visibility: the pass's lights' slices, gathered for the tile.
         let mut vis: [&[f32]; VIS_LIGHTS] = [&[]; VIS_LIGHTS];
         if let Some(v) = s.visibility {
             for (d, &i) in b.visibility.iter_mut().zip(b.index.get(..k).unwrap_or(&[])) {
-                gather(d, v.get(i).copied().unwrap_or(&[]), self.width, t);
+                pick.gather(d, v.get(i).copied().unwrap_or(&[]));
             }
             for (r, c) in vis.iter_mut().zip(&b.visibility) {
                 *r = c.get(..n).unwrap_or(&[]);
@@ -179,9 +222,22 @@ impl<'a> Image<'a> {
             visibility: s.visibility.map(|_| vis.get(..k).unwrap_or(&[])),
             specular_amount: s.specular_amount.map(|_| amount.get(..n).unwrap_or(&[])),
             specular_power: s.specular_power.map(|_| power.get(..n).unwrap_or(&[])),
+            occlusion: s.occlusion.map(|_| b.occlusion.get(..n).unwrap_or(&[])),
             ..Surfaces::new(cut(&b.position, n), cut(&b.normal, n))
         };
-        if first {
+        let clamp = scene.clamp_color;
+        let first_of = |scene: &Scene| Scene {
+            lights,
+            clamp_color: false,
+            ..*scene
+        };
+        if first && clamp {
+            let o = b.out.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+            let [sec, _] = &mut b.secondary;
+            let sec = sec.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+            let scene = first_of(scene);
+            batch::shade_checked_split(self.level, &scene, material, &tile, n, o, sec);
+        } else if first {
             let scene = Scene { lights, ..*scene };
             let o = b.out.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
             batch::shade_checked(self.level, &scene, material, &tile, n, o);
@@ -192,16 +248,95 @@ impl<'a> Image<'a> {
                 ..*m
             };
             let scene = Scene {
-                lights,
                 ambient: Vec3::ZERO,
                 back: scene.back.as_ref().map(dark),
-                ..*scene
+                ..first_of(scene)
             };
             let p = b.pass.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
-            batch::shade_checked(self.level, &scene, &dark(material), &tile, n, p);
-            for (o, p) in b.out.iter_mut().zip(&b.pass) {
-                for (o, p) in o.iter_mut().zip(p).take(n) {
-                    *o += *p;
+            if clamp {
+                let [_, sec] = &mut b.secondary;
+                let sec = sec.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
+                batch::shade_checked_split(self.level, &scene, &dark(material), &tile, n, p, sec);
+                let [acc, pass] = &mut b.secondary;
+                add(acc, pass, n);
+            } else {
+                batch::shade_checked(self.level, &scene, &dark(material), &tile, n, p);
+            }
+            add(&mut b.out, &b.pass, n);
+        }
+    }
+}
+
+/// `acc += pass` for the first `n` points of three columns.
+fn add(acc: &mut [Col; 3], pass: &[Col; 3], n: usize) {
+    for (o, p) in acc.iter_mut().zip(pass) {
+        for (o, p) in o.iter_mut().zip(p).take(n) {
+            *o += *p;
+        }
+    }
+}
+
+/// The covered points of tile `t` of an image `width` wide (its `mask`): their places in the
+/// tile (`row · TILE_WIDTH + column`, in row-major order) into `slots`; returns how many.
+fn covered(mask: &[bool], width: usize, t: Rect, slots: &mut [u8; POINTS]) -> usize {
+    let mut k = 0;
+    for r in 0..t.h {
+        let from = (t.y + r) * width + t.x;
+        let row = mask.get(from..from + t.w).unwrap_or(&[]);
+        for (c, &on) in row.iter().enumerate() {
+            if let (true, Some(slot)) = (on, slots.get_mut(k)) {
+                // r · TILE_WIDTH + c < POINTS = 128: a u8.
+                *slot = (r * TILE_WIDTH + c) as u8;
+                k += 1;
+            }
+        }
+    }
+    k
+}
+
+/// Which points of a tile are gathered and scattered: all of tile `t` (`slots` is `None`), or
+/// those at `slots` (places in the tile, `row · TILE_WIDTH + column`).
+#[derive(Clone, Copy)]
+struct Pick<'s> {
+    width: usize,
+    t: Rect,
+    slots: Option<&'s [u8]>,
+}
+
+impl Pick<'_> {
+    /// The picked points of `src` (the whole image) into `dst`, in order.
+    fn gather(&self, dst: &mut [f32], src: &[f32]) {
+        match self.slots {
+            None => gather(dst, src, self.width, self.t),
+            Some(slots) => {
+                let t = self.t;
+                for (d, &slot) in dst.iter_mut().zip(slots) {
+                    let (r, c) = (
+                        usize::from(slot) / TILE_WIDTH,
+                        usize::from(slot) % TILE_WIDTH,
+                    );
+                    if let Some(v) = src.get((t.y + r) * self.width + t.x + c) {
+                        *d = *v;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The picked points' results `src` (in order) into `dst`, whose row 0 is image row `y0`.
+    fn scatter(&self, dst: &mut [f32], src: &[f32], y0: usize) {
+        match self.slots {
+            None => scatter(dst, src, self.width, self.t, y0),
+            Some(slots) => {
+                let t = self.t;
+                for (s, &slot) in src.iter().zip(slots) {
+                    let (r, c) = (
+                        usize::from(slot) / TILE_WIDTH,
+                        usize::from(slot) % TILE_WIDTH,
+                    );
+                    if let Some(d) = dst.get_mut((t.y - y0 + r) * self.width + t.x + c) {
+                        *d = *s;
+                    }
                 }
             }
         }

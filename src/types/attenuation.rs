@@ -23,7 +23,7 @@ use crate::lanes::Lane;
 /// | [`Attenuation::NONE`] | `1` | |
 /// | [`Attenuation::for_range`] | `min(1 / (1 + c2 d + c3 d²), 1)`, `c2`, `c3` from a table | Ogre3D wiki table |
 /// | [`Attenuation::windowed`] | `saturate(1 - (d/r)⁴)² / (d² + 1)` | Karis, *Real Shading in Unreal Engine 4*, 2013 |
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub struct Attenuation {
     kind: Kind,
 }

@@ -8,7 +8,7 @@ use super::error::{Error, Param};
 use crate::lanes::exponent::MAX_EXPONENT;
 
 /// Where the light comes from.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub enum Source {
     /// A point light at this position (GL: `GL_POSITION` with `w = 1`). `L` is
     /// `normalize(position - p)` and varies over the surface (page 15); attenuated by the light's
@@ -28,7 +28,7 @@ pub enum Source {
 /// specification's `≥` says and as Mesa implements it (its fixed-function code skips a light only
 /// when `PV·S < cos_cutoff`). The test is made on the same `f32` value in every lane type, so the
 /// scalar and SIMD paths always agree on which side a point lies.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub struct Spot {
     /// The axis of the cone, pointing from the light into the scene (GL's `GL_SPOT_DIRECTION`).
     /// Any nonzero length.
@@ -81,7 +81,7 @@ impl Spot {
 }
 
 /// How a spot's cone ends.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Default, PartialEq)]
 pub enum SpotEdge {
     /// OpenGL's hard edge: full strength (times the exponent falloff) inside, `0` outside.
     #[default]
@@ -100,7 +100,7 @@ pub enum SpotEdge {
 /// A light source (OpenGL's `glLight` parameters; the lecture's `I_l` is `diffuse = specular`).
 ///
 /// Colors are linear and may be any finite value (OpenGL allows negative ones).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub struct Light {
     /// Position or direction.
     pub source: Source,

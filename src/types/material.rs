@@ -11,7 +11,7 @@ use crate::lanes::exponent::MAX_EXPONENT;
 ///
 /// Colors are linear and may be any finite value (OpenGL allows negative ones). Multiplied
 /// per channel (`∘`) by the lights' colors; `ambient` and `diffuse` also by the per-point albedo.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub struct Material {
     /// Emitted intensity `I_e` (page 4); GL's `GL_EMISSION`.
     pub emissive: Vec3,

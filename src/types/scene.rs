@@ -1,4 +1,5 @@
-//! `Scene`: the lights, the global ambient, the viewer and the specular model.
+//! `Scene`: the lights, the global ambient, the viewer and the specular model, and what OpenGL's
+//! light model adds (two-sided lighting, the color material, the clamp of the lit color).
 
 use glam::Vec3;
 
@@ -8,7 +9,7 @@ use super::light::Light;
 use super::material::{self, Material};
 
 /// Where the viewer is.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 pub enum Viewer {
     /// A viewer at this position: `V = normalize(eye - p)` per point (GL's local viewer, with the
     /// eye at `Vec3::ZERO` in eye space).
@@ -20,7 +21,7 @@ pub enum Viewer {
 }
 
 /// The specular lobe.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Default, PartialEq, Eq)]
 pub enum Specular {
     /// Blinn-Phong `max(N·H, 0)^n`, `H = (L + V)/|L + V|` (lecture pages 13-14, 17; OpenGL's).
     #[default]
@@ -42,9 +43,45 @@ pub enum Specular {
     NormalizedBlinnPhong,
 }
 
+/// Which material colors the per-point albedo `C_d` multiplies: OpenGL's `glColorMaterial`
+/// modes, [`ColorMaterial::AmbientAndDiffuse`] by default.
+///
+/// GL *replaces* the chosen material color with the vertex color; the crate *multiplies* it by
+/// the albedo, which is more general (an albedo texture over a tinted material): a material color
+/// of `1` (white) gives GL's behaviour exactly. The other terms use the material's colors alone.
+///
+/// | mode | `glColorMaterial` | what `C_d` multiplies |
+/// | --- | --- | --- |
+/// | [`ColorMaterial::Emission`] | `GL_EMISSION` | `I_e ∘ C_d` |
+/// | [`ColorMaterial::Ambient`] | `GL_AMBIENT` | every ambient term: `(I_a + Σ f_att spot I_a,l) ∘ M_a ∘ C_d` |
+/// | [`ColorMaterial::Diffuse`] | `GL_DIFFUSE` | the diffuse terms: `Σ f_att spot I_d,l ∘ M_d ∘ C_d max(N·L, 0)` |
+/// | [`ColorMaterial::Specular`] | `GL_SPECULAR` | the specular terms: `Σ f_att spot gate I_s,l ∘ M_s ∘ C_d spec^n` |
+/// | [`ColorMaterial::AmbientAndDiffuse`] | `GL_AMBIENT_AND_DIFFUSE` (GL's default mode) | the ambient and diffuse terms (the lecture's `C_d`) |
+///
+/// A GLSL shader that multiplies its texture into the diffuse term only is
+/// [`ColorMaterial::Diffuse`], in one pass.
+#[derive(Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub enum ColorMaterial {
+    /// `GL_EMISSION`: the albedo multiplies the emission `I_e`.
+    Emission,
+    /// `GL_AMBIENT`: the albedo multiplies the ambient terms (global and per light).
+    Ambient,
+    /// `GL_DIFFUSE`: the albedo multiplies the diffuse terms only.
+    Diffuse,
+    /// `GL_SPECULAR`: the albedo multiplies the specular terms only (a colored highlight).
+    Specular,
+    /// `GL_AMBIENT_AND_DIFFUSE`: the albedo multiplies the ambient and diffuse terms (the
+    /// lecture's `C_d`, and the crate's behaviour before this mode existed).
+    #[default]
+    AmbientAndDiffuse,
+}
+
 /// What lights a surface: the lights, the global ambient `I_a`, the viewer and the specular
-/// model, plus OpenGL's two-sided lighting.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// model, plus OpenGL's two-sided lighting, color material and color clamp.
+///
+/// Adding fields to this struct breaks a struct literal that names every field; build scenes
+/// with [`Scene::new`] (or [`Scene::gl`]) and `..` or the builders instead.
+#[derive(Clone, Copy, PartialEq)]
 pub struct Scene<'a> {
     /// The lights, summed in order.
     pub lights: &'a [Light],
@@ -61,6 +98,15 @@ pub struct Scene<'a> {
     pub two_sided: bool,
     /// The material of back faces under two-sided lighting (`None`: the front material).
     pub back: Option<Material>,
+    /// Which material colors the per-point albedo multiplies (`glColorMaterial`; default
+    /// [`ColorMaterial::AmbientAndDiffuse`]).
+    pub color_material: ColorMaterial,
+    /// OpenGL's clamp of the lit color (`GL_CLAMP_VERTEX_COLOR`, always on in GL 2.1's fixed
+    /// function): the primary and secondary colors each clamped to `[0, 1]`, and their sum
+    /// clamped again (GL's color sum). `false` (the default): linear and unclamped. A NaN stays
+    /// NaN (`min(1, max(0, c))` with the lanes' `max` and `min`, which pass a NaN operand on the
+    /// right through).
+    pub clamp_color: bool,
 }
 
 impl<'a> Scene<'a> {
@@ -74,6 +120,39 @@ impl<'a> Scene<'a> {
             specular: Specular::BlinnPhong,
             two_sided: false,
             back: None,
+            color_material: ColorMaterial::AmbientAndDiffuse,
+            clamp_color: false,
+        }
+    }
+
+    /// OpenGL 2.1's default light model (§2.14.1, table 2.10) with these lights: global ambient
+    /// `(0.2, 0.2, 0.2)` (`GL_LIGHT_MODEL_AMBIENT`), the infinite viewer `(0, 0, 1)`
+    /// (`GL_LIGHT_MODEL_LOCAL_VIEWER` false), one-sided, Blinn-Phong, and the lit color clamped
+    /// to `[0, 1]` as the fixed function does ([`Scene::clamp_color`]).
+    #[must_use]
+    pub fn gl(lights: &'a [Light]) -> Self {
+        Scene {
+            ambient: Vec3::splat(0.2),
+            clamp_color: true,
+            ..Scene::new(lights, Viewer::Infinite(Vec3::Z))
+        }
+    }
+
+    /// The same scene with this color material mode ([`Scene::color_material`]).
+    #[must_use]
+    pub fn with_color_material(self, color_material: ColorMaterial) -> Self {
+        Scene {
+            color_material,
+            ..self
+        }
+    }
+
+    /// The same scene with GL's clamp of the lit color on or off ([`Scene::clamp_color`]).
+    #[must_use]
+    pub fn with_clamp_color(self, clamp_color: bool) -> Self {
+        Scene {
+            clamp_color,
+            ..self
         }
     }
 

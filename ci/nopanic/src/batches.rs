@@ -45,9 +45,20 @@ pub fn batches() {
         let count = scene.lights.len();
         sink((surf.len(), surf.is_empty(), surf.validate(count)));
         sink(surf.check_unit_normals(f(1e-4)));
-        // Per-point specular intensity and exponent (the general `pow` on every lane).
+        // Per-point specular intensity and exponent (the general `pow` on every lane), and the
+        // other per-point inputs, through the builders.
         let spec = surf.with_specular(s(7), s(8));
         sink(spec.validate(count));
+        let each = Surfaces::new([s(0), s(1), s(2)], [s(3), s(4), s(5)])
+            .with_albedo([s(3), s(4), s(5)])
+            .with_occlusion(s(6))
+            .with_specular_amount(s(7))
+            .with_specular_power(s(8));
+        let each = match surf.visibility {
+            Some(v) if black_box(true) => each.with_visibility(v),
+            _ => each,
+        };
+        sink(each.validate(count));
         let (mut o, mut o2) = ([[0.0f32; 41]; 3], [[0.0f32; 41]; 3]);
         let (mut out, mut sec) = (opaque3(&mut o), opaque3(&mut o2));
         sink(batch::shade(scene, &m, surf, again!(out)));
@@ -63,6 +74,7 @@ pub fn batches() {
         lanes::<f32x8>(scene, &m, surf, &mut out, &mut sec);
         lanes::<f32x16>(scene, &m, surf, &mut out, &mut sec);
         sink(batch::shade(scene, &m, &spec, again!(out)));
+        sink(batch::shade(scene, &m, &each, again!(out)));
         sink(batch::shade_lanes::<f32>(scene, &m, &spec, again!(out)));
         sink(batch::shade_lanes::<f32x4>(scene, &m, &spec, again!(out)));
         // The dispatch levels (on this target every one is the baseline).
@@ -113,8 +125,17 @@ pub fn tiled() {
         let mut o = [[0.0f32; 45]; 3];
         let mut out = opaque3(&mut o);
         sink(tiles::shade(scene, &m, surf, black_box(9), again!(out)));
-        let spec = surf.with_specular(ch.s(7), ch.s(8));
-        sink(tiles::shade(scene, &m, &spec, black_box(5), out));
+        let spec = surf.with_specular(ch.s(7), ch.s(8)).with_occlusion(ch.s(6));
+        sink(tiles::shade(scene, &m, &spec, black_box(5), again!(out)));
+        // Background pixels skipped: a coverage mask of a length the optimizer cannot see.
+        let mask = black_box([true, false, true, true, false, false, true, true, true]);
+        let n = black_box(45usize).min(45);
+        let mut coverage = [false; 45];
+        for (c, m) in coverage.iter_mut().zip(mask.iter().cycle()) {
+            *c = *m;
+        }
+        let coverage = black_box(coverage.get(..n).unwrap_or(&[]));
+        sink(tiles::shade_covered(scene, &m, &spec, black_box(9), coverage, out));
         sink(o);
     });
 }

@@ -75,6 +75,7 @@ pub extern "C" fn _start() -> ! {
 fn all() {
     use phong::wide::{f32x4, f32x8, f32x16};
     scalar::scalar_api();
+    scalar::gl_and_point_inputs();
     scalar::parameters();
     scalar::attenuation();
     scalar::normals();

@@ -8,7 +8,10 @@ use phong::dispatch::{Isa, Level};
 use phong::glam::{Affine3A, Mat3, Mat4, Vec3};
 use phong::pow::Exponent;
 use phong::wide::{f32x4, f32x8, f32x16};
-use phong::{Attenuation, Material, NormalMatrix, Param, Spot, Vec3x};
+use phong::{
+    Attenuation, ColorMaterial, GlLight, Light, Material, NormalMatrix, Param, PointInputs,
+    Scene, Shader, Spot, Vec3x,
+};
 
 use crate::inputs::{f, lights, material, point, scene, sink, v};
 
@@ -24,6 +27,46 @@ pub fn scalar_api() {
     sink(phong::lambert(n, l));
     sink(phong::phong_specular(l, n, f(16.0)));
     sink(phong::blinn_phong_specular(n, l, f(16.5)));
+}
+
+/// The GL-shaped constructors, every color material mode, GL's clamp, and the per-point inputs
+/// of the scalar entry points (`shade_point_with`, `Shader::shade_with`).
+pub fn gl_and_point_inputs() {
+    let gl = black_box(GlLight {
+        position: black_box(phong::glam::Vec4::new(1.0, 2.0, 3.0, 1.0)),
+        spot_cutoff: f(25.0),
+        spot_exponent: f(10.0),
+        attenuation: [f(1.0), f(0.1), f(0.01)],
+        ..GlLight::LIGHT0
+    });
+    let lights = [
+        Light::from_gl(&gl).unwrap_or(lights()[0]),
+        Light::from_gl(&GlLight::DEFAULT).unwrap_or(lights()[1]),
+    ];
+    let m = material();
+    let (p, n, a) = point();
+    let occlusion = [f(0.5), f(0.5)];
+    let inputs = PointInputs::NONE
+        .with_occlusion(f(0.5))
+        .with_specular(f(0.5), f(16.0))
+        .with_visibility(&occlusion);
+    sink(inputs.validate(black_box(2)));
+    for mode in black_box([
+        ColorMaterial::Emission,
+        ColorMaterial::Ambient,
+        ColorMaterial::Diffuse,
+        ColorMaterial::Specular,
+        ColorMaterial::AmbientAndDiffuse,
+    ]) {
+        let scene = Scene::gl(&lights)
+            .with_color_material(mode)
+            .with_clamp_color(black_box(true));
+        sink(phong::shade_point_with(&scene, &m, p, n, a, &inputs));
+        if let Ok(sh) = Shader::new(&scene, &m) {
+            sink(sh.shade_with(p, n, a, &inputs));
+            sink(sh.shade_split_with(p, n, a, &inputs));
+        }
+    }
 }
 
 /// `reflect` and `half_vector` (both footprint programs link them too), of opaque directions;

@@ -352,12 +352,11 @@ impl SceneSpec {
     #[must_use]
     pub fn scene(&self) -> Scene<'_> {
         Scene {
-            lights: &self.lights,
             ambient: self.ambient,
-            viewer: self.viewer,
             specular: self.specular,
             two_sided: self.two_sided,
             back: self.back,
+            ..Scene::new(&self.lights, self.viewer)
         }
     }
 }
