@@ -1,5 +1,8 @@
 //! Display output: linear color to 8-bit sRGB, one channel at a time or packed into the pixel
-//! formats framebuffers take, with optional tone mapping first.
+//! formats framebuffers take, with optional tone mapping first; and G-buffer output: normals
+//! to octahedral and sphere-map texels ([`octahedral_rg`], [`sphere_map_rg`]; the lane forms
+//! [`octahedral`], [`sphere_map`]) and `f32` to half floats ([`f32_to_f16`], [`f16_of`]), the
+//! inverses of [`crate::decode`]'s.
 //!
 //! ```
 //! use phong::encode::{self, ToneMap};
@@ -34,6 +37,12 @@
 //! CPU's best, or at the one the `_at` forms are given).
 //! [`srgb8_of`] is the scalar form (`libm::powf`, exact but for inputs within an ulp of a
 //! boundary).
+
+mod binary16;
+mod normals;
+
+pub use binary16::{f16_of, f32_to_f16};
+pub use normals::{RgMut, octahedral, octahedral_rg, sphere_map, sphere_map_rg};
 
 use crate::lanes::dispatch::Level;
 use crate::lanes::{Body, Exec, Exponent, Lane};

@@ -256,7 +256,7 @@ pub use wide;
 pub use lanes::{Lane, exponent::Exponent, vec3::Vec3x};
 #[doc(inline)]
 pub use lanes::{dispatch, pow};
-pub use model::{shade_point, shade_point_split, shade_point_with};
+pub use model::{ErrorBound, error_bound, shade_point, shade_point_split, shade_point_with};
 pub use shader::{MAX_PREPARED_LIGHTS, Shader};
 pub use types::{
     Attenuation, ColorMaterial, Error, GlLight, Light, Material, NormalMatrix, Param, PointInputs,

@@ -55,6 +55,7 @@ fn check<L: Lane>(
         let pp = PerPoint {
             amount: amount.map(|a| a[i]),
             power: power.map(|p| p[i]),
+            occlusion: None,
         };
         let at = common::Point {
             p: pos,

@@ -13,9 +13,12 @@
 //!
 //! with `u ⊙ v = max(u·v, 0)`, `f_i = 1` where `n ⊙ VP_pli ≠ 0`, `ĥ_i = normalize(VP_pli + VP_e)`
 //! (or `+ (0,0,1)`-like fixed `V` for an infinite viewer); spot and attenuation as the spec;
-//! plus the crate's documented extensions (per-point albedo on `a_cm` and `d_cm`, visibility on
-//! the diffuse and specular terms, Phong's `R·V`, the energy normalization, the windowed
-//! falloff, the smooth spot edge, two-sided lighting by `N·V`).
+//! plus the crate's documented extensions (per-point albedo on the material colors that
+//! `glColorMaterial`'s mode names, `a_cm` and `d_cm` by default, multiplying rather than
+//! replacing them; ambient occlusion on every ambient term; visibility on the diffuse and
+//! specular terms; GL's clamp of the primary and secondary colors and of their sum; Phong's
+//! `R·V`, the energy normalization, the windowed falloff, the smooth spot edge, two-sided
+//! lighting by `N·V`).
 //!
 //! Because a few places of the model are discontinuous (the gate `N·L > 0`, the spot cone edge,
 //! the two-sided facing test, `H` where `L + V = 0`) or ill-conditioned (`x^n` near `x = 0` for
@@ -33,7 +36,7 @@
 #![allow(clippy::needless_range_loop, clippy::should_implement_trait)]
 
 use phong::glam::{DVec3, Vec3};
-use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
+use phong::{ColorMaterial, Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
 
 pub mod fixtures;
 
@@ -84,7 +87,9 @@ pub mod tolerance {
 /// above: the sum over lights of the largest attenuation factor (`1` for the clamped kinds,
 /// windowed and none; `1/c1` unclamped; never below 1) times the light's terms with every
 /// cosine, spot factor and `pow` at 1 (`|I_a,l ∘ M_a ∘ C_d| + |I_d,l ∘ M_d ∘ C_d| + |I_s,l ∘ M_s|`,
-/// the larger of the front and back materials, the specular normalization included).
+/// the larger of the front and back materials, the specular normalization included; the
+/// albedo on the colors the scene's color material mode names, the occlusion on the ambient
+/// ones).
 pub fn flush_magnitude(scene: &Scene, material: &Material, albedo: Vec3) -> [f64; 3] {
     flush_magnitude_per_point(scene, material, albedo, PerPoint::default())
 }
@@ -109,7 +114,9 @@ pub fn flush_magnitude_per_point(
         } * per_point.amount.map_or(1.0, f64::from);
         for c in 0..3 {
             let f = |v: Vec3| f64::from(v[c]).abs();
-            let a = f(albedo);
+            let [_, ca, cd, cs] = albedo_on(scene.color_material, f64::from(albedo[c]));
+            let ao = per_point.occlusion.map_or(1.0, f64::from);
+            let (ca, cd, cs) = (ca.abs() * ao, cd.abs(), cs.abs());
             let mut sum = 0.0;
             for l in scene.lights {
                 let att = match (l.source, l.attenuation.is_clamped()) {
@@ -120,14 +127,27 @@ pub fn flush_magnitude_per_point(
                     _ => 1.0,
                 };
                 sum += att.max(1.0)
-                    * (f(l.ambient) * f(m.ambient) * a
-                        + f(l.diffuse) * f(m.diffuse) * a
-                        + f(l.specular) * f(m.specular) * norm);
+                    * (f(l.ambient) * f(m.ambient) * ca
+                        + f(l.diffuse) * f(m.diffuse) * cd
+                        + f(l.specular) * f(m.specular) * norm * cs);
             }
             out[c] = out[c].max(sum);
         }
     }
     out
+}
+
+/// The factors the albedo channel `c` puts on the emissive, ambient, diffuse and specular
+/// material colors under the color material mode `mode` (`glColorMaterial`; 1 where it puts
+/// none).
+pub fn albedo_on(mode: ColorMaterial, c: f64) -> [f64; 4] {
+    match mode {
+        ColorMaterial::Emission => [c, 1.0, 1.0, 1.0],
+        ColorMaterial::Ambient => [1.0, c, 1.0, 1.0],
+        ColorMaterial::Diffuse => [1.0, 1.0, c, 1.0],
+        ColorMaterial::Specular => [1.0, 1.0, 1.0, c],
+        ColorMaterial::AmbientAndDiffuse => [1.0, c, c, 1.0],
+    }
 }
 
 /// A closed interval `[lo, hi]`.
@@ -182,6 +202,13 @@ impl R {
             hi: self.hi.max(o.hi),
         }
     }
+    /// The interval clamped to `[0, 1]` (GL's clamp of the lit color: monotone, so the ends').
+    pub fn clamp01(self) -> R {
+        R {
+            lo: self.lo.clamp(0.0, 1.0),
+            hi: self.hi.clamp(0.0, 1.0),
+        }
+    }
     /// The largest magnitude in the interval.
     pub fn mag(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
@@ -224,6 +251,9 @@ pub struct Reference {
     pub magnitude: [f64; 3],
     /// The largest exponent in play (shininess, spot exponents).
     pub exponent: f64,
+    /// GL's clamp of the lit color ([`Scene::clamp_color`]): `primary` and `secondary` are
+    /// clamped, and [`Reference::total`] clamps their sum too.
+    pub clamp: bool,
     /// None of the model's ill-conditioned places is near: every light has `|N·L| > 1e-3` and
     /// (Blinn-Phong) `|L + V| > 1e-2`; shininess `>= 1`; a hard spot edge is more than `1e-3`
     /// away in cosine; a spot exponent is 0, `>= 1` or its cosine `> 1e-3`; under two-sided
@@ -232,9 +262,10 @@ pub struct Reference {
 }
 
 impl Reference {
-    /// `primary + secondary`.
+    /// `primary + secondary`, clamped to `[0, 1]` where the scene clamps the lit color.
     pub fn total(&self) -> R3 {
-        add3(self.primary, self.secondary)
+        let t = add3(self.primary, self.secondary);
+        if self.clamp { t.map(R::clamp01) } else { t }
     }
 }
 
@@ -277,13 +308,16 @@ fn attenuation(light: &Light, dist: f64) -> f64 {
 
 /// Per-point G-buffer data beyond position, normal and albedo: the specular intensity (it
 /// scales the point's specular terms) and exponent (it replaces the material's shininess, on
-/// both faces and in the energy normalization).
+/// both faces and in the energy normalization), and the ambient occlusion (it scales every
+/// ambient term).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PerPoint {
     /// The specular amount (`None`: 1).
     pub amount: Option<f32>,
     /// The specular power (`None`: the material's shininess).
     pub power: Option<f32>,
+    /// The ambient occlusion (`None`: 1).
+    pub occlusion: Option<f32>,
 }
 
 /// The reference for one point, with cosines perturbed by up to `slack` (in units of `U`,
@@ -389,11 +423,17 @@ pub fn reference_per_point(
                     o.magnitude[2].max(r.magnitude[2]),
                 ],
                 exponent: o.exponent.max(r.exponent),
+                clamp: o.clamp,
                 well_conditioned: false,
             },
         });
     }
-    out.expect("at least one side")
+    let mut r = out.expect("at least one side");
+    if r.clamp {
+        r.primary = r.primary.map(R::clamp01);
+        r.secondary = r.secondary.map(R::clamp01);
+    }
+    r
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -420,11 +460,18 @@ fn one_side(
         Specular::NormalizedBlinnPhong => (shin + 8.0) / (8.0 * std::f64::consts::PI),
         _ => 1.0,
     } * per_point.amount.map_or(1.0, f64::from);
+    // The albedo where the color material mode puts it, channel by channel; the occlusion on
+    // every ambient term.
+    let on = |k: usize| {
+        let f = |c: f64| albedo_on(scene.color_material, c)[k];
+        DVec3::new(f(albedo.x), f(albedo.y), f(albedo.z))
+    };
+    let ao = per_point.occlusion.map_or(1.0, f64::from);
     let (me, ma, md, ms) = (
-        d(m.emissive),
-        d(m.ambient) * albedo,
-        d(m.diffuse) * albedo,
-        d(m.specular) * norm,
+        d(m.emissive) * on(0),
+        d(m.ambient) * on(1) * ao,
+        d(m.diffuse) * on(2),
+        d(m.specular) * norm * on(3),
     );
     let ga = d(scene.ambient) * ma;
     let mut primary = add3(r3(me), r3(ga));
@@ -536,6 +583,7 @@ fn one_side(
         secondary,
         magnitude: mag.to_array(),
         exponent,
+        clamp: scene.clamp_color,
         well_conditioned: well,
     }
 }

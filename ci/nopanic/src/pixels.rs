@@ -12,7 +12,7 @@ use crate::inputs::{f, opaque3, sink};
 
 /// G-buffer decoding: every decoder, lengths the optimizer cannot see, and the lane forms.
 pub fn decoding() {
-    use phong::decode::{self, DepthRange};
+    use phong::decode::{self, DepthRange, Ndc, Rg};
     let n = black_box(37usize).min(37);
     let bits = black_box([0x3c00u16; 37]);
     let bytes = black_box([128u8; 37]);
@@ -29,6 +29,43 @@ pub fn decoding() {
     sink(decode::rgba8(texels.get(..n).unwrap_or(&[]), again!(out)));
     sink(decode::octahedral_normals([c, c], again!(out)));
     sink(decode::sphere_map_normals([c, c], again!(out)));
+    sink(decode::srgb8(bytes.get(..n).unwrap_or(&[]), &mut *out[0]));
+    sink(decode::srgb_rgba8(texels.get(..n).unwrap_or(&[]), again!(out)));
+    sink(decode::srgb8_of(black_box(118)));
+    sink(decode::f16_of(black_box(0x3c01)));
+    // Normals straight from every texel format.
+    let rg8 = black_box([[200u8, 17]; 37]);
+    let rg16 = black_box([[40_000u16, 1_000]; 37]);
+    let sn8 = black_box([[-128i8, 90]; 37]);
+    let rg32 = black_box([[0.5f32, -0.25]; 37]);
+    for k in 0..2 {
+        let rg = match black_box(k + n) % 5 {
+            0 => Rg::Rg8Unorm(rg8.get(..n).unwrap_or(&[])),
+            1 => Rg::Rg16Unorm(rg16.get(..n).unwrap_or(&[])),
+            2 => Rg::Rg8Snorm(sn8.get(..n).unwrap_or(&[])),
+            3 => Rg::Rg16Float(rg16.get(..n).unwrap_or(&[])),
+            _ => Rg::Rg32Float(rg32.get(..n).unwrap_or(&[])),
+        };
+        sink((rg.len(), rg.is_empty()));
+        if k == 0 {
+            sink(decode::octahedral_rg(rg, again!(out)));
+        } else {
+            sink(decode::sphere_map_rg(rg, again!(out)));
+        }
+    }
+    // Depth under every NDC convention, and the coverage mask.
+    let mut covered = [false; 37];
+    for ndc in black_box([Ndc::OPENGL, Ndc::DIRECTX, Ndc::VULKAN, Ndc::VULKAN.reversed()]) {
+        sink(decode::view_positions_ndc(
+            black_box(Mat4::IDENTITY),
+            ndc,
+            black_box(5),
+            c,
+            again!(out),
+        ));
+        sink(decode::coverage(ndc, c, black_box(&mut covered[..])));
+        sink(ndc.far_depth());
+    }
     let inv = black_box(Mat4::IDENTITY);
     for range in black_box([DepthRange::MinusOneToOne, DepthRange::ZeroToOne]) {
         sink(decode::view_positions(
@@ -54,7 +91,7 @@ pub fn decoding() {
 
 /// Display output: every encoder and tone curve, lengths the optimizer cannot see.
 pub fn encoding() {
-    use phong::encode::{self, ToneMap};
+    use phong::encode::{self, RgMut, ToneMap};
     let data = black_box([0.25f32; 37]);
     let n = black_box(37usize).min(37);
     let c: &[f32] = black_box(data.get(..n).unwrap_or(&[]));
@@ -89,4 +126,31 @@ pub fn encoding() {
     }
     sink(encode::srgb8_of(f(0.5)));
     sink((bytes, rgba, words));
+    // Half floats, and normals into every texel format.
+    let mut halves = [0u16; 37];
+    sink(encode::f32_to_f16(c, black_box(&mut halves[..])));
+    sink(encode::f16_of(f(65519.0)));
+    let (mut rg8, mut rg16, mut sn8, mut rg32) =
+        ([[0u8; 2]; 37], [[0u16; 2]; 37], [[0i8; 2]; 37], [[0f32; 2]; 37]);
+    for k in 0..2 {
+        let rg = match black_box(k + n) % 5 {
+            0 => RgMut::Rg8Unorm(black_box(&mut rg8[..])),
+            1 => RgMut::Rg16Unorm(black_box(&mut rg16[..])),
+            2 => RgMut::Rg8Snorm(black_box(&mut sn8[..])),
+            3 => RgMut::Rg16Float(black_box(&mut rg16[..])),
+            _ => RgMut::Rg32Float(black_box(&mut rg32[..])),
+        };
+        sink((rg.len(), rg.is_empty()));
+        if k == 0 {
+            sink(encode::octahedral_rg([c, c, c], rg));
+        } else {
+            sink(encode::sphere_map_rg([c, c, c], rg));
+        }
+    }
+    let n3 = black_box(Vec3x::new(f32x8::splat(0.5), f32x8::splat(-0.5), f32x8::splat(-0.7)));
+    sink(encode::octahedral(n3));
+    sink(encode::sphere_map(n3));
+    sink(encode::octahedral(Vec3x::new(f(0.5), f(-0.5), f(-0.7))));
+    sink(encode::sphere_map(Vec3x::new(f(0.5), f(-0.5), f(-0.7))));
+    sink((halves, rg8, rg16, sn8, rg32));
 }

@@ -62,6 +62,8 @@ pub fn gl_and_point_inputs() {
             .with_color_material(mode)
             .with_clamp_color(black_box(true));
         sink(phong::shade_point_with(&scene, &m, p, n, a, &inputs));
+        let b = phong::error_bound(&scene, &m, p, n, a, &inputs);
+        sink((b.reference(), b.lanes(), b.batch(), b.port()));
         if let Ok(sh) = Shader::new(&scene, &m) {
             sink(sh.shade_with(p, n, a, &inputs));
             sink(sh.shade_split_with(p, n, a, &inputs));
