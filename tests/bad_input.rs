@@ -527,3 +527,244 @@ fn errors_display_and_are_core_errors() {
         "position[0] has length 9, but the other slices have length 10"
     );
 }
+
+#[test]
+fn per_point_occlusion_is_checked_and_nothing_is_written() {
+    let lights = [light()];
+    let s = scene(&lights);
+    let x = [0.0f32, 0.1, 0.2, 0.3, 0.4];
+    let z = [0.0f32; 5];
+    let n = [1.0f32; 5];
+    for (occ, want) in [
+        (&[1.0f32, 0.5, 0.0, 1.5, 0.5][..], Some(1.5)),
+        (&[1.0, 0.5, 0.0, -0.25, 0.5][..], Some(-0.25)),
+        (&[1.0, 0.5, 0.0, f32::NAN, 0.5][..], None),
+        (&[1.0, 0.5, 0.0, 0.5][..], None),
+    ] {
+        let surf = Surfaces::new([&x, &z, &z], [&z, &z, &n]).with_occlusion(occ);
+        let mut out = [[42.0f32; 5]; 3];
+        let r = batch::shade(&s, &material(), &surf, out.each_mut().map(|c| &mut c[..]));
+        let mut tiled = [[42.0f32; 5]; 3];
+        let t = phong::tiles::shade(
+            &s,
+            &material(),
+            &surf,
+            5,
+            tiled.each_mut().map(|c| &mut c[..]),
+        );
+        assert_eq!(r.map_err(|e| e.to_string()), t.map_err(|e| e.to_string()));
+        match (r, want) {
+            (
+                Err(Error::PointOutOfRange {
+                    slice: "occlusion",
+                    index: 3,
+                    value,
+                    min: 0.0,
+                    max: 1.0,
+                }),
+                Some(w),
+            ) => {
+                assert_eq!(value, w)
+            }
+            (
+                Err(Error::PointOutOfRange {
+                    slice: "occlusion",
+                    index: 3,
+                    value,
+                    ..
+                }),
+                None,
+            ) => {
+                assert!(value.is_nan())
+            }
+            (
+                Err(Error::LengthMismatch {
+                    slice: "occlusion",
+                    expected: 5,
+                    found: 4,
+                }),
+                None,
+            ) => {}
+            (other, _) => panic!("{other:?}"),
+        }
+        assert!(
+            out.iter().chain(&tiled).flatten().all(|&v| v == 42.0),
+            "nothing written"
+        );
+    }
+    assert_eq!(
+        Error::PointOutOfRange {
+            slice: "occlusion",
+            index: 3,
+            value: 1.5,
+            min: 0.0,
+            max: 1.0
+        }
+        .to_string(),
+        "occlusion[3] is 1.5, outside [0, 1]"
+    );
+}
+
+#[test]
+fn the_scalar_entry_points_check_the_point_inputs() {
+    let lights = [light(), light()];
+    let s = scene(&lights);
+    let shader = phong::Shader::new(&s, &material()).unwrap();
+    let (p, n, a) = (Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    let none = phong::PointInputs::NONE;
+    for (inputs, want) in [
+        (none.with_occlusion(1.25), "occlusion"),
+        (none.with_occlusion(f32::NAN), "occlusion"),
+        (none.with_specular(-1.0, 8.0), "specular_amount"),
+        (none.with_specular(1.0, 5000.0), "specular_power"),
+        (none.with_specular(1.0, f32::NAN), "specular_power"),
+    ] {
+        assert!(
+            matches!(shader.shade_with(p, n, a, &inputs), Err(Error::PointOutOfRange { slice, .. }) if slice == want)
+        );
+        assert!(
+            matches!(shader.shade_split_with(p, n, a, &inputs), Err(Error::PointOutOfRange { slice, .. }) if slice == want)
+        );
+        assert!(inputs.validate(2).is_err());
+        // `shade_point_with` does not validate: unspecified values, no panic.
+        let _ = phong::shade_point_with(&s, &material(), p, n, a, &inputs);
+    }
+    let one = [1.0f32];
+    assert_eq!(
+        shader.shade_with(p, n, a, &none.with_visibility(&one)),
+        Err(Error::VisibilityCount {
+            expected: 2,
+            found: 1
+        })
+    );
+    let _ = phong::shade_point_with(&s, &material(), p, n, a, &none.with_visibility(&one));
+    assert_eq!(
+        none.with_occlusion(0.0)
+            .with_specular(0.0, 4096.0)
+            .validate(0),
+        Ok(())
+    );
+}
+
+#[test]
+fn gl_light_parameters_are_checked() {
+    use phong::GlLight;
+    use phong::glam::Vec4;
+    let bad = |g: GlLight| Light::from_gl(&g).unwrap_err();
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::new(0.0, f32::INFINITY, 0.0, 1.0),
+            ..GlLight::LIGHT0
+        }),
+        Error::NotFinite(Param::new("gl.position"))
+    );
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::ZERO,
+            ..GlLight::LIGHT0
+        }),
+        Error::ZeroVector(Param::new("gl.position"))
+    );
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::W,
+            attenuation: [1.0, -0.5, 0.0],
+            ..GlLight::LIGHT0
+        }),
+        Error::Negative(Param::new("attenuation.c2"))
+    );
+    assert!(matches!(
+        bad(GlLight {
+            spot_cutoff: 91.0,
+            ..GlLight::LIGHT0
+        }),
+        Error::OutOfRange { .. }
+    ));
+    assert_eq!(
+        bad(GlLight {
+            spot_cutoff: f32::NAN,
+            ..GlLight::LIGHT0
+        }),
+        Error::NotFinite(Param::new("gl.spot_cutoff"))
+    );
+    assert_eq!(
+        bad(GlLight {
+            spot_cutoff: 45.0,
+            spot_direction: Vec3::ZERO,
+            ..GlLight::LIGHT0
+        }),
+        Error::ZeroVector(Param::new("spot.direction"))
+    );
+}
+
+#[test]
+fn a_coverage_mask_of_another_length_is_an_error_and_nothing_is_written() {
+    let lights = [light()];
+    let s = scene(&lights);
+    let x = [0.0f32; 6];
+    let n = [1.0f32; 6];
+    let surf = Surfaces::new([&x, &x, &x], [&x, &x, &n]);
+    let mut out = [[42.0f32; 6]; 3];
+    let r = phong::tiles::shade_covered(
+        &s,
+        &material(),
+        &surf,
+        3,
+        &[true; 5],
+        out.each_mut().map(|c| &mut c[..]),
+    );
+    assert_eq!(
+        r,
+        Err(Error::LengthMismatch {
+            slice: "coverage",
+            expected: 6,
+            found: 5
+        })
+    );
+    // The other checks come first, as in `tiles::shade`.
+    let r = phong::tiles::shade_covered(
+        &s,
+        &material(),
+        &surf,
+        4,
+        &[true; 5],
+        out.each_mut().map(|c| &mut c[..]),
+    );
+    assert_eq!(r, Err(Error::NotRectangular { len: 6, width: 4 }));
+    assert!(out.iter().flatten().all(|&v| v == 42.0));
+}
+
+#[test]
+fn encoders_give_bad_normals_a_code_and_decoders_check_lengths() {
+    use phong::decode::{self, Rg};
+    use phong::encode::{self, RgMut};
+    let (x, y, z) = (
+        [0.0f32, f32::NAN, f32::INFINITY],
+        [0.0f32; 3],
+        [0.0f32, 1.0, 1.0],
+    );
+    let mut t = [[1u8; 2]; 3];
+    encode::octahedral_rg([&x, &y, &z], RgMut::Rg8Unorm(&mut t)).unwrap();
+    assert_eq!(t, [[128, 128]; 3], "+z's code");
+    encode::sphere_map_rg([&x, &y, &z], RgMut::Rg8Unorm(&mut t)).unwrap();
+    assert_eq!(t, [[128, 128]; 3], "+z's code");
+    let mut short = [[0u8; 2]; 2];
+    assert!(encode::octahedral_rg([&x, &y, &z], RgMut::Rg8Unorm(&mut short)).is_err());
+    assert_eq!(short, [[0; 2]; 2], "nothing written");
+    let (mut a, mut b, mut c) = ([9.0f32; 3], [9.0f32; 3], [9.0f32; 2]);
+    assert!(decode::octahedral_rg(Rg::Rg8Unorm(&t), [&mut a, &mut b, &mut c]).is_err());
+    assert!(decode::srgb8(&[0; 2], &mut a).is_err());
+    assert!(
+        decode::view_positions_ndc(
+            phong::glam::Mat4::IDENTITY,
+            decode::Ndc::VULKAN,
+            0,
+            &[],
+            [&mut a, &mut b, &mut c]
+        ) == Err(Error::ZeroWidth)
+    );
+    assert!(
+        a.iter().chain(&b).chain(&c).all(|&v| v == 9.0),
+        "nothing written"
+    );
+}

@@ -313,3 +313,259 @@ fn a_nan_spoils_only_its_own_pixel() {
         }
     }
 }
+
+#[test]
+fn f16_of_is_exact_and_half_agrees() {
+    for b in 0..=u16::MAX {
+        let got = decode::f16_of(b);
+        let want = f16_reference(b);
+        let other = half::f16::from_bits(b).to_f32();
+        if want.is_nan() {
+            assert!(got.is_nan() && other.is_nan(), "{b:#06x}");
+            // The sign and the payload are kept (shifted into the top of f32's mantissa).
+            assert_eq!(got.to_bits() >> 31, u32::from(b >> 15), "{b:#06x}");
+            assert_eq!(
+                (got.to_bits() >> 13) & 0x3ff,
+                u32::from(b & 0x3ff),
+                "{b:#06x}"
+            );
+        } else {
+            assert_eq!(f64::from(got), want, "{b:#06x}");
+            assert_eq!(got.to_bits(), other.to_bits(), "{b:#06x}");
+        }
+    }
+}
+
+/// `encode::f16_of` rounds to nearest even as `half` does (an independent implementation),
+/// and inverts `decode::f16_of` on every non-NaN `f16`.
+#[test]
+fn f16_encoding_rounds_to_nearest_even() {
+    use phong::encode;
+    for b in 0..=u16::MAX {
+        let x = decode::f16_of(b);
+        if x.is_nan() {
+            assert!(decode::f16_of(encode::f16_of(x)).is_nan());
+        } else {
+            assert_eq!(encode::f16_of(x), b, "{b:#06x}");
+        }
+    }
+    // Every f32 near an f16 rounding boundary (the halfway points and their neighbours), and a
+    // sweep of the whole range.
+    let mut xs: Vec<f32> = Vec::new();
+    for b in 0..0x7c00u16 {
+        let (lo, hi) = (
+            f64::from(decode::f16_of(b)),
+            f64::from(decode::f16_of(b + 1)),
+        );
+        let mid = ((lo + hi) / 2.0) as f32;
+        for k in -2i32..=2 {
+            let m = f32::from_bits((mid.to_bits() as i32 + k) as u32);
+            xs.extend([m, -m]);
+        }
+    }
+    let mut bits = 0x0123_4567u32;
+    for _ in 0..1_000_000 {
+        bits = bits.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        xs.push(f32::from_bits(bits));
+    }
+    xs.extend([
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::MAX,
+        65504.0,
+        65519.99,
+        65520.0,
+        1e-8,
+        2.9e-8,
+        3e-8,
+    ]);
+    for x in xs {
+        let got = encode::f16_of(x);
+        let want = half::f16::from_f32(x).to_bits();
+        if x.is_nan() {
+            assert!(decode::f16_of(got).is_nan(), "{x:e}");
+        } else {
+            assert_eq!(got, want, "{x:e} ({:#010x})", x.to_bits());
+        }
+    }
+    let mut out = [0u16; 2];
+    assert!(encode::f32_to_f16(&[1.0; 3], &mut out).is_err());
+    encode::f32_to_f16(&[1.0, -0.5], &mut out).unwrap();
+    assert_eq!(out, [0x3c00, 0xb800]);
+}
+
+/// The sRGB decoding curve (IEC 61966-2-1), transcribed.
+fn srgb_reference(code: u8) -> f64 {
+    let s = f64::from(code) / 255.0;
+    if s <= 0.04045 {
+        s / 12.92
+    } else {
+        ((s + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+#[test]
+fn every_srgb_code_decodes_to_the_nearest_f32_of_the_curve() {
+    let codes: Vec<u8> = (0..=255).collect();
+    let mut out = vec![0.0f32; 256];
+    decode::srgb8(&codes, &mut out).unwrap();
+    let texels: Vec<[u8; 4]> = codes.iter().map(|&c| [c, 255 - c, c / 3, 9]).collect();
+    let mut rgb = [vec![0.0f32; 256], vec![0.0; 256], vec![0.0; 256]];
+    decode::srgb_rgba8(&texels, rgb.each_mut().map(|c| &mut c[..])).unwrap();
+    for c in 0..=255u8 {
+        let got = decode::srgb8_of(c);
+        let want = srgb_reference(c);
+        // Nearest: no f32 closer to the curve (half an ulp of the result).
+        let ulp = f64::from(f32::from_bits(got.to_bits() + 1) - got);
+        assert!(
+            (f64::from(got) - want).abs() <= 0.5 * ulp,
+            "{c}: {got} vs {want}"
+        );
+        assert_eq!(out[usize::from(c)], got);
+        assert_eq!(phong::encode::srgb8_of(got), c, "{c} round-trips");
+        let t = texels[usize::from(c)];
+        assert_eq!(
+            [
+                rgb[0][usize::from(c)],
+                rgb[1][usize::from(c)],
+                rgb[2][usize::from(c)]
+            ],
+            [0, 1, 2].map(|k| decode::srgb8_of(t[k]))
+        );
+    }
+    assert_eq!((decode::srgb8_of(0), decode::srgb8_of(255)), (0.0, 1.0));
+    let (mut a, mut b, mut c) = ([9.0f32; 2], [9.0f32; 2], [9.0f32; 1]);
+    assert!(decode::srgb_rgba8(&[[0; 4]; 2], [&mut a, &mut b, &mut c]).is_err());
+    assert!(decode::srgb8(&[0; 3], &mut a).is_err());
+    assert!(
+        a.iter().chain(&b).chain(&c).all(|&x| x == 9.0),
+        "nothing written"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// Positions under glam 0.34's projections for every API (`glam::camera::rh::proj`), Vulkan's
+    /// Y-down and reverse-Z included: a depth buffer rendered from known points decodes back
+    /// to them, and the far plane is background.
+    #[test]
+    fn depth_decodes_under_every_ndc(
+        w in 1usize..24,
+        h in 1usize..12,
+        fovy in 0.4f32..2.0,
+        near in 0.05f32..1.0,
+        far in 5.0f32..200.0,
+        api in 0usize..5,
+        seed in any::<u64>(),
+    ) {
+        use glam::camera::rh::proj::{directx, opengl, vulkan};
+        use phong::decode::Ndc;
+        let aspect = w as f32 / h as f32;
+        let (proj, ndc) = match api {
+            0 => (opengl::perspective(fovy, aspect, near, far), Ndc::OPENGL),
+            1 => (directx::perspective(fovy, aspect, near, far), Ndc::DIRECTX),
+            2 => (vulkan::perspective(fovy, aspect, near, far), Ndc::VULKAN),
+            3 => (vulkan::perspective_infinite_reverse(fovy, aspect, near), Ndc::VULKAN.reversed()),
+            _ => (directx::perspective_infinite_reverse(fovy, aspect, near), Ndc::DIRECTX.reversed()),
+        };
+        let inv = proj.inverse();
+        let n = w * h;
+        let mut state = seed | 1;
+        let mut rnd = || { state ^= state << 13; state ^= state >> 7; state ^= state << 17; (state >> 40) as f32 / (1u64 << 24) as f32 };
+        // Each pixel's view-space point at a random depth along its ray, in f64; its depth as
+        // the GPU writes it (`z_clip / w_clip`), and a few pixels of sky at the far plane.
+        let (mut depth, mut want) = (vec![0.0f32; n], vec![None; n]);
+        for j in 0..h {
+            for i in 0..w {
+                let k = j * w + i;
+                if rnd() < 0.2 {
+                    depth[k] = ndc.far_depth();
+                    continue;
+                }
+                let x = (2 * i + 1) as f64 / w as f64 - 1.0;
+                let up = 1.0 - (2 * j + 1) as f64 / h as f64;
+                let y = if ndc.y_down { -up } else { up };
+                let zn = if ndc.depth == phong::decode::DepthRange::ZeroToOne { 0.5 } else { 0.0 };
+                let ray = inv.as_dmat4().project_point3(glam::DVec3::new(x, y, zn));
+                let dist = f64::from(near) * 1.2 + f64::from(rnd()) * 3.0;
+                let p = ray * (-dist / ray.z);
+                let clip = proj.as_dmat4() * p.extend(1.0);
+                let d = (clip.z / clip.w) as f32;
+                let d = if ndc.depth == phong::decode::DepthRange::ZeroToOne { d } else { d * 0.5 + 0.5 };
+                depth[k] = d;
+                // The point the stored (rounded) depth stands for.
+                let z = if ndc.depth == phong::decode::DepthRange::ZeroToOne { f64::from(d) } else { 2.0 * f64::from(d) - 1.0 };
+                want[k] = Some(inv.as_dmat4().project_point3(glam::DVec3::new(x, y, z)));
+            }
+        }
+        let mut o = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+        decode::view_positions_ndc(inv, ndc, w, &depth, o.each_mut().map(|c| &mut c[..])).unwrap();
+        let mut covered = vec![false; n];
+        decode::coverage(ndc, &depth, &mut covered).unwrap();
+        for k in 0..n {
+            prop_assert_eq!(covered[k], want[k].is_some(), "pixel {}: depth {}", k, depth[k]);
+            if let Some(p) = want[k] {
+                let got = glam::DVec3::new(o[0][k].into(), o[1][k].into(), o[2][k].into());
+                // The matrix products' rounding, relative to the point's distance.
+                prop_assert!((got - p).length() <= 1e-4 * p.length().max(1.0), "pixel {k}: {got} vs {p}");
+                // Row 0 is the top: y grows up the image, whatever the NDC's y.
+                prop_assert!(p.z < 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn y_down_is_a_flip_and_reverse_z_only_moves_the_far_plane() {
+    use phong::decode::Ndc;
+    let inv = glam::Mat4::IDENTITY;
+    let depth = [0.25f32, 0.5, 0.75, 1.0, 0.0, f32::NAN];
+    let mut up = [vec![0.0f32; 6], vec![0.0; 6], vec![0.0; 6]];
+    let mut down = up.clone();
+    decode::view_positions_ndc(
+        inv,
+        Ndc::DIRECTX,
+        2,
+        &depth,
+        up.each_mut().map(|c| &mut c[..]),
+    )
+    .unwrap();
+    decode::view_positions_ndc(
+        inv,
+        Ndc::VULKAN.reversed(),
+        2,
+        &depth,
+        down.each_mut().map(|c| &mut c[..]),
+    )
+    .unwrap();
+    for k in 0..5 {
+        assert_eq!(up[0][k], down[0][k]);
+        assert_eq!(up[1][k], -down[1][k], "y flipped");
+        assert_eq!(up[2][k], down[2][k]);
+    }
+    // The old entry point is the Y-up one, bit for bit.
+    let mut old = up.clone();
+    decode::view_positions(
+        inv,
+        DepthRange::ZeroToOne,
+        2,
+        &depth,
+        old.each_mut().map(|c| &mut c[..]),
+    )
+    .unwrap();
+    let bits = |v: &[Vec<f32>; 3]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&old), bits(&up));
+    let mut covered = [true; 6];
+    decode::coverage(Ndc::OPENGL, &depth, &mut covered).unwrap();
+    assert_eq!(covered, [true, true, true, false, true, false]);
+    decode::coverage(Ndc::VULKAN.reversed(), &depth, &mut covered).unwrap();
+    assert_eq!(covered, [true, true, true, true, false, false]);
+    assert_eq!(
+        (Ndc::OPENGL.far_depth(), Ndc::DIRECTX.reversed().far_depth()),
+        (1.0, 0.0)
+    );
+    let mut short = [false; 5];
+    assert!(decode::coverage(Ndc::OPENGL, &depth, &mut short).is_err());
+    assert_eq!(short, [false; 5], "nothing written");
+}

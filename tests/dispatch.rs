@@ -113,6 +113,41 @@ proptest! {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    /// Every color material mode, with per-point occlusion and GL's clamp, gives the same bits
+    /// at every level (integer exponents), and the baseline is `shade_lanes::<Widest>`'s.
+    #[test]
+    fn color_material_occlusion_and_clamp_at_every_level(
+        (s, b) in with_surfaces(scene(0..=20).prop_map(integer_exponents), 0..=67),
+        mode in phong::strategies::color_material(),
+        clamp in any::<bool>(),
+        ao in 0.0f32..=1.0,
+    ) {
+        let n = b.len();
+        let occlusion: Vec<f32> = (0..n).map(|i| (ao + i as f32 * 0.137) % 1.0).collect();
+        let vis = b.visibility_slices();
+        let surf = b.surfaces(vis.as_deref()).with_occlusion(&occlusion);
+        let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
+        let run = |level: Option<Level>| {
+            let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            let o = out.each_mut().map(|c| &mut c[..]);
+            match level {
+                Some(l) => batch::shade_with(l, &scene, &s.material, &surf, o),
+                None => batch::shade_lanes::<Widest>(&scene, &s.material, &surf, o),
+            }
+            .expect("valid input");
+            out.iter().flatten().map(|x| x.to_bits()).collect::<Vec<u32>>()
+        };
+        let want = run(None);
+        prop_assert_eq!(&run(Some(Level::BASELINE)), &want);
+        for l in levels() {
+            prop_assert_eq!(&run(Some(l)), &want, "level {:?}", l.isa());
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
 
     /// `transform_normals_with` at every level is `NormalMatrix::transform` on each normal, bit

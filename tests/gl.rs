@@ -96,6 +96,41 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1500))]
+
+    /// Every `glColorMaterial` mode (and GL's clamp of the lit color), in GL's scenes, against
+    /// the `f64` transcription of GL's equation with the vertex color on the mode's material
+    /// color: `shade_point` within its bound (twice it where the parts are clamped apart), and
+    /// `batch::shade` of the point within the lanes' bound of `shade_point`.
+    #[test]
+    fn every_color_material_mode_matches_the_gl_equation(
+        s in gl_scene(),
+        mode in phong::strategies::color_material(),
+        clamp in any::<bool>(),
+        (p, n, albedo) in surface_point(),
+    ) {
+        let p = p - Vec3::Z * 5.0;
+        let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
+        let got = phong::shade_point(&scene, &s.material, p, n, albedo);
+        let r = common::reference(&scene, &s.material, p, n, albedo, None, common::tolerance::SCALAR);
+        let tol = common::tolerance::SCALAR * if clamp { 2.0 } else { 1.0 };
+        for c in 0..3 {
+            prop_assert!(common::excess(got[c], r.total()[c], r.magnitude[c]) <= tol, "{mode:?} channel {c}: {got} vs {:?}", r.total()[c]);
+        }
+        let one = |v: Vec3| [[v.x], [v.y], [v.z]];
+        let (pp, nn, aa) = (one(p), one(n), one(albedo));
+        let surf = Surfaces::new([&pp[0], &pp[1], &pp[2]], [&nn[0], &nn[1], &nn[2]])
+            .with_albedo([&aa[0], &aa[1], &aa[2]]);
+        let mut out = [[0.0f32; 1]; 3];
+        batch::shade(&scene, &s.material, &surf, out.each_mut().map(|c| &mut c[..])).unwrap();
+        let lanes = phong::error_bound(&scene, &s.material, p, n, albedo, &phong::PointInputs::NONE).lanes();
+        for c in 0..3 {
+            prop_assert!((out[c][0] - got[c]).abs() <= lanes[c], "{mode:?} batch channel {c}");
+        }
+    }
+}
+
 fn point_light(at: Vec3) -> Light {
     Light::point(at, Vec3::ONE, Attenuation::NONE)
 }
@@ -484,4 +519,241 @@ fn new_parameters_are_validated() {
         matches!(scene.validate(), Err(Error::OutOfRange { param, .. }) if param.name == "scene.back.shininess")
     );
     assert!(Attenuation::unclamped(0.0, 0.0, 0.0) == Err(Error::ZeroAttenuation));
+}
+
+/// The GLSL shader of issue 20 (`fixtures::glsl`: two point lights with GL attenuation, a 25°
+/// spot of exponent 10, a directional light, separate light colors, shininess 48, the albedo
+/// on the diffuse term only), transcribed into `f64` from its GLSL, plainly.
+fn glsl_f64(p: Vec3, n: Vec3, albedo: Vec3) -> glam::DVec3 {
+    use common::fixtures::glsl;
+    use glam::DVec3;
+    let m = glsl::material();
+    let d = |v: Vec3| v.as_dvec3();
+    let (p, nn, albedo) = (d(p), d(n), d(albedo));
+    let v = (-p).normalize();
+    let mut c = d(glsl::GLOBAL_AMBIENT) * d(m.ambient);
+    for l in glsl::gl_lights() {
+        let pos = l.position.as_dvec4();
+        let (dir, mut att) = if pos.w == 0.0 {
+            (pos.truncate().normalize(), 1.0)
+        } else {
+            let dv = pos.truncate() / pos.w - p;
+            let dist = dv.length();
+            let [k0, k1, k2] = l.attenuation.map(f64::from);
+            (dv / dist, 1.0 / (k0 + k1 * dist + k2 * dist * dist))
+        };
+        if l.spot_cutoff != 180.0 {
+            let cos = (-dir).dot(d(l.spot_direction).normalize());
+            let cutoff = f64::from(l.spot_cutoff).to_radians().cos();
+            att *= if cos >= cutoff {
+                cos.max(0.0).powf(f64::from(l.spot_exponent))
+            } else {
+                0.0
+            };
+        }
+        let ndl = nn.dot(dir);
+        let h = (dir + v).normalize();
+        let spec = if ndl > 0.0 {
+            nn.dot(h).max(0.0).powf(f64::from(m.shininess))
+        } else {
+            0.0
+        };
+        c += att
+            * (d(l.ambient) * d(m.ambient)
+                + d(l.diffuse) * d(m.diffuse) * albedo * ndl.max(0.0)
+                + d(l.specular) * d(m.specular) * spec);
+    }
+    let _ = DVec3::ZERO;
+    c
+}
+
+/// Issue 20's GLSL shader ports in one `batch::shade` call (`Light::from_gl`, and
+/// `ColorMaterial::Diffuse` for its albedo on the diffuse term only), and agrees with the
+/// shader's own `f64` transcription within the public bound (`phong::error_bound`'s `batch()`)
+/// at every one of 2000 points; so does `shade_point`, within `reference()`.
+#[test]
+fn the_issues_glsl_shader_ports_in_one_batch_call() {
+    use common::fixtures::{Rng, glsl};
+    let lights = glsl::lights();
+    let scene = glsl::scene(&lights);
+    let m = glsl::material();
+    let mut r = Rng(0x0020_65a1);
+    let count = 2000;
+    let mut cols = [(); 9].map(|_| Vec::with_capacity(count));
+    for _ in 0..count {
+        let p = Vec3::new(r.range(-3.0, 3.0), r.range(-2.0, 2.0), r.range(-7.0, -1.5));
+        let n = (Vec3::new(r.range(-1.0, 1.0), r.range(-1.0, 1.0), r.range(-1.0, 1.0))
+            - p.normalize())
+        .normalize();
+        let a = Vec3::new(r.range(0.1, 1.0), r.range(0.1, 1.0), r.range(0.1, 1.0));
+        for (c, v) in cols
+            .iter_mut()
+            .zip([p.x, p.y, p.z, n.x, n.y, n.z, a.x, a.y, a.z])
+        {
+            c.push(v);
+        }
+    }
+    let [px, py, pz, nx, ny, nz, ar, ag, ab] = &cols;
+    let surfaces = Surfaces::new([px, py, pz], [nx, ny, nz]).with_albedo([ar, ag, ab]);
+    let mut out = [vec![0.0f32; count], vec![0.0; count], vec![0.0; count]];
+    batch::shade(&scene, &m, &surfaces, out.each_mut().map(|c| &mut c[..])).unwrap();
+    let (mut lit, mut spotted) = (0, 0);
+    for i in 0..count {
+        let p = Vec3::new(px[i], py[i], pz[i]);
+        let n = Vec3::new(nx[i], ny[i], nz[i]);
+        let a = Vec3::new(ar[i], ag[i], ab[i]);
+        let want = glsl_f64(p, n, a);
+        let bound = phong::error_bound(&scene, &m, p, n, a, &phong::PointInputs::NONE);
+        let sp = phong::shade_point(&scene, &m, p, n, a);
+        for c in 0..3 {
+            let got = f64::from(out[c][i]);
+            assert!(
+                (got - want[c]).abs() <= f64::from(bound.batch()[c]),
+                "point {i} channel {c}: batch {got} vs the shader's {} (bound {})",
+                want[c],
+                bound.batch()[c]
+            );
+            assert!((f64::from(sp[c]) - want[c]).abs() <= f64::from(bound.reference()[c]));
+        }
+        lit += usize::from(want.max_element() > 0.2);
+        let spot = lights[2].spot.unwrap();
+        let to_point = (p - Vec3::new(0.0, 4.0, -3.0)).normalize();
+        spotted += usize::from(to_point.dot(spot.direction.normalize()) >= spot.cos_cutoff);
+    }
+    // The points see the shader's features: most are lit, some inside the spot's cone.
+    assert!(
+        lit > count / 2 && spotted > count / 50,
+        "lit {lit}, in the spot {spotted}"
+    );
+    // The albedo reaches the diffuse term only: the ambient terms are the material's alone.
+    let dark = [Light::from_gl(&phong::GlLight {
+        ambient: Vec3::ONE,
+        ..phong::GlLight::DEFAULT
+    })
+    .unwrap()];
+    let s = glsl::scene(&dark);
+    let black = phong::shade_point(&s, &m, Vec3::new(0.0, 0.0, -2.0), Vec3::Z, Vec3::ZERO);
+    assert_eq!(black, (glsl::GLOBAL_AMBIENT + Vec3::ONE) * m.ambient);
+}
+
+/// `Light::from_gl` reads `glLight`'s parameters as GL does: the homogeneous position (`w = 0`
+/// directional, else a point at `xyz / w`), GL's unclamped attenuation for point lights only,
+/// cutoff 180 as no cone; and `Scene::gl` is GL's default light model.
+#[test]
+fn lights_from_gl_parameters() {
+    use glam::Vec4;
+    use phong::GlLight;
+    let l = Light::from_gl(&GlLight {
+        position: Vec4::new(2.0, 4.0, -6.0, 2.0),
+        ambient: Vec3::splat(0.1),
+        diffuse: Vec3::new(1.0, 0.5, 0.25),
+        specular: Vec3::ONE,
+        attenuation: [1.0, 0.09, 0.032],
+        spot_cutoff: 25.0,
+        spot_exponent: 10.0,
+        spot_direction: Vec3::new(0.0, -2.0, 0.0),
+    })
+    .unwrap();
+    assert_eq!(l.source, Source::Point(Vec3::new(1.0, 2.0, -3.0)));
+    assert_eq!(
+        l.attenuation,
+        Attenuation::unclamped(1.0, 0.09, 0.032).unwrap()
+    );
+    assert_eq!(
+        (l.ambient, l.diffuse, l.specular),
+        (Vec3::splat(0.1), Vec3::new(1.0, 0.5, 0.25), Vec3::ONE)
+    );
+    assert_eq!(
+        l.spot,
+        Some(Spot::from_degrees(Vec3::new(0.0, -2.0, 0.0), 25.0, 10.0).unwrap())
+    );
+    assert_eq!(l.spot_edge, SpotEdge::Hard);
+    // GL's default light 0: directional from +z, white, no cone, never attenuated.
+    let l0 = Light::from_gl(&GlLight::LIGHT0).unwrap();
+    assert_eq!(l0, Light::directional(Vec3::Z, Vec3::ONE));
+    // w = 0 ignores the attenuation, as GL does (even all zero).
+    let d = Light::from_gl(&GlLight {
+        attenuation: [0.0; 3],
+        ..GlLight::LIGHT0
+    })
+    .unwrap();
+    assert_eq!(d.attenuation, Attenuation::NONE);
+    // The errors, each named.
+    let bad = |g: GlLight| Light::from_gl(&g).unwrap_err();
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::new(f32::NAN, 0.0, 0.0, 1.0),
+            ..GlLight::DEFAULT
+        }),
+        Error::NotFinite(Param::new("gl.position"))
+    );
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::new(1e30, 0.0, 0.0, 1e-30),
+            ..GlLight::DEFAULT
+        }),
+        Error::NotFinite(Param::new("gl.position")),
+        "xyz / w overflows"
+    );
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::ZERO,
+            ..GlLight::DEFAULT
+        }),
+        Error::ZeroVector(Param::new("gl.position"))
+    );
+    assert_eq!(
+        bad(GlLight {
+            position: Vec4::W,
+            attenuation: [0.0; 3],
+            ..GlLight::DEFAULT
+        }),
+        Error::ZeroAttenuation
+    );
+    assert_eq!(
+        bad(GlLight {
+            spot_cutoff: 120.0,
+            ..GlLight::DEFAULT
+        }),
+        Error::OutOfRange {
+            param: Param::new("gl.spot_cutoff"),
+            value: 120.0,
+            min: 0.0,
+            max: 90.0
+        }
+    );
+    assert!(matches!(
+        bad(GlLight {
+            spot_cutoff: 30.0,
+            spot_exponent: -1.0,
+            ..GlLight::DEFAULT
+        }),
+        Error::OutOfRange { .. }
+    ));
+    assert_eq!(
+        bad(GlLight {
+            diffuse: Vec3::splat(f32::INFINITY),
+            ..GlLight::DEFAULT
+        }),
+        Error::NotFinite(Param::new("diffuse"))
+    );
+    // GL's light model: global ambient 0.2, the infinite viewer (0, 0, 1), one-sided, clamped.
+    let lights = [l0];
+    let s = Scene::gl(&lights);
+    assert_eq!(
+        (s.ambient, s.viewer, s.two_sided, s.clamp_color),
+        (Vec3::splat(0.2), Viewer::Infinite(Vec3::Z), false, true)
+    );
+    assert_eq!(s.color_material, phong::ColorMaterial::AmbientAndDiffuse);
+    // GL's default material lit head-on by GL's light 0: 0.2·0.2 + 0.8 = 0.84, clamped to 1 where over.
+    let c = phong::shade_point(&s, &Material::GL_DEFAULT, Vec3::ZERO, Vec3::Z, Vec3::ONE);
+    assert!((c - Vec3::splat(0.84)).abs().max_element() < 1e-6, "{c}");
+    let bright = phong::shade_point(
+        &s,
+        &Material::GL_DEFAULT,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::splat(2.0),
+    );
+    assert_eq!(bright, Vec3::ONE);
 }

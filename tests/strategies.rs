@@ -3,8 +3,8 @@
 //! reject limits, which a `prop_filter` on `strategies::scene` used to exhaust).
 
 use phong::strategies::{
-    AttenuationKinds, LightOptions, SceneOptions, SceneSpec, color, gl_light, gl_scene, light_from,
-    scene_from,
+    AttenuationKinds, LightOptions, MaterialOptions, SceneOptions, SceneSpec, color, gl_light,
+    gl_scene, light_from, scene_from,
 };
 use phong::{Attenuation, Light, Source, Specular, SpotEdge, Viewer};
 use proptest::prelude::*;
@@ -50,6 +50,7 @@ proptest! {
     #[test]
     fn gl_scenes_have_only_gl_lights(s in gl_scene(1..=8), l in gl_light()) {
         prop_assert!(valid(&s));
+        prop_assert!(s.material.shininess <= 128.0, "GL's shininess range: {:?}", s.material);
         prop_assert_eq!(s.specular, Specular::BlinnPhong);
         prop_assert!(s.lights.iter().all(is_gl));
         prop_assert!(is_gl(&l) && l.validate().is_ok());
@@ -60,6 +61,7 @@ proptest! {
         directional in any::<bool>(),
         infinite in any::<bool>(),
         two_sided in any::<bool>(),
+        fractional in any::<bool>(),
         seed in any::<u64>(),
     ) {
         // Options drawn at random, then a scene drawn from them.
@@ -78,7 +80,13 @@ proptest! {
             infinite_viewer: infinite,
             one_sided: !two_sided,
             two_sided,
-            back_material: false,
+            back_material: true,
+            material: MaterialOptions {
+                shininess: 8.0..=16.5,
+                fractional_shininess: fractional,
+                colors: 0.25..=0.5,
+                emission: false,
+            },
         };
         let mut runner = proptest::test_runner::TestRunner::new_with_rng(
             ProptestConfig::default(),
@@ -93,6 +101,14 @@ proptest! {
         prop_assert_eq!(s.two_sided, two_sided);
         prop_assert_eq!(matches!(s.viewer, Viewer::Infinite(_)), infinite);
         prop_assert!((2..=3).contains(&s.lights.len()));
+        for m in std::iter::once(&s.material).chain(s.back.as_ref()) {
+            prop_assert!((8.0..=16.5).contains(&m.shininess), "{m:?}");
+            prop_assert!(fractional || m.shininess.fract() == 0.0, "{m:?}");
+            prop_assert_eq!(m.emissive, glam::Vec3::ZERO);
+            for c in [m.ambient, m.diffuse, m.specular] {
+                prop_assert!(c.cmpge(glam::Vec3::splat(0.25)).all() && c.cmple(glam::Vec3::splat(0.5)).all(), "{m:?}");
+            }
+        }
         for l in &s.lights {
             prop_assert_eq!(matches!(l.source, Source::Directional(_)), directional);
             if !directional {

@@ -245,6 +245,88 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Every color material mode, per-point occlusion and GL's clamp, in tiles of one pass (bit
+    /// for bit) and of several (the clamped parts added unclamped, then clamped as
+    /// `batch::shade` clamps them: within the rounding bound, twice it for the two parts).
+    #[test]
+    fn modes_occlusion_and_the_clamp_in_tiles(
+        (s, img) in scene_and_image(1usize..34, 1usize..34, 0..150),
+        mode in phong::strategies::color_material(),
+        clamp in any::<bool>(),
+    ) {
+        let n = img.len();
+        let occlusion: Vec<f32> = (0..n).map(|i| (i as f32 * 0.618).fract()).collect();
+        let vis = img.vis();
+        let surf = img.surfaces(vis.as_deref()).with_occlusion(&occlusion);
+        let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
+        let mut t = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut b = t.clone();
+        tiles::shade(&scene, &s.material, &surf, img.width, t.each_mut().map(|c| &mut c[..])).unwrap();
+        batch::shade(&scene, &s.material, &surf, b.each_mut().map(|c| &mut c[..])).unwrap();
+        let cap = if img.visibility.is_some() { 8 } else { MAX_TILE_LIGHTS };
+        let k = s.lights.len();
+        let passes = k.div_ceil(cap).max(1);
+        for i in 0..n {
+            let at = |a: &[Vec<f32>; 3]| Vec3::new(a[0][i], a[1][i], a[2][i]);
+            let albedo = img.albedo.as_ref().map_or(Vec3::ONE, at);
+            let v: Option<Vec<f32>> = img.visibility.as_ref().map(|v| v.iter().map(|l| l[i]).collect());
+            let point = common::Point {
+                p: at(&img.position),
+                n: at(&img.normal),
+                albedo,
+                visibility: v.as_deref(),
+                per_point: common::PerPoint { occlusion: Some(occlusion[i]), ..Default::default() },
+            };
+            let r = common::reference_per_point(&scene, &s.material, point, 0.0);
+            for c in 0..3 {
+                let (got, want) = (t[c][i], b[c][i]);
+                if passes == 1 {
+                    prop_assert!(got == want || (got.is_nan() && want.is_nan()), "point {i} channel {c}: {got} vs {want}");
+                } else {
+                    let parts = if clamp { 2.0 } else { 1.0 };
+                    let bound = parts * (2 * k + 3 * passes) as f64 * common::U * r.magnitude[c].max(1e-30);
+                    let diff = (f64::from(got) - f64::from(want)).abs();
+                    prop_assert!(diff <= bound, "point {i} channel {c}: tiled {got} vs batch {want}: {diff} > {bound}");
+                }
+                if clamp {
+                    prop_assert!((0.0..=1.0).contains(&got) || got.is_nan());
+                }
+            }
+        }
+    }
+}
+
+#[cfg(feature = "rayon")]
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// `par_shade_covered` is `shade_covered`, bit for bit, and leaves the uncovered points.
+    #[test]
+    fn par_shade_covered_is_shade_covered(
+        (s, img) in scene_and_image(1usize..40, 1usize..40, 0..90),
+        seed in any::<u32>(),
+    ) {
+        let n = img.len();
+        let covered: Vec<bool> = (0..n).map(|i| (i as u32).wrapping_mul(2_654_435_761) ^ seed > u32::MAX / 3).collect();
+        let vis = img.vis();
+        let surf = img.surfaces(vis.as_deref());
+        let scene = s.scene();
+        let mut a = [vec![-3.0; n], vec![-3.0; n], vec![-3.0; n]];
+        let mut b = a.clone();
+        tiles::shade_covered(&scene, &s.material, &surf, img.width, &covered, a.each_mut().map(|c| &mut c[..])).unwrap();
+        tiles::par_shade_covered(&scene, &s.material, &surf, img.width, &covered, b.each_mut().map(|c| &mut c[..])).unwrap();
+        for c in 0..3 {
+            for i in 0..n {
+                prop_assert_eq!(a[c][i].to_bits(), b[c][i].to_bits());
+                prop_assert!(covered[i] || a[c][i] == -3.0);
+            }
+        }
+    }
+}
+
 #[cfg(feature = "rayon")]
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]

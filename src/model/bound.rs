@@ -27,28 +27,38 @@ const NEAR2: f64 = 7.523_163_845_262_64e-37;
 /// [`error_bound`]).
 ///
 /// `magnitude` is the `S` of the docs and `flush` the `C`; `spread` is how far the model moves
-/// where every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`) and distance moves as the docs allow
-/// (`2⁻¹⁹`, times the lengths involved): the ill-conditioning of the point (a highlight's
-/// `x^n` near `x = 1`, a window's edge, a gate or a cone edge within reach, where the answer
-/// may be either side's). The tolerances:
+/// from its exact value where every cosine (`N·L`, `N·H` or `R·V`, `-L·S`, `N·V`) and distance
+/// moves as the docs allow (`2⁻¹⁹`, times the lengths involved): the ill-conditioning of the
+/// point (a highlight's `x^n` near `x = 1`, a window's edge, a gate or a cone edge within
+/// reach, where the answer may be either side's). The tolerances:
 ///
 /// | method | bounds | value |
 /// | --- | --- | --- |
 /// | [`ErrorBound::reference`] | `|shade_point − exact|` (and [`crate::Shader`], `shade_lanes::<f32>`) | `spread + 2⁻¹⁹ · S` |
 /// | [`ErrorBound::lanes`] | `|batch::shade − shade_point|` (every SIMD lane type and dispatch level) | `2⁻¹⁶ · S + 2⁻³² · C` |
 /// | [`ErrorBound::batch`] | `|batch::shade − exact|` | `reference + lanes` |
-/// | [`ErrorBound::port`] | `|your f32 port − shade_point|`, for a port as careful as the reference (IEEE operations, a correctly rounded `sqrt` and division) | `2 · reference` |
 ///
 /// With [`Scene::clamp_color`] the `S` terms count twice (the primary and secondary colors are
 /// clamped apart, and each may be off by the bound). "Exact" is the model evaluated in real
 /// arithmetic from the same `f32` inputs.
+///
+/// **For a harness checking a port** (a GPU shader read back, another implementation):
+/// `|port − shade_point| <= reference()` holds the port to the accuracy the reference
+/// documents for itself, with `shade_point` standing in for the exact model (it is within a
+/// few ulps of `S` of it in practice, far inside its bound: `ACCURACY.md`). A port as careful
+/// as the reference (IEEE operations, a correctly rounded `sqrt` and division) uses a few
+/// percent of it (under 8% for `tests/bound.rs`'s port of a GLSL shader, over 4000 points); the
+/// same port with an `rsqrt` of two Newton steps (about `5e-6` off) exceeds it at 263 of the
+/// 4000 points, where `1e-4 · max(1, |c|)` passes all of them. (The rigorous bound between two
+/// implementations that each meet the documented one is twice it.)
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ErrorBound {
     /// `S`: the sum of the magnitudes of the terms added (emission, the ambient terms, every
     /// light's diffuse and specular terms), each at its largest over the moved cosines.
     pub magnitude: Vec3,
-    /// How far the model moves over the cosines and distances moved by `2⁻¹⁹` (the width of
-    /// its range there).
+    /// How far the model moves from its exact value over the cosines and distances moved by
+    /// `2⁻¹⁹`: `max(hi - v, v - lo)` for its range `[lo, hi]` there and its exact value `v`
+    /// (where the point sits on a discontinuity, `v` is either side's).
     pub spread: Vec3,
     /// `C`: the sum over lights of `max(1, f_att)` times the light's colors with every cosine
     /// and `pow` at 1 (`|I_a,l ∘ M_a| + |I_d,l ∘ M_d| + |I_s,l ∘ M_s|`, with the albedo where the
@@ -81,16 +91,6 @@ impl ErrorBound {
     pub fn batch(&self) -> Vec3 {
         up(self.reference().as_dvec3() + self.lanes().as_dvec3())
     }
-
-    /// `2 ·` [`ErrorBound::reference`]: how far a port of the model that is as careful as the
-    /// reference (an `f32` evaluation with IEEE operations and a correctly rounded `sqrt` and
-    /// division, every cosine within `2⁻¹⁹` of its exact value) may be from
-    /// [`crate::shade_point`]: both are within [`ErrorBound::reference`] of the exact model.
-    /// An approximate `sqrt` or `rsqrt` (a few ulps off or worse) does not pass it everywhere.
-    #[must_use]
-    pub fn port(&self) -> Vec3 {
-        up(self.reference().as_dvec3() * 2.0)
-    }
 }
 
 /// `v` rounded up to `f32` (a bound must not shrink in the conversion).
@@ -113,11 +113,13 @@ fn up(v: DVec3) -> Vec3 {
 /// let (p, n, albedo) = (Vec3::ZERO, Vec3::Z, Vec3::ONE);
 /// let want = phong::shade_point(&scene, &m, p, n, albedo);
 /// let b = phong::error_bound(&scene, &m, p, n, albedo, &PointInputs::NONE);
-/// // A shader under test, here the reference itself, within the port bound.
+/// // A shader under test (here the reference itself), held to the reference's accuracy.
 /// let got = want;
-/// assert!((got - want).abs().cmple(b.port()).all());
-/// // S, the sum of the terms' magnitudes, is the color itself for non-negative colors.
-/// assert!((b.magnitude - want).abs().max_element() <= 1e-5 * want.max_element());
+/// assert!((got - want).abs().cmple(b.reference()).all());
+/// // S, the sum of the terms' magnitudes, is about the color itself for non-negative colors
+/// // (each term at its largest over the moved cosines: here the highlight's `x^48` a little more).
+/// assert!(b.magnitude.cmpge(want).all());
+/// assert!((b.magnitude - want).abs().max_element() <= 1e-3 * want.max_element());
 /// # Ok::<(), phong::Error>(())
 /// ```
 ///
@@ -159,25 +161,34 @@ pub fn error_bound(
         albedo: albedo.as_dvec3(),
         inputs,
     };
-    let mut total: Option<[R; 3]> = None;
+    // The range over the moved cosines, and the exact value (a range only on a
+    // discontinuity, and on the facing test's: both sides within reach).
+    let mut moved: Option<[R; 3]> = None;
+    let mut exact: Option<[R; 3]> = None;
     let mut magnitude = [0.0f64; 3];
+    let union = |o: Option<[R; 3]>, t: [R; 3]| match o {
+        None => t,
+        Some(o) => [o[0].union(t[0]), o[1].union(t[1]), o[2].union(t[2])],
+    };
     for &back in sides {
         let n = if back { -n0 } else { n0 };
         let m = match (back, &scene.back) {
             (true, Some(b)) => b,
             _ => material,
         };
-        let (t, mag) = side(scene, m, n, &at);
-        total = Some(match total {
-            None => t,
-            Some(o) => [o[0].union(t[0]), o[1].union(t[1]), o[2].union(t[2])],
-        });
+        let (t, mag) = side(scene, m, n, &at, SLACK);
+        moved = Some(union(moved, t));
+        exact = Some(union(exact, side(scene, m, n, &at, 0.0).0));
         for (a, b) in magnitude.iter_mut().zip(mag) {
             *a = a.max(b);
         }
     }
-    let total = total.unwrap_or([R::at(0.0); 3]);
-    let spread = DVec3::new(total[0].width(), total[1].width(), total[2].width());
+    let (moved, exact) = (
+        moved.unwrap_or([R::at(0.0); 3]),
+        exact.unwrap_or([R::at(0.0); 3]),
+    );
+    let dev = |c: usize| (moved[c].hi - exact[c].lo).max(exact[c].hi - moved[c].lo);
+    let spread = DVec3::new(dev(0), dev(1), dev(2));
     ErrorBound {
         magnitude: up(DVec3::from_array(magnitude)),
         spread: up(spread),
@@ -232,9 +243,6 @@ impl R {
     }
     fn mag(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
-    }
-    fn width(self) -> f64 {
-        self.hi - self.lo
     }
 }
 
@@ -302,9 +310,8 @@ fn attenuation(light: &Light, d: f64) -> f64 {
     }
 }
 
-/// One side's total (per channel, over the moved cosines) and magnitude `S`.
-fn side(scene: &Scene, m: &Material, n: DVec3, at: &At) -> ([R; 3], [f64; 3]) {
-    let s = SLACK;
+/// One side's total (per channel, over the cosines moved by `s`) and magnitude `S`.
+fn side(scene: &Scene, m: &Material, n: DVec3, at: &At, s: f64) -> ([R; 3], [f64; 3]) {
     let (shin, spec_factor) = specular_factor(scene, m, at.inputs);
     let [ce, ca, cd, cs] = albedo_on(scene.color_material, at.albedo);
     let ao = at.inputs.occlusion.map_or(1.0, f64::from);
@@ -374,7 +381,10 @@ fn side(scene: &Scene, m: &Material, n: DVec3, at: &At) -> ([R; 3], [f64; 3]) {
             Specular::BlinnPhong | Specular::NormalizedBlinnPhong => {
                 let hs = l + at.v;
                 let len = hs.length();
-                if len <= 16.0 * s {
+                if len == 0.0 && s == 0.0 {
+                    // `L + V = 0`: no half-vector, no highlight (the crate's definition).
+                    R::at(0.0)
+                } else if len <= 16.0 * s {
                     // `L + V` about 0: the highlight's direction is anyone's.
                     R::new(0.0, nlen)
                 } else {

@@ -3,9 +3,10 @@
 //! path): `no_std`, no allocation, `phong` and `glam` only.
 //!
 //! [`reference`] writes one line per call of the deterministic reference (`shade_point`,
-//! `shade_point_split`, `reflect`, `half_vector`, `Attenuation::factor`, `Attenuation::for_range`,
-//! `Spot::from_degrees`, `NormalMatrix` and its `transform`), each result as the hex `to_bits` of
-//! its `f32`s. [`batch`] writes the same for `batch::shade` (as `batch ...` lines keyed like the
+//! `shade_point_split`, `shade_point_with`, `reflect`, `half_vector`, `Attenuation::factor`,
+//! `Attenuation::for_range`, `Spot::from_degrees`, `NormalMatrix` and its `transform`), each
+//! result as the hex `to_bits` of its `f32`s: among them every color material mode (`mode`
+//! lines), ambient occlusion (`ao`) and GL's clamp of the lit color (`clamp`). [`batch`] writes the same for `batch::shade` (as `batch ...` lines keyed like the
 //! `shade ...` lines) and `batch::transform_normals` (`tbatch ...`, keyed like `transform ...`).
 //!
 //! The scenes cover every light kind (point, directional, spot on either), every attenuation kind
@@ -22,8 +23,8 @@ use core::fmt::{self, Write};
 use glam::{Mat3, Vec3};
 use phong::batch::{self, Surfaces};
 use phong::{
-    Attenuation, Light, Material, NormalMatrix, Scene, Specular, Spot, Viewer, half_vector,
-    reflect, shade_point, shade_point_split,
+    Attenuation, ColorMaterial, Light, Material, NormalMatrix, PointInputs, Scene, Specular, Spot,
+    Viewer, half_vector, reflect, shade_point, shade_point_split, shade_point_with,
 };
 
 /// Number of surface points.
@@ -203,6 +204,24 @@ pub fn scene<R>(i: usize, f: impl FnOnce(&Scene, &Material) -> R) -> R {
     }
 }
 
+/// The color material modes of the `mode` lines, in the order of their numbers.
+pub const MODES: [ColorMaterial; 5] = [
+    ColorMaterial::Emission,
+    ColorMaterial::Ambient,
+    ColorMaterial::Diffuse,
+    ColorMaterial::Specular,
+    ColorMaterial::AmbientAndDiffuse,
+];
+
+/// The scenes of the `mode` lines: the lecture's, per-light ambient, two-sided with a back
+/// material, and four lights with emission and global ambient.
+pub const MODE_SCENES: [usize; 4] = [0, 3, 5, 7];
+
+/// The per-point occlusion of the `ao` lines (point `j`).
+pub fn occlusion(j: usize) -> f32 {
+    [0.0, 0.37, 1.0, 0.8125][j % 4]
+}
+
 /// Number of matrices for [`NormalMatrix`].
 pub const MATRICES: usize = 5;
 
@@ -290,6 +309,42 @@ pub fn reference(out: &mut dyn Write) -> fmt::Result {
             Ok(())
         })?;
     }
+    // The color material modes, ambient occlusion and GL's clamp (lines added after the
+    // others' recording; the ones above are unchanged).
+    for i in MODE_SCENES {
+        scene(i, |s, m| {
+            for (k, &mode) in MODES.iter().enumerate() {
+                let s = s.with_color_material(mode);
+                for (j, &(p, n)) in AT.iter().enumerate() {
+                    let (a, b) = shade_point_split(&s, m, p, n, albedo(j));
+                    let v = [a.x, a.y, a.z, b.x, b.y, b.z];
+                    line(out, format_args!("mode{k} s{i} p{j:02}"), &v)?;
+                }
+            }
+            Ok(())
+        })?;
+    }
+    for i in 0..SCENES {
+        scene(i, |s, m| {
+            for (j, &(p, n)) in AT.iter().enumerate() {
+                let inputs = PointInputs::NONE.with_occlusion(occlusion(j));
+                let c = shade_point_with(s, m, p, n, albedo(j), &inputs);
+                line(out, format_args!("ao s{i} p{j:02}"), &c.to_array())?;
+            }
+            Ok(())
+        })?;
+    }
+    scene(7, |s, m| {
+        // Bright enough to clamp: twice the albedo, the highlight in its own color.
+        let s = s
+            .with_color_material(ColorMaterial::Diffuse)
+            .with_clamp_color(true);
+        for (j, &(p, n)) in AT.iter().enumerate() {
+            let c = shade_point(&s, m, p, n, albedo(j) * 4.0);
+            line(out, format_args!("clamp s7 p{j:02}"), &c.to_array())?;
+        }
+        Ok(())
+    })?;
     for (k, &(a, b)) in PAIRS.iter().enumerate() {
         line(out, format_args!("reflect {k}"), &reflect(a, b).to_array())?;
         line(out, format_args!("half {k}"), &half_vector(a, b).to_array())?;

@@ -63,7 +63,7 @@ pub fn gl_and_point_inputs() {
             .with_clamp_color(black_box(true));
         sink(phong::shade_point_with(&scene, &m, p, n, a, &inputs));
         let b = phong::error_bound(&scene, &m, p, n, a, &inputs);
-        sink((b.reference(), b.lanes(), b.batch(), b.port()));
+        sink((b.reference(), b.lanes(), b.batch()));
         if let Ok(sh) = Shader::new(&scene, &m) {
             sink(sh.shade_with(p, n, a, &inputs));
             sink(sh.shade_split_with(p, n, a, &inputs));

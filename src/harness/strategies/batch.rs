@@ -8,11 +8,12 @@ use core::ops::RangeInclusive;
 use glam::Vec3;
 use proptest::prelude::*;
 
-use super::surface_point;
+use super::{Floats, surface_point};
 use crate::batch::Surfaces;
 
-/// An owned structure-of-arrays batch: what [`Surfaces`] borrows.
-#[derive(Clone, Debug, PartialEq)]
+/// An owned structure-of-arrays batch: what [`Surfaces`] borrows. Its `Debug` is the Rust that
+/// builds it (one line, also under `{:#?}`).
+#[derive(Clone, PartialEq)]
 pub struct SurfaceBatch {
     /// Positions `[x, y, z]`.
     pub position: [Vec<f32>; 3],
@@ -22,6 +23,43 @@ pub struct SurfaceBatch {
     pub albedo: Option<[Vec<f32>; 3]>,
     /// Per-light visibility in `[0, 1]`, if any.
     pub visibility: Option<Vec<Vec<f32>>>,
+}
+
+impl core::fmt::Debug for SurfaceBatch {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let three = |f: &mut core::fmt::Formatter<'_>, a: &[Vec<f32>; 3]| {
+            let [x, y, z] = a;
+            write!(f, "[{:?}, {:?}, {:?}]", Floats(x), Floats(y), Floats(z))
+        };
+        f.write_str("SurfaceBatch { position: ")?;
+        three(f, &self.position)?;
+        f.write_str(", normal: ")?;
+        three(f, &self.normal)?;
+        f.write_str(", albedo: ")?;
+        match &self.albedo {
+            Some(a) => {
+                f.write_str("Some(")?;
+                three(f, a)?;
+                f.write_str(")")?;
+            }
+            None => f.write_str("None")?,
+        }
+        f.write_str(", visibility: ")?;
+        match &self.visibility {
+            Some(v) => {
+                f.write_str("Some(vec![")?;
+                for (i, l) in v.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    write!(f, "{:?}", Floats(l))?;
+                }
+                f.write_str("])")?;
+            }
+            None => f.write_str("None")?,
+        }
+        f.write_str(" }")
+    }
 }
 
 impl SurfaceBatch {

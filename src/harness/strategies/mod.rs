@@ -15,6 +15,42 @@
 //!     prop_assert!(c.is_finite());
 //! });
 //! ```
+//!
+//! # A harness for a port, with the documented tolerance
+//!
+//! A harness checking its own implementation of the model (a GPU shader read back, a port to
+//! another language) compares with [`crate::shade_point`] within [`crate::error_bound`]'s
+//! [`reference`](crate::ErrorBound::reference) tolerance: the reference's documented bound at
+//! that point (`2⁻¹⁹ · S` plus what the point's conditioning does with cosines `2⁻¹⁹` off), which
+//! an implementation as careful as the reference meets with a wide margin and a sloppy one does
+//! not (an `rsqrt` with two Newton steps, about `5e-6` off, fails it where `1e-4 · max(1, |c|)`
+//! passes: `tests/bound.rs`). A failing case prints as the Rust that rebuilds it (the values' `Debug`),
+//! to paste into a regression test.
+//!
+//! ```
+//! use proptest::prelude::*;
+//! use phong::glam::Vec3;
+//! use phong::strategies::{SceneOptions, MaterialOptions, scene_from, color, surface_point};
+//! use phong::PointInputs;
+//!
+//! /// The port under test (here: a stand-in that is the reference's own formula).
+//! fn my_shader(scene: &phong::Scene, m: &phong::Material, p: Vec3, n: Vec3, c: Vec3) -> Vec3 {
+//!     phong::shade_point(scene, m, p, n, c)
+//! }
+//!
+//! // The port implements shininess up to 128 and GL's lights only: draw only those.
+//! let options = SceneOptions {
+//!     material: MaterialOptions { shininess: 0.0..=128.0, ..MaterialOptions::default() },
+//!     ..SceneOptions::gl()
+//! };
+//! proptest!(|(s in scene_from(options.clone(), color()), (p, n, c) in surface_point())| {
+//!     let scene = s.scene();
+//!     let want = phong::shade_point(&scene, &s.material, p, n, c);
+//!     let got = my_shader(&scene, &s.material, p, n, c);
+//!     let tol = phong::error_bound(&scene, &s.material, p, n, c, &PointInputs::NONE).reference();
+//!     prop_assert!((got - want).abs().cmple(tol).all(), "{got} vs {want}, tolerance {tol}");
+//! });
+//! ```
 
 use std::vec;
 use std::vec::Vec;
@@ -25,7 +61,10 @@ use glam::Vec3;
 use proptest::prelude::*;
 
 use crate::lanes::exponent::MAX_EXPONENT;
-use crate::types::{Attenuation, Light, Material, Scene, Source, Specular, Spot, SpotEdge, Viewer};
+use crate::types::debug::{F, V, list};
+use crate::types::{
+    Attenuation, ColorMaterial, Light, Material, Scene, Source, Specular, Spot, SpotEdge, Viewer,
+};
 
 /// Unit vectors, uniform on the sphere (`z` uniform in `[-1, 1]`, azimuth uniform), normalized
 /// in `f32` so `|v| = 1` within an ulp.
@@ -66,25 +105,128 @@ pub fn exponent() -> impl Strategy<Value = f32> {
     ]
 }
 
+/// Exponents in `range` (within `[0, MAX_EXPONENT]`): integers in it and fractions equally,
+/// and its ends on their own ([`exponent`] for the whole range); integers only without
+/// `fractional`.
+///
+/// # Panics
+/// If `range` is empty, not within `[0, 4096]`, or has no integer while `fractional` is off.
+pub fn exponent_in(range: RangeInclusive<f32>, fractional: bool) -> BoxedStrategy<f32> {
+    let (lo, hi) = (*range.start(), *range.end());
+    assert!(
+        (0.0..=MAX_EXPONENT).contains(&lo) && (lo..=MAX_EXPONENT).contains(&hi),
+        "MaterialOptions: shininess {lo}..={hi} is not within [0, 4096]"
+    );
+    if lo == 0.0 && hi == MAX_EXPONENT && fractional {
+        return exponent().boxed();
+    }
+    // Integers in the range, as u16 (4096 fits).
+    let (ilo, ihi) = (lo.ceil() as u16, hi.floor() as u16);
+    let mut any: Vec<(u32, BoxedStrategy<f32>)> = Vec::new();
+    if ilo <= ihi {
+        any.push((2, (ilo..=ihi).prop_map(f32::from).boxed()));
+    }
+    if fractional {
+        any.push((2, (lo..=hi).boxed()));
+        any.push((1, Just(lo).boxed()));
+        any.push((1, Just(hi).boxed()));
+    }
+    assert!(
+        !any.is_empty(),
+        "MaterialOptions: no integer shininess in {lo}..={hi}"
+    );
+    proptest::strategy::Union::new_weighted(any).boxed()
+}
+
 /// Materials: the lecture's form ([`Material::from_coefficients`]) and OpenGL's general form
-/// with emission, colors in `[0, 1]`, shininess from [`exponent`].
+/// with emission, colors in `[0, 1]`, shininess from [`exponent`] ([`material_from`] with the
+/// default options).
 pub fn material() -> impl Strategy<Value = Material> {
+    material_from(MaterialOptions::default())
+}
+
+/// What a material strategy draws ([`material_from`]; [`SceneOptions::material`]). `Default`
+/// is [`material`]'s: every shininess in `[0, 4096]`, colors in `[0, 1]`, some emission.
+#[derive(Clone, Debug)]
+pub struct MaterialOptions {
+    /// The shininess range, within `[0, 4096]` (GL's is `[0, 128]`).
+    pub shininess: RangeInclusive<f32>,
+    /// Fractional shininess (the `pow` polynomial on SIMD lanes); without, integers only (the
+    /// squaring path).
+    pub fractional_shininess: bool,
+    /// The range of each channel of the ambient, diffuse and specular colors (any finite
+    /// range; GL allows negative colors).
+    pub colors: RangeInclusive<f32>,
+    /// Emission on some materials (a fifth of `colors`); without, none.
+    pub emission: bool,
+}
+
+impl Default for MaterialOptions {
+    fn default() -> Self {
+        MaterialOptions {
+            shininess: 0.0..=MAX_EXPONENT,
+            fractional_shininess: true,
+            colors: 0.0..=1.0,
+            emission: true,
+        }
+    }
+}
+
+impl PartialEq for MaterialOptions {
+    /// Bit for bit, so that equality is an equivalence (`Eq`).
+    fn eq(&self, o: &Self) -> bool {
+        let bits = |r: &RangeInclusive<f32>| (r.start().to_bits(), r.end().to_bits());
+        bits(&self.shininess) == bits(&o.shininess)
+            && bits(&self.colors) == bits(&o.colors)
+            && self.fractional_shininess == o.fractional_shininess
+            && self.emission == o.emission
+    }
+}
+
+impl Eq for MaterialOptions {}
+
+/// Materials as `options` say. The default options draw [`material`]'s distribution: the
+/// lecture's form and GL's general form; narrowed colors draw GL's form only (each channel in
+/// `colors`), so that every color drawn is in the range.
+///
+/// # Panics
+/// If the shininess range is as [`exponent_in`] refuses, or `colors` is empty or not finite.
+pub fn material_from(options: MaterialOptions) -> BoxedStrategy<Material> {
+    let n = || exponent_in(options.shininess.clone(), options.fractional_shininess);
+    let (lo, hi) = (*options.colors.start(), *options.colors.end());
+    assert!(
+        lo.is_finite() && hi.is_finite() && lo <= hi,
+        "MaterialOptions: colors {lo}..={hi} is empty or not finite"
+    );
+    let channel = move || lo..=hi;
+    let c = move || (channel(), channel(), channel()).prop_map(|(r, g, b)| Vec3::new(r, g, b));
+    let emission = options.emission;
+    let general = (c(), c(), c(), c(), n()).prop_map(move |(e, a, d, s, n)| Material {
+        emissive: if emission { e * 0.2 } else { Vec3::ZERO },
+        ambient: a,
+        diffuse: d,
+        specular: s,
+        shininess: n,
+    });
+    if lo == 0.0 && hi == 1.0 {
+        let lecture = (color(), 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, n())
+            .prop_map(|(c, ka, kd, ks, n)| Material::from_coefficients(c, ka, kd, ks, n));
+        prop_oneof![lecture, general].boxed()
+    } else {
+        general.boxed()
+    }
+}
+
+/// Every `glColorMaterial` mode ([`ColorMaterial`]), the default as often as the others
+/// together: for [`Scene::color_material`] (a [`SceneSpec`] has none of its own:
+/// `Scene { color_material: m, ..spec.scene() }`).
+pub fn color_material() -> impl Strategy<Value = ColorMaterial> {
     prop_oneof![
-        (
-            color(),
-            0.0f32..=1.0,
-            0.0f32..=1.0,
-            0.0f32..=1.0,
-            exponent()
-        )
-            .prop_map(|(c, ka, kd, ks, n)| Material::from_coefficients(c, ka, kd, ks, n)),
-        (color(), color(), color(), color(), exponent()).prop_map(|(e, a, d, s, n)| Material {
-            emissive: e * 0.2,
-            ambient: a,
-            diffuse: d,
-            specular: s,
-            shininess: n,
-        }),
+        4 => Just(ColorMaterial::AmbientAndDiffuse),
+        1 => Just(ColorMaterial::Emission),
+        1 => Just(ColorMaterial::Ambient),
+        1 => Just(ColorMaterial::Diffuse),
+        1 => Just(ColorMaterial::Specular),
     ]
 }
 
@@ -328,8 +470,9 @@ pub fn light() -> impl Strategy<Value = Light> {
     light_with(color())
 }
 
-/// An owned scene: what [`Scene`] borrows, plus the front material.
-#[derive(Clone, Debug, PartialEq)]
+/// An owned scene: what [`Scene`] borrows, plus the front material. Its `Debug` is the Rust that
+/// builds it (one line, also under `{:#?}`), to paste a shrunk failure into a regression test.
+#[derive(Clone, PartialEq)]
 pub struct SceneSpec {
     /// The lights.
     pub lights: Vec<Light>,
@@ -345,6 +488,39 @@ pub struct SceneSpec {
     pub back: Option<Material>,
     /// The (front) material.
     pub material: Material,
+}
+
+impl core::fmt::Debug for SceneSpec {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("SceneSpec { lights: vec![")?;
+        list(f, &self.lights)?;
+        write!(
+            f,
+            "], ambient: {}, viewer: {:?}, specular: {:?}, two_sided: {}, back: {:?}, material: {:?} }}",
+            V(self.ambient),
+            self.viewer,
+            self.specular,
+            self.two_sided,
+            self.back,
+            self.material
+        )
+    }
+}
+
+/// `f32`s as the Rust of a `vec![..]`.
+pub(crate) struct Floats<'a>(pub(crate) &'a [f32]);
+
+impl core::fmt::Debug for Floats<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("vec![")?;
+        for (i, x) in self.0.iter().enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{}", F(*x))?;
+        }
+        f.write_str("]")
+    }
 }
 
 impl SceneSpec {
@@ -390,6 +566,8 @@ pub struct SceneOptions {
     pub two_sided: bool,
     /// A back material of its own on some scenes.
     pub back_material: bool,
+    /// What materials (front and back) to draw: shininess and color ranges.
+    pub material: MaterialOptions,
 }
 
 impl Default for SceneOptions {
@@ -407,18 +585,23 @@ impl Default for SceneOptions {
             one_sided: true,
             two_sided: true,
             back_material: true,
+            material: MaterialOptions::default(),
         }
     }
 }
 
 impl SceneOptions {
     /// OpenGL 2.1's fixed function: its lights ([`LightOptions::GL`]), Blinn-Phong, both
-    /// viewers, one- and two-sided.
+    /// viewers, one- and two-sided, shininess in GL's `[0, 128]`.
     #[must_use]
     pub fn gl() -> SceneOptions {
         SceneOptions {
             light: LightOptions::GL,
             specular: vec![Specular::BlinnPhong],
+            material: MaterialOptions {
+                shininess: 0.0..=128.0,
+                ..MaterialOptions::default()
+            },
             ..SceneOptions::default()
         }
     }
@@ -502,7 +685,7 @@ pub fn scene_from(
         "SceneOptions: neither one- nor two-sided"
     );
     let back = if options.back_material {
-        proptest::option::of(material()).boxed()
+        proptest::option::of(material_from(options.material.clone())).boxed()
     } else {
         Just(None).boxed()
     };
@@ -513,7 +696,7 @@ pub fn scene_from(
         proptest::sample::select(options.specular),
         proptest::sample::select(sides),
         back,
-        material(),
+        material_from(options.material.clone()),
     )
         .prop_map(
             |(lights, ambient, viewer, specular, two_sided, back, material)| SceneSpec {

@@ -1,0 +1,183 @@
+//! `phong::error_bound`, the documented tolerance at a point: it agrees with the `f64`
+//! reference's statement of the same bound (`S` and the spread of the moved cosines, computed
+//! independently), the reference and the lanes meet it, and a harness using it catches a port
+//! with an `rsqrt` of two Newton steps that `1e-4 · max(1, |c|)` lets through.
+
+#![allow(clippy::needless_range_loop)]
+
+mod common;
+
+use glam::Vec3;
+use phong::batch::{self, Surfaces};
+use phong::strategies::{color_material, scene, surface_point};
+use phong::{ColorMaterial, PointInputs, Scene};
+use proptest::prelude::*;
+
+use common::fixtures::{Rng, glsl};
+
+/// A scene of every kind, a mode, the clamp, a point and an occlusion.
+fn case() -> impl Strategy<
+    Value = (
+        phong::strategies::SceneSpec,
+        ColorMaterial,
+        bool,
+        (Vec3, Vec3, Vec3),
+        Option<f32>,
+    ),
+> {
+    (
+        scene(1..=6),
+        color_material(),
+        any::<bool>(),
+        surface_point(),
+        proptest::option::of(0.0f32..=1.0),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// `S` and the spread are the `f64` reference's: its magnitude, and how far its interval
+    /// with every cosine moved by `2⁻¹⁹` reaches from its value with none moved (two
+    /// transcriptions of the crate docs' statement).
+    #[test]
+    fn the_bound_is_the_references((s, mode, clamp, (p, n, albedo), occlusion) in case()) {
+        let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
+        let inputs = PointInputs { occlusion, ..PointInputs::NONE };
+        let b = phong::error_bound(&scene, &s.material, p, n, albedo, &inputs);
+        let unclamped = scene.with_clamp_color(false);
+        let at = common::Point {
+            p,
+            n,
+            albedo,
+            visibility: None,
+            per_point: common::PerPoint { occlusion, ..Default::default() },
+        };
+        let r = common::reference_per_point(&unclamped, &s.material, at, common::tolerance::SCALAR);
+        let r0 = common::reference_per_point(&unclamped, &s.material, at, 0.0);
+        let flush = common::flush_magnitude_per_point(&scene, &s.material, albedo, at.per_point);
+        for c in 0..3 {
+            let close = |a: f32, b: f64| (f64::from(a) - b).abs() <= 1e-5 * b.abs() + 1e-30;
+            let (moved, exact) = (r.total()[c], r0.total()[c]);
+            let width = (moved.hi - exact.lo).max(exact.hi - moved.lo);
+            prop_assert!(close(b.magnitude[c], r.magnitude[c]), "S {c}: {} vs {}", b.magnitude[c], r.magnitude[c]);
+            prop_assert!(close(b.spread[c], width) || (f64::from(b.spread[c]) - width).abs() <= 1e-6 * r.magnitude[c], "spread {c}: {} vs {width}", b.spread[c]);
+            prop_assert!(close(b.flush[c], flush[c]), "C {c}: {} vs {}", b.flush[c], flush[c]);
+        }
+    }
+
+    /// `shade_point_with` is within `reference()` of the exact model (the reference with no
+    /// slack), and `batch::shade` within `batch()` of it and within `lanes()` of
+    /// `shade_point_with`.
+    #[test]
+    fn the_paths_meet_their_bounds((s, mode, clamp, (p, n, albedo), occlusion) in case()) {
+        let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
+        let m = &s.material;
+        let inputs = PointInputs { occlusion, ..PointInputs::NONE };
+        let b = phong::error_bound(&scene, m, p, n, albedo, &inputs);
+        let sp = phong::shade_point_with(&scene, m, p, n, albedo, &inputs);
+        let one = |v: f32| [v];
+        let (px, py, pz) = (one(p.x), one(p.y), one(p.z));
+        let (nx, ny, nz) = (one(n.x), one(n.y), one(n.z));
+        let (ar, ag, ab) = (one(albedo.x), one(albedo.y), one(albedo.z));
+        let occ = occlusion.map(one);
+        let mut surf = Surfaces::new([&px, &py, &pz], [&nx, &ny, &nz]).with_albedo([&ar, &ag, &ab]);
+        if let Some(o) = &occ {
+            surf = surf.with_occlusion(o);
+        }
+        let mut out = [[0.0f32; 1]; 3];
+        batch::shade(&scene, m, &surf, out.each_mut().map(|c| &mut c[..])).unwrap();
+        let at = common::Point {
+            p,
+            n,
+            albedo,
+            visibility: None,
+            per_point: common::PerPoint { occlusion, ..Default::default() },
+        };
+        let exact = common::reference_per_point(&scene, m, at, 0.0).total();
+        for c in 0..3 {
+            let outside = |g: f32| exact[c].outside(f64::from(g));
+            prop_assert!(outside(sp[c]) <= f64::from(b.reference()[c]), "shade_point {c}: {} vs {:?}, bound {}", sp[c], exact[c], b.reference()[c]);
+            prop_assert!(outside(out[c][0]) <= f64::from(b.batch()[c]), "batch {c}");
+            prop_assert!((out[c][0] - sp[c]).abs() <= b.lanes()[c], "batch {c} against shade_point");
+        }
+    }
+}
+
+/// The issue's shader, ported: `(point, normal, albedo)` of points on surfaces in front of the
+/// eye, deterministic.
+fn shader_points(count: usize) -> Vec<(Vec3, Vec3, Vec3)> {
+    let mut r = Rng(0x5eed_0020);
+    (0..count)
+        .map(|_| {
+            let p = Vec3::new(r.range(-3.0, 3.0), r.range(-2.0, 2.0), r.range(-7.0, -1.5));
+            // Normals facing the eye (mostly), unit in f32.
+            let n = (Vec3::new(r.range(-1.0, 1.0), r.range(-1.0, 1.0), r.range(-1.0, 1.0))
+                - p.normalize())
+            .normalize();
+            let albedo = Vec3::new(r.range(0.2, 1.0), r.range(0.2, 1.0), r.range(0.2, 1.0));
+            (p, n, albedo)
+        })
+        .collect()
+}
+
+/// A harness with the public bound (`|port − shade_point| <= reference()`) catches a port
+/// whose `inversesqrt` is the 0x5f3759df estimate with two Newton steps (about `5e-6` off),
+/// which the usual `1e-4 · max(1, |c|)` lets through on every one of 4000 points; the same port
+/// with a correctly rounded `1 / sqrt` passes the bound on all of them, with a wide margin.
+#[test]
+fn the_bound_catches_an_rsqrt_that_1e_4_misses() {
+    let lights = glsl::lights();
+    let scene = glsl::scene(&lights);
+    let m = glsl::material();
+    let points = shader_points(4000);
+    let (mut caught, mut loose_failures, mut exact_failures) = (0, 0, 0);
+    let (mut worst, mut exact_worst) = (0.0f32, 0.0f32);
+    for &(p, n, albedo) in &points {
+        let want = phong::shade_point(&scene, &m, p, n, albedo);
+        let tol = phong::error_bound(&scene, &m, p, n, albedo, &PointInputs::NONE).reference();
+        let exact = glsl::port(p, n, albedo, glsl::inversesqrt);
+        let fast = glsl::port(p, n, albedo, glsl::rsqrt_two_newton_steps);
+        let over = |got: Vec3| (got - want).abs().cmpgt(tol).any();
+        exact_failures += usize::from(over(exact));
+        caught += usize::from(over(fast));
+        let loose = (fast - want)
+            .abs()
+            .cmpgt(Vec3::splat(1e-4 * want.abs().max_element().max(1.0)));
+        loose_failures += usize::from(loose.any());
+        let ratio = |got: Vec3| ((got - want).abs() / tol.max(Vec3::splat(1e-30))).max_element();
+        worst = worst.max(ratio(fast));
+        exact_worst = exact_worst.max(ratio(exact));
+    }
+    eprintln!(
+        "the bound caught the fast rsqrt at {caught} of {} points (worst {worst} of it); \
+         1e-4 · max(1, |c|) at {loose_failures}; the careful port's worst: {exact_worst} of it",
+        points.len()
+    );
+    assert_eq!(exact_failures, 0, "the careful port fails the bound");
+    assert!(
+        exact_worst <= 0.25,
+        "the careful port uses {exact_worst} of the bound"
+    );
+    assert_eq!(
+        loose_failures, 0,
+        "1e-4 · max(1, |c|) catches the fast rsqrt after all"
+    );
+    assert!(
+        caught >= 40,
+        "the bound catches the fast rsqrt at only {caught} of {} points (worst {worst} of the bound)",
+        points.len()
+    );
+}
+
+/// The default scene of the shader, for the record: its one `batch::shade` call is within the
+/// public bound of the exact model (`tests/gl.rs` checks it against the shader's own `f64`
+/// transcription).
+#[test]
+fn the_shaders_scene_is_valid() {
+    let lights = glsl::lights();
+    let scene: Scene = glsl::scene(&lights);
+    assert_eq!(scene.color_material, ColorMaterial::Diffuse);
+    assert!(scene.validate().is_ok() && glsl::material().validate().is_ok());
+    assert!(lights[2].spot.is_some() && lights[3].spot.is_none());
+}
