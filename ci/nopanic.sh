@@ -82,7 +82,10 @@ for prog in size-point size-api; do
         fi
         row="$row | $t"
         if [ "$o" = z ]; then
-            case $prog in size-point) limit=8192 ;; *) limit=32768 ;; esac
+            # 8.25 KiB and 33 KiB since issue 20 (from 8 and 32): the color material modes and
+            # GL's clamp of the lit color are part of every `shade_point` (+290 B at opt-level
+            # "z": 8,026 -> 8,314 B), the per-point occlusion of every batch kernel.
+            case $prog in size-point) limit=8448 ;; *) limit=33792 ;; esac
             case $t in
                 ''|*[!0-9]*) ;;
                 *) if [ "$t" -gt "$limit" ]; then over=1; echo "!! $prog at opt-level z: $t B > $limit B"; fi ;;
@@ -95,7 +98,7 @@ for prog in size-point size-api; do
     esac
     echo "| $what$row |"
 done
-echo "(budgets at opt-level \"z\": shade_point alone 8 KiB = 8192 B, the whole API 32 KiB = 32768 B)"
+echo "(budgets at opt-level \"z\": shade_point alone 8.25 KiB = 8448 B, the whole API 33 KiB = 33792 B)"
 if [ "$over" = 1 ]; then
     echo "!! FAILED: a footprint is over its budget"
     exit 1

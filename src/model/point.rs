@@ -52,14 +52,9 @@ pub fn shade_point(
     normal: Vec3,
     albedo: Vec3,
 ) -> Vec3 {
-    shade_point_with(
-        scene,
-        material,
-        position,
-        normal,
-        albedo,
-        &PointInputs::NONE,
-    )
+    let pre = Prepared::new(scene, material);
+    let (p, s) = split(&pre, scene, position, normal, albedo, &PointInputs::NONE);
+    total::<f32>(pre.clamp, p.into(), s.into()).into()
 }
 
 /// [`shade_point`] with the specular sum apart: `(primary, secondary)`, as OpenGL's separate
@@ -105,7 +100,10 @@ pub fn shade_point_with(
     total::<f32>(pre.clamp, p.into(), s.into()).into()
 }
 
-/// `shade_point_split` from the prepared scene and a point's inputs.
+/// `shade_point_split` from the prepared scene and a point's inputs. Inlined, so that
+/// [`shade_point`] and [`shade_point_split`] (whose inputs are `NONE`) carry no code for the
+/// per-point inputs (the footprint of a program that uses `shade_point` alone).
+#[inline(always)]
 fn split(
     pre: &Prepared,
     scene: &Scene,
@@ -125,7 +123,7 @@ fn split(
 }
 
 /// A point's lanes (`f32`), with its optional inputs.
-#[inline]
+#[inline(always)]
 pub(crate) fn start(pre: &Prepared, position: Vec3, normal: Vec3, inputs: &PointInputs) -> At<f32> {
     begin::<f32>(pre, position.into(), normal.into())
         .with_specular(inputs.specular_amount, inputs.specular_power)

@@ -401,7 +401,22 @@ pub(crate) fn clamp01<T: Lane>(v: Vec3x<T>) -> Vec3x<T> {
     fn c<T: Lane>(x: T) -> T {
         T::splat(1.0).min(T::splat(0.0).max(x))
     }
-    Vec3x::new(c(v.x), c(v.y), c(v.z))
+    if T::LANES == 1 {
+        // The scalar reference (a Cortex-M4F's only lanes): one copy of the clamp, called,
+        // not one inlined per use (code size; the same operations, so the same bits).
+        let c = clamp3(Vec3::new(v.x.lane(0), v.y.lane(0), v.z.lane(0)));
+        Vec3x::new(T::splat(c.x), T::splat(c.y), T::splat(c.z))
+    } else {
+        Vec3x::new(c(v.x), c(v.y), c(v.z))
+    }
+}
+
+/// [`clamp01`] of one `f32` point, out of line (the C ABI passes and returns the three
+/// `f32`s in registers on hard-float targets).
+#[inline(never)]
+extern "C" fn clamp3(v: Vec3) -> Vec3 {
+    let c = |x: f32| Lane::min(1.0f32, Lane::max(0.0f32, x));
+    Vec3::new(c(v.x), c(v.y), c(v.z))
 }
 
 /// The color a sum sink writes: `primary + secondary`, and with GL's clamp (`finish` has
