@@ -402,6 +402,22 @@ fn options(c: &mut Criterion) {
         let scene = f(workload::scene(lights));
         bench_shade(&mut g, name, None, (&scene, &m, &surf), &mut out);
     }
+    // The color material modes (issue 20): the default is the plain row above; the others
+    // take the general formula of `terms::finish` once per lane group.
+    for (name, mode) in [
+        ("color material: diffuse only", phong::ColorMaterial::Diffuse),
+        ("color material: emission", phong::ColorMaterial::Emission),
+        ("color material: specular", phong::ColorMaterial::Specular),
+    ] {
+        let scene = workload::scene(&base).with_color_material(mode);
+        bench_shade(&mut g, name, None, (&scene, &m, &surf), &mut out);
+    }
+    let scene = workload::scene(&base).with_clamp_color(true);
+    bench_shade(&mut g, "GL's clamp of the lit color", None, (&scene, &m, &surf), &mut out);
+    let occlusion: Vec<f32> = (0..count).map(|i| (i % 97) as f32 / 96.0).collect();
+    let scene = workload::scene(&base);
+    let with_ao = surf.with_occlusion(&occlusion);
+    bench_shade(&mut g, "ambient occlusion", None, (&scene, &m, &with_ao), &mut out);
     let scene = workload::scene(&base);
     let with_vis = Surfaces {
         visibility: Some(&vis),

@@ -8,7 +8,10 @@
 //! - `scalar tiled port`: the same tiled algorithm (tiles of `tiles::TILE_WIDTH ×
 //!   TILE_HEIGHT`, the box of a tile's positions, each light's sphere against it, the survivors
 //!   shaded) written plainly with glam and `f32::powf`, what a user writes without the crate;
-//! - `tiles::par_shade` on a pool of 2 threads (with `--features rayon`).
+//! - `tiles::par_shade` on a pool of 2 threads (with `--features rayon`);
+//! - `tiles::shade_covered` with every pixel covered (the mask's own cost: none, against
+//!   `tiles::shade`), and with the top 40% of the rows background (sky), which should take
+//!   about 60% of the frame's time: a background tile is skipped before anything is gathered.
 //!
 //! `Throughput::Elements` counts **lane-lights of the brute force**, points × lights
 //! (921,600 × 1024 = 943,718,400 per frame at 1024 lights), for every variant, so criterion's
@@ -150,6 +153,36 @@ fn bench(c: &mut Criterion) {
         });
         group.bench_function("scalar tiled port", |b| {
             b.iter(|| scalar_tiled(black_box(&d), &port, &m, &mut check))
+        });
+        let every = vec![true; n];
+        group.bench_function("tiles::shade_covered, no background", |b| {
+            b.iter(|| {
+                tiles::shade_covered(
+                    &scene,
+                    &m,
+                    black_box(&surfaces),
+                    W,
+                    black_box(&every),
+                    soa::slices_mut(&mut out),
+                )
+                .unwrap()
+            })
+        });
+        // The top 40% of the rows sky (a camera looking at the horizon).
+        let sky_rows = H * 2 / 5;
+        let covered: Vec<bool> = (0..n).map(|k| k / W >= sky_rows).collect();
+        group.bench_function("tiles::shade_covered, 40% background", |b| {
+            b.iter(|| {
+                tiles::shade_covered(
+                    &scene,
+                    &m,
+                    black_box(&surfaces),
+                    W,
+                    black_box(&covered),
+                    soa::slices_mut(&mut out),
+                )
+                .unwrap()
+            })
         });
         #[cfg(feature = "rayon")]
         {
