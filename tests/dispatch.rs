@@ -58,9 +58,21 @@ fn detect_is_what_the_cpu_reports() {
     #[cfg(target_arch = "x86_64")]
     {
         use std::is_x86_feature_detected as has;
-        let avx2 = has!("avx2") && has!("fma");
-        let avx512 =
-            avx2 && has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx512bw");
+        // Every feature the kernels are compiled with, implied ones included (`f16c` from
+        // `avx512f`; `avx` down to `sse3` from `avx2`): `Isa::target_features`.
+        let avx2 = has!("avx2")
+            && has!("fma")
+            && has!("avx")
+            && has!("sse4.2")
+            && has!("sse4.1")
+            && has!("ssse3")
+            && has!("sse3");
+        let avx512 = avx2
+            && has!("avx512f")
+            && has!("avx512dq")
+            && has!("avx512vl")
+            && has!("avx512bw")
+            && has!("f16c");
         let want = if avx512 {
             Isa::Avx512
         } else if avx2 {
@@ -77,6 +89,56 @@ fn detect_is_what_the_cpu_reports() {
         "the build's own features are the CPU's"
     );
     assert_eq!(Level::detect_or_baseline(), l);
+}
+
+/// The target features `rustc` turns on for `-C target-feature=+f` for each `f` of `features`
+/// (on x86_64), less those of the plain target: what a function compiled with
+/// `#[target_feature(enable = ...)]` of that list may use.
+#[cfg(target_arch = "x86_64")]
+fn implied_by(features: &[&str]) -> std::collections::BTreeSet<String> {
+    let cfg = |flags: &[String]| -> std::collections::BTreeSet<String> {
+        let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+        let out = std::process::Command::new(rustc)
+            .args(["--print", "cfg", "--target", "x86_64-unknown-linux-gnu"])
+            .args(flags)
+            .output()
+            .expect("rustc runs");
+        assert!(out.status.success(), "rustc --print cfg {flags:?} failed");
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .filter_map(|l| l.strip_prefix("target_feature=\""))
+            .map(|f| f.trim_end_matches('"').to_string())
+            .collect()
+    };
+    let base = cfg(&[]);
+    let plus: Vec<String> = features.iter().map(|f| format!("+{f}")).collect();
+    let with = cfg(&["-C".into(), format!("target-feature={}", plus.join(","))]);
+    with.difference(&base).cloned().collect()
+}
+
+/// `Isa::target_features` (the list `#[target_feature]` enables, `Level::detect` checks and
+/// `Level::new_unchecked`'s contract names) is closed under rustc's implications: no feature
+/// the compiler may use in a kernel is missing from what a caller must check. (`avx512f`
+/// implies `f16c`, which the contract once left out.)
+#[cfg(all(target_arch = "x86_64", not(miri)))]
+#[test]
+fn target_features_are_all_that_rustc_implies() {
+    for isa in [Isa::Avx2Fma, Isa::Avx512] {
+        let listed: std::collections::BTreeSet<String> = isa
+            .target_features()
+            .iter()
+            .map(|f| (*f).to_string())
+            .collect();
+        assert_eq!(implied_by(isa.target_features()), listed, "{isa:?}");
+    }
+    assert!(Isa::Baseline.target_features().is_empty());
+    assert!(Isa::Avx512.target_features().contains(&"f16c"));
+    let lower: std::collections::BTreeSet<&str> =
+        Isa::Avx2Fma.target_features().iter().copied().collect();
+    assert!(
+        lower.iter().all(|f| Isa::Avx512.target_features().contains(f)),
+        "a CPU with a level has every level below it"
+    );
 }
 
 #[test]

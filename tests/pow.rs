@@ -87,3 +87,49 @@ proptest! {
         }
     }
 }
+
+/// The largest `f32`, as `f64`.
+const MAX: f64 = f32::MAX as f64;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(if cfg!(miri) { 4 } else { 2000 }))]
+
+    /// Near overflow (`y = n·log2 x` in `[120, 128.5)`, the polynomial path): `+∞` exactly where
+    /// the true value overflows `f32`, and finite, within the bound, where it does not. (`y` in
+    /// `[127.5, 128)` once rounded `k` up to 128 and gave `+∞` for results up to `3.4e38`.)
+    #[test]
+    fn pow_is_infinite_only_where_the_result_overflows(
+        x in prop_oneof![Just(2.0f32), 1.0001f32..64.0],
+        y in prop_oneof![120.0f64..128.5, 127.5f64..128.0],
+    ) {
+        let n = (y / f64::from(x).log2()) as f32;
+        prop_assume!(n > 0.0 && n <= phong::pow::MAX_EXPONENT);
+        let e = Exponent::new(n);
+        prop_assume!(e.integer().is_none());
+        let got = phong::pow::pow(f32x16::splat(x), &e).lane(0);
+        let want = f64::from(x).powf(f64::from(n));
+        let rel = (8.0 + 4.0 * 128.5) * 2f64.powi(-24);
+        if want * (1.0 - rel) > MAX {
+            prop_assert!(got == f32::INFINITY, "{x}^{n} = {want:e} overflows, got {got:e}");
+        } else if want * (1.0 + rel) < MAX {
+            prop_assert!(got.is_finite(), "{x}^{n} = {want:e} is finite, got {got:e}");
+            check(x, n, got, false)?;
+        }
+    }
+}
+
+/// The example: `2^127.6 = 2.59e38` is finite, and so is `pow`'s result on every SIMD
+/// lane type (within the polynomial's bound of `f64`).
+#[test]
+fn two_to_the_127_6_is_finite() {
+    let e = Exponent::new(127.6);
+    let want = 2f64.powf(f64::from(127.6f32));
+    for got in [
+        phong::pow::pow(f32x4::splat(2.0), &e).lane(0),
+        phong::pow::pow(f32x16::splat(2.0), &e).lane(0),
+        phong::pow::pow(2.0f32, &e),
+    ] {
+        let err = (f64::from(got) - want).abs() / want;
+        assert!(err <= (8.0 + 4.0 * 127.6) * 2f64.powi(-24), "{got:e} vs {want:e}");
+    }
+}

@@ -51,9 +51,20 @@ fn load<L: Lane, const FULL: bool>(pre: &Prepared, s: &Surfaces, at: usize) -> A
         get3::<L, FULL>(s.normal, at),
     )
     .with_specular(
-        s.specular_amount.map(|a| get::<L, FULL>(a, at)),
-        s.specular_power.map(|n| get::<L, FULL>(n, at)),
+        get_some::<L, FULL>(s.specular_amount, at),
+        get_some::<L, FULL>(s.specular_power, at),
     )
+}
+
+/// [`get`] of a slice that may be absent: a `match`, not `Option::map` with a closure (a
+/// closure is compiled without the dispatched kernel's instruction set: `lanes::run`).
+#[inline(always)]
+#[allow(clippy::manual_map)] // no closure in a kernel (above)
+fn get_some<L: Lane, const FULL: bool>(src: Option<&[f32]>, at: usize) -> Option<L> {
+    match src {
+        Some(src) => Some(get::<L, FULL>(src, at)),
+        None => None,
+    }
 }
 
 #[cfg_attr(debug_assertions, inline)]
@@ -116,6 +127,10 @@ fn all_lights_body<L: Lane, S: Sink, const K: u32>(
         && s.specular_amount.is_none_or(|c| c.len() == n)
         && s.specular_power.is_none_or(|c| c.len() == n)
         && sink.len_is(n);
+    // The callers validated the lengths (`Surfaces::validate`, the output checks): a mismatch
+    // is a bug of the crate, loud in debug builds; in release the kernel then writes nothing
+    // rather than index out of bounds (the test lets the compiler drop the bounds checks).
+    debug_assert!(lens_ok, "all_lights_body: slice lengths not as validated");
     if !lens_ok {
         return;
     }
@@ -153,7 +168,15 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
     at: usize,
     sink: &mut S,
 ) {
-    let lanes = L::LANES.min(MAX_LANES);
+    // The buffers hold a group of every lane type, and the visibility of a chunk of lights
+    // (`AllLights` is made for at most `CHUNK` lights: `run`).
+    const { assert!(L::LANES <= MAX_LANES) };
+    debug_assert!(plans.len() <= CHUNK, "tail_group: more lights than a chunk");
+    debug_assert!(
+        s.visibility.is_none_or(|v| v.len() <= CHUNK),
+        "tail_group: visibility of more lights than a chunk"
+    );
+    let lanes = L::LANES;
     let pad = |src: &[f32], buf: &mut [f32; MAX_LANES]| {
         for (d, v) in buf.iter_mut().zip(src.get(at..).unwrap_or(&[])) {
             *d = *v;
@@ -366,5 +389,31 @@ fn blocked_body<L: Lane, S: Sink>(
             sink.put::<L, false>(o, primary, secondary);
         }
         at += groups * L::LANES;
+    }
+}
+
+#[cfg(all(test, debug_assertions))]
+mod tests {
+    use super::super::sink::Sum;
+    use super::super::surfaces::Surfaces;
+    use super::all_lights_body;
+    use crate::model::prepare::{LightPlan, Prepared};
+    use crate::types::{Light, Material, Scene, Viewer};
+
+    /// The invariant `all_lights_body` assumes (every slice as long as validated) is asserted
+    /// in debug builds, not passed over in silence.
+    #[test]
+    #[should_panic(expected = "slice lengths not as validated")]
+    fn a_length_the_checks_would_reject_is_asserted() {
+        let lights = [Light::directional(glam::Vec3::Z, glam::Vec3::ONE)];
+        let scene = Scene::new(&lights, Viewer::Infinite(glam::Vec3::Z));
+        let m = Material::GL_DEFAULT;
+        let pre = Prepared::new(&scene, &m);
+        let plans = [LightPlan::new(&lights[0], &pre)];
+        let (a, b) = ([0.0f32; 3], [0.0f32; 2]);
+        let s = Surfaces::new([&a, &a, &a], [&a, &a, &b]);
+        let (mut x, mut y, mut z) = ([0.0f32; 3], [0.0f32; 3], [0.0f32; 3]);
+        let mut sink = Sum([&mut x, &mut y, &mut z]);
+        all_lights_body::<f32, Sum, 0>(&pre, &plans, &s, 3, &mut sink);
     }
 }

@@ -7,8 +7,8 @@
 //!
 //! | [`Isa`] | compiled with | lanes |
 //! | --- | --- | --- |
-//! | [`Isa::Avx512`] | AVX-512 F, DQ, VL, BW, with AVX2 and FMA | 16 `f32` lanes, one `zmm` register |
-//! | [`Isa::Avx2Fma`] | AVX2 and FMA | 16 `f32` lanes, two `ymm` registers |
+//! | [`Isa::Avx512`] | AVX-512 F, DQ, VL, BW, with AVX2, FMA and F16C (all of [`Isa::target_features`]) | 16 `f32` lanes, one `zmm` register |
+//! | [`Isa::Avx2Fma`] | AVX2 and FMA (all of [`Isa::target_features`]) | 16 `f32` lanes, two `ymm` registers |
 //! | [`Isa::Baseline`] | the build's own target features | [`crate::lanes::Widest`] |
 //!
 //! With the feature `std`, [`Level::detect`] asks the CPU (`is_x86_feature_detected!`) the first
@@ -33,6 +33,36 @@
 //! assert!(best.isa() >= sse2.isa());
 //! ```
 
+/// Calls `$m!(.. [features])` with the target features the kernels of an [`Isa`] above the
+/// baseline are compiled with: every feature the `#[target_feature]` attribute of
+/// `lanes::run`'s `avx512_body` / `avx2_body` enables, which is every feature rustc implies from
+/// the ones the kernels need (`avx512f` implies `avx2`, `fma` and `f16c`; `avx2` implies `avx`,
+/// which implies `sse4.2` down to `sse3`), above the x86_64 baseline (`fxsr`, `sse`, `sse2`).
+/// One list for the attribute, for [`Level::detect`] (which checks each) and for the contract
+/// ([`Isa::target_features`], [`Level::new_unchecked`]); `tests/dispatch.rs` asks `rustc` that
+/// the list is closed under its implications.
+macro_rules! with_features {
+    (Avx512, $m:ident!($($pre:tt)*)) => {
+        $m! {
+            $($pre)* [
+                "avx512f", "avx512dq", "avx512vl", "avx512bw", "avx2", "fma", "f16c", "avx",
+                "sse4.2", "sse4.1", "ssse3", "sse3"
+            ]
+        }
+    };
+    (Avx2Fma, $m:ident!($($pre:tt)*)) => {
+        $m! { $($pre)* ["avx2", "fma", "avx", "sse4.2", "sse4.1", "ssse3", "sse3"] }
+    };
+}
+pub(crate) use with_features;
+
+/// The features of [`with_features`] as a slice.
+macro_rules! feature_list {
+    ([$($f:tt),*]) => {
+        &[$($f),*]
+    };
+}
+
 /// An instruction set the batch kernels are compiled for, lowest first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Isa {
@@ -43,6 +73,32 @@ pub enum Isa {
     /// x86_64 with AVX-512 F, DQ, VL and BW, with AVX2 and FMA (Skylake-SP, Ice Lake, Sapphire
     /// Rapids, Zen 4 and later).
     Avx512,
+}
+
+impl Isa {
+    /// Every target feature the kernels of this level are compiled with (`#[target_feature]`
+    /// and what rustc implies from it), above the x86_64 baseline (`fxsr`, `sse`, `sse2`):
+    /// what a CPU must have for [`Level::new_unchecked`]`(self)`, and what [`Level::detect`]
+    /// checks. Empty for [`Isa::Baseline`].
+    ///
+    /// | `Isa` | target features |
+    /// | --- | --- |
+    /// | [`Isa::Avx512`] | `avx512f`, `avx512dq`, `avx512vl`, `avx512bw`, `avx2`, `fma`, `f16c`, `avx`, `sse4.2`, `sse4.1`, `ssse3`, `sse3` |
+    /// | [`Isa::Avx2Fma`] | `avx2`, `fma`, `avx`, `sse4.2`, `sse4.1`, `ssse3`, `sse3` |
+    ///
+    /// ```
+    /// use phong::dispatch::Isa;
+    /// assert!(Isa::Avx512.target_features().contains(&"f16c"));
+    /// assert!(Isa::Baseline.target_features().is_empty());
+    /// ```
+    #[must_use]
+    pub const fn target_features(self) -> &'static [&'static str] {
+        match self {
+            Isa::Baseline => &[],
+            Isa::Avx2Fma => with_features!(Avx2Fma, feature_list!()),
+            Isa::Avx512 => with_features!(Avx512, feature_list!()),
+        }
+    }
 }
 
 /// A level the batch kernels may run at on this CPU: an [`Isa`] that is known to be supported.
@@ -90,10 +146,15 @@ impl Level {
     /// baseline, and this is safe for any `isa`).
     ///
     /// # Safety
-    /// On x86_64, the CPU the level is used on must support every feature the level is
-    /// compiled with (see [`Isa`]), and the operating system must save the registers it uses
-    /// (for AVX-512, `XCR0` bits 5-7; for AVX2, bits 1-2): as `is_x86_feature_detected!`
-    /// checks. Otherwise the kernels execute instructions the CPU does not have.
+    /// On x86_64, the CPU the level is used on must support every target feature the level is
+    /// compiled with, implied ones included: each of [`Isa::target_features`] (for
+    /// [`Isa::Avx512`] that is `f16c` and `fma` too, which rustc implies from `avx512f`; for
+    /// every level above the baseline, `avx` down to `sse3`), and the operating system must
+    /// have enabled the register state they use in `XCR0` (for [`Isa::Avx512`], bits 1-2, SSE
+    /// and AVX, and 5-7, the opmask and upper ZMM registers; for [`Isa::Avx2Fma`], bits 1-2):
+    /// what `is_x86_feature_detected!` checks for each feature of the list, and what
+    /// [`Level::detect`] asks. Otherwise the kernels execute instructions the CPU does not
+    /// have (the compiler may use any feature of the list anywhere in them).
     #[must_use]
     #[allow(unsafe_code)]
     pub const unsafe fn new_unchecked(isa: Isa) -> Level {
@@ -160,13 +221,20 @@ fn detected() -> Isa {
     }
 }
 
+/// Whether the CPU has every feature of a [`with_features`] list (and the OS its registers'
+/// state: `is_x86_feature_detected!` checks `XCR0` for each).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+macro_rules! detected_all {
+    ([$($f:tt),*]) => {
+        true $(&& std::is_x86_feature_detected!($f))*
+    };
+}
+
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
 fn ask_cpu() -> Isa {
-    use std::is_x86_feature_detected as has;
-    let avx2 = has!("avx2") && has!("fma");
-    if avx2 && has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx512bw") {
+    if with_features!(Avx512, detected_all!()) {
         Isa::Avx512
-    } else if avx2 {
+    } else if with_features!(Avx2Fma, detected_all!()) {
         Isa::Avx2Fma
     } else {
         Isa::Baseline

@@ -96,9 +96,10 @@ pub(crate) mod sealed {
         /// `e = -127` and some `t` in `[0, 1)`.
         fn split_exponent_normal(self) -> (Self, Self);
 
-        /// For `self = k + 1.5·2^23` with `k` an integer in `[-127, 128]` (the rounding trick of
-        /// `crate::pow`): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
-        fn exp2_from_shifted(self) -> Self;
+        /// For `self = k + 1.5·2^23` with `k` an integer in `[-126, 128]` (the rounding trick of
+        /// `crate::pow`): `2^(k-1)`, a normal number for every such `k` (`2^127` at `k = 128`,
+        /// so `crate::pow` reaches `2^y` for `y` just below 128 without `+∞`).
+        fn half_exp2_from_shifted(self) -> Self;
 
         /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
         /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `crate::pow::pow_lanes` (the polynomial

@@ -90,6 +90,20 @@ const EXP2_Q: [f32; 6] = [
     0.001_327_647_2,
 ];
 
+/// `2·EXP2_Q`, coefficient by coefficient (exact: a power of two): `2^y = 2Q(f) · 2^(k-1)`, so
+/// the scale `2^(k-1)` is finite up to `k = 128` and `y` in `[127.5, 128)` (where `2^y` is
+/// finite) is not taken through `2^128 = +∞`. Every step of the Horner sum is the one with
+/// `EXP2_Q` times 2 (no step leaves the normal range), so the results are the same bits.
+const EXP2_2Q: [f32; 6] = {
+    let mut c = EXP2_Q;
+    let mut i = 0;
+    while i < c.len() {
+        c[i] *= 2.0;
+        i += 1;
+    }
+    c
+};
+
 /// `1.5·2^23`: adding it to `|y| < 2^22` rounds `y` to an integer (ties to even).
 const SHIFT: f32 = 12_582_912.0;
 
@@ -220,7 +234,7 @@ fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
     let shifted = y + T::splat(SHIFT);
     let k = shifted - T::splat(SHIFT);
     let f = y - k;
-    let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
+    let r = horner(f, &EXP2_2Q) * shifted.half_exp2_from_shifted();
     // Below 2⁻⁶⁴: 0, as the squaring path (the product above is then still normal).
     T::select(T::splat(-64.0).gt(y), T::splat(0.0), r)
 }

@@ -23,7 +23,7 @@
 use core::marker::PhantomData;
 
 #[cfg(target_arch = "x86_64")]
-use super::dispatch::Isa;
+use super::dispatch::{Isa, with_features};
 use super::dispatch::Level;
 use super::lane::Lane;
 use super::width::Fast;
@@ -96,16 +96,35 @@ impl Exec for Level {
     }
 }
 
-/// `body` on 16 lanes in one AVX-512 register.
+/// A `#[target_feature]` function running a body on `$lanes`, compiled with the features of
+/// `dispatch`'s `with_features!` list (the one `Level::detect` checks).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
-fn avx512_body<B: Body>(body: B) {
-    body.run::<super::x86::Z16>();
+macro_rules! body_at {
+    ($(#[$doc:meta])* $name:ident, $lanes:ty, [$($f:tt),*]) => {
+        $(#[$doc])*
+        #[target_feature($(enable = $f),*)]
+        fn $name<B: Body>(body: B) {
+            body.run::<$lanes>();
+        }
+    };
 }
 
-/// `body` on 16 lanes in two AVX registers.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn avx2_body<B: Body>(body: B) {
-    body.run::<super::x86::Y16>();
-}
+with_features!(
+    Avx512,
+    body_at!(
+        /// `body` on 16 lanes in one AVX-512 register.
+        avx512_body,
+        super::x86::Z16,
+    )
+);
+
+#[cfg(target_arch = "x86_64")]
+with_features!(
+    Avx2Fma,
+    body_at!(
+        /// `body` on 16 lanes in two AVX registers.
+        avx2_body,
+        super::x86::Y16,
+    )
+);

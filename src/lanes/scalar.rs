@@ -46,9 +46,9 @@ impl sealed::Sealed for f32 {
         (m - 1.0, e as f32)
     }
     #[inline(always)]
-    fn exp2_from_shifted(self) -> Self {
+    fn half_exp2_from_shifted(self) -> Self {
         let k = self.to_bits().wrapping_sub(super::lane::SHIFT_BITS) as i32;
-        f32::from_bits(((k + 127) as u32) << 23)
+        f32::from_bits(((k + 126) as u32) << 23)
     }
     #[inline(always)]
     fn pow_lanes(self, n: Self) -> Self {

@@ -55,9 +55,9 @@ macro_rules! wide_lane {
                 (m - wide::$t::splat(1.0), e.round_float())
             }
             #[inline(always)]
-            fn exp2_from_shifted(self) -> Self {
+            fn half_exp2_from_shifted(self) -> Self {
                 let k: wide::$i = self.to_bits().cast_signed() - wide::$i::splat(SHIFT_BITS as i32);
-                let biased: wide::$i = (k + wide::$i::splat(127)) << 23_u32;
+                let biased: wide::$i = (k + wide::$i::splat(126)) << 23_u32;
                 wide::$t::from_bits(biased.cast_unsigned())
             }
         }
@@ -73,24 +73,26 @@ macro_rules! wide_lane {
             simd_common!(lane, $n);
             #[inline(always)]
             fn max(self, o: Self) -> Self {
-                // `fast_max` is `maxps` on x86 (`self > o ? self : o`); elsewhere spell it out so
-                // every target has the same semantics as the `f32` impl.
-                #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+                // `fast_max` is `maxps` where x86 has SSE (`self > o ? self : o`); elsewhere
+                // (other architectures, and x86 without SSE, `i586`, where `wide`'s fallback
+                // gives `max(NaN, 0) = NaN` and `max(-0, +0) = -0`) spell it out so every
+                // target has the same semantics as the `f32` impl.
+                #[cfg(any(all(target_arch = "x86", target_feature = "sse"), target_arch = "x86_64"))]
                 {
                     wide::$t::fast_max(self, o)
                 }
-                #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+                #[cfg(not(any(all(target_arch = "x86", target_feature = "sse"), target_arch = "x86_64")))]
                 {
                     self.simd_gt(o).select(self, o)
                 }
             }
             #[inline(always)]
             fn min(self, o: Self) -> Self {
-                #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+                #[cfg(any(all(target_arch = "x86", target_feature = "sse"), target_arch = "x86_64"))]
                 {
                     wide::$t::fast_min(self, o)
                 }
-                #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+                #[cfg(not(any(all(target_arch = "x86", target_feature = "sse"), target_arch = "x86_64")))]
                 {
                     self.simd_lt(o).select(self, o)
                 }
@@ -157,6 +159,41 @@ mod tests {
                 assert_eq!(L::mask_bits(m), want, "{} lanes, k = {k}", L::LANES);
             }
         }
+    }
+
+    /// `max` and `min` of every lane type are the `f32` ones, bit for bit, at NaN (either
+    /// operand), signed zeros, infinities and equal values: the contract of `Lane::max`.
+    fn max_min_are_the_f32_ones<L: Lane>() {
+        let v = [
+            0.0,
+            -0.0,
+            f32::NAN,
+            1.0,
+            -1.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MIN_POSITIVE,
+        ];
+        for (i, &a) in v.iter().enumerate() {
+            let a16: [f32; 16] = core::array::from_fn(|k| v[(i + k) % v.len()]);
+            for &b in &v {
+                let (x, y) = (L::load(&a16), L::splat(b));
+                let (mx, mn) = (x.max(y), x.min(y));
+                for k in 0..L::LANES {
+                    let a = a16[k];
+                    let (wmax, wmin) = (<f32 as Lane>::max(a, b), <f32 as Lane>::min(a, b));
+                    assert_eq!(mx.lane(k).to_bits(), wmax.to_bits(), "max({a}, {b})");
+                    assert_eq!(mn.lane(k).to_bits(), wmin.to_bits(), "min({a}, {b})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn max_min_of_every_lane_type() {
+        max_min_are_the_f32_ones::<wide::f32x4>();
+        max_min_are_the_f32_ones::<wide::f32x8>();
+        max_min_are_the_f32_ones::<wide::f32x16>();
     }
 
     #[test]

@@ -191,9 +191,9 @@ impl Sealed for Z16 {
         (m - Z16::splat(1.0), z_i2f(e))
     }
     #[inline(always)]
-    fn exp2_from_shifted(self) -> Self {
+    fn half_exp2_from_shifted(self) -> Self {
         let k = z_sub_i(self.bits(), SHIFT_BITS.cast_signed());
-        Z16::from_bits(z_shl23(z_add_i(k, 127)))
+        Z16::from_bits(z_shl23(z_add_i(k, 126)))
     }
 }
 
@@ -416,11 +416,11 @@ impl Sealed for Y16 {
         (Y16(m) - Y16::splat(1.0), Y16(ef))
     }
     #[inline(always)]
-    fn exp2_from_shifted(self) -> Self {
+    fn half_exp2_from_shifted(self) -> Self {
         // SAFETY: AVX2 integer lanes (module docs).
         Y16(y_int!(self.0, |s| unsafe {
             let k = _mm256_sub_epi32(s, _mm256_set1_epi32(SHIFT_BITS.cast_signed()));
-            _mm256_slli_epi32::<23>(_mm256_add_epi32(k, _mm256_set1_epi32(127)))
+            _mm256_slli_epi32::<23>(_mm256_add_epi32(k, _mm256_set1_epi32(126)))
         }))
     }
 }

@@ -40,9 +40,15 @@ impl<T: Lane> At<T> {
     /// The same lanes with per-point specular intensity and exponent (G-buffer data:
     /// [`crate::batch::Surfaces::specular_amount`], [`crate::batch::Surfaces::specular_power`]).
     #[inline(always)]
+    #[allow(clippy::manual_map)] // no closure in a kernel (below)
     pub(crate) fn with_specular(mut self, amount: Option<T>, power: Option<T>) -> Self {
         self.amount = amount;
-        self.power = power.map(|n| (n, n * T::splat(0.5)));
+        // A `match`, not `Option::map` with a closure: a closure is compiled without the
+        // dispatched kernel's instruction set (`lanes::run`).
+        self.power = match power {
+            Some(n) => Some((n, n * T::splat(0.5))),
+            None => None,
+        };
         self
     }
 }

@@ -126,10 +126,35 @@ pub fn shade(
     width: usize,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
+    shade_with(
+        Level::detect_or_baseline(),
+        scene,
+        material,
+        surfaces,
+        width,
+        out,
+    )
+}
+
+/// [`shade`] with its kernels at the instruction-set level `level` ([`crate::dispatch`]), as
+/// [`batch::shade_with`]: for `no_std` callers that detected the CPU themselves (without `std`,
+/// [`shade`] runs the build's baseline), and for comparing levels. The same tiles, lights and
+/// passes as [`shade`] at every level, so, per tile, the levels differ as
+/// [`batch::shade_with`]'s do (only in the `pow` polynomial's fused multiply-adds).
+///
+/// # Errors
+/// As [`shade`].
+pub fn shade_with(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
     let mut out = out;
     let height = check(scene, material, surfaces, width, &out)?;
     let cull = LightCull::new(scene.lights);
-    let level = Level::detect_or_baseline();
     let image = Image::new(level, scene, material, surfaces, width, &cull);
     image.band(0, height, &mut out, &mut Buffers::new());
     Ok(())

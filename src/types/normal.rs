@@ -130,8 +130,13 @@ impl NormalMatrix {
     #[inline(always)]
     #[must_use]
     pub fn transform_lanes<T: Lane>(&self, n: Vec3x<T>) -> Vec3x<T> {
-        let c = |v: Vec3| Vec3x::<T>::splat(v);
-        let (cx, cy, cz) = (c(self.m.x_axis), c(self.m.y_axis), c(self.m.z_axis));
+        // Three calls, not a closure: a closure is compiled without the dispatched kernel's
+        // instruction set (`lanes::run`; `batch::transform_normals` runs this there).
+        let (cx, cy, cz) = (
+            Vec3x::<T>::splat(self.m.x_axis),
+            Vec3x::<T>::splat(self.m.y_axis),
+            Vec3x::<T>::splat(self.m.z_axis),
+        );
         let v = cz.scale_add(n.z, cy.scale_add(n.y, cx * n.x));
         v.normalize_robust()
     }

@@ -73,7 +73,7 @@ pub fn batches() {
         } else {
             Level::detect_or_baseline().at_most(isa)
         };
-        sink((level.isa(), Level::compiled()));
+        sink((level.isa(), Level::compiled(), isa.target_features().len()));
         sink(batch::shade_with(level, scene, &m, surf, again!(out)));
         sink(batch::shade_split_with(
             level,
@@ -114,7 +114,9 @@ pub fn tiled() {
         let mut out = opaque3(&mut o);
         sink(tiles::shade(scene, &m, surf, black_box(9), again!(out)));
         let spec = surf.with_specular(ch.s(7), ch.s(8));
-        sink(tiles::shade(scene, &m, &spec, black_box(5), out));
+        sink(tiles::shade(scene, &m, &spec, black_box(5), again!(out)));
+        let level = black_box(Level::detect_or_baseline());
+        sink(tiles::shade_with(level, scene, &m, surf, black_box(15), out));
         sink(o);
     });
 }
