@@ -15,7 +15,7 @@ cd "$(dirname "$0")/../fuzz"
 secs=${FUZZ_SECONDS:-60}
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-    targets=(batch_shade normal_matrix attenuation)
+    targets=(batch_shade normal_matrix attenuation tiles shader levels specular decode encode)
 fi
 
 if ! cargo +nightly --version >/dev/null 2>&1; then

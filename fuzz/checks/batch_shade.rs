@@ -53,7 +53,7 @@ use super::read::{
 use super::same3;
 
 /// A NaN with a payload no arithmetic makes: what output buffers are pre-filled with.
-const SENTINEL: u32 = 0x7fc0_5eed;
+pub const SENTINEL: u32 = 0x7fc0_5eed;
 
 /// `v` resized to `len` (padding with `0.25`): how the decoder makes a length mismatch.
 fn resized(mut v: Vec<f32>, len: usize) -> Vec<f32> {
@@ -82,7 +82,12 @@ pub struct BatchCase {
 impl BatchCase {
     /// Decodes any bytes.
     pub fn decode(data: &[u8]) -> Self {
-        let r = &mut Reader::new(data);
+        Self::read(&mut Reader::new(data))
+    }
+
+    /// Reads a case from `r` (what [`BatchCase::decode`] reads from the start of the bytes;
+    /// the other targets read theirs after a few bytes of their own).
+    pub fn read(r: &mut Reader) -> Self {
         let count = match r.u8() {
             b @ 0..=239 => 1 + usize::from(b % 8),
             b => 9 + usize::from(b % 12),
@@ -209,7 +214,7 @@ impl BatchCase {
     }
 
     /// The materials in play: the front one, and the back one under two-sided lighting.
-    fn materials(&self) -> Vec<Material> {
+    pub fn materials(&self) -> Vec<Material> {
         let mut m = vec![self.spec.material];
         if let (true, Some(b)) = (self.spec.two_sided, self.spec.back) {
             m.push(b);
@@ -218,7 +223,7 @@ impl BatchCase {
     }
 
     /// Point `i`: `(position, normal, albedo, visibility)`.
-    fn point(&self, i: usize) -> (Vec3, Vec3, Vec3, Option<Vec<f32>>) {
+    pub fn point(&self, i: usize) -> (Vec3, Vec3, Vec3, Option<Vec<f32>>) {
         let (p, n, albedo) = self.points.point(i);
         let vis = self
             .points
@@ -229,7 +234,7 @@ impl BatchCase {
     }
 
     /// Whether the scene and material are inside the finite domain (module docs) (the per-point part aside).
-    fn scene_in_domain(&self) -> bool {
+    pub fn scene_in_domain(&self) -> bool {
         let lights_ok = self.spec.lights.iter().all(|l| {
             let source_ok = match l.source {
                 Source::Point(p) => small3(p),
@@ -250,7 +255,7 @@ impl BatchCase {
     }
 
     /// Whether point `i` is inside the finite domain (given a scene inside it).
-    fn point_in_domain(&self, p: Vec3, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> bool {
+    pub fn point_in_domain(&self, p: Vec3, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> bool {
         let len = n.as_dvec3().length();
         small3(p)
             && (0.5..=1.0 + f64::from(TINY)).contains(&len)
@@ -259,7 +264,7 @@ impl BatchCase {
     }
 
     /// Whether every colour of the scene and material is `>= 0`.
-    fn colours_non_negative(&self) -> bool {
+    pub fn colours_non_negative(&self) -> bool {
         let nn = |v: Vec3| v.cmpge(Vec3::ZERO).all();
         self.spec
             .lights
@@ -274,7 +279,7 @@ impl BatchCase {
 
     /// The reference for one point: `shade_point_split` (with the visibility folded into the
     /// lights' colours, if any).
-    fn reference(&self, p: Vec3, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> (Vec3, Vec3) {
+    pub fn reference(&self, p: Vec3, n: Vec3, albedo: Vec3, vis: Option<&[f32]>) -> (Vec3, Vec3) {
         match vis {
             None => phong::shade_point_split(&self.spec.scene(), &self.spec.material, p, n, albedo),
             Some(v) => {
@@ -459,12 +464,12 @@ impl BatchCase {
 }
 
 /// Whether every component of `v` is within the domain's magnitude, `2^20`.
-fn small3(v: Vec3) -> bool {
+pub fn small3(v: Vec3) -> bool {
     v.abs().cmple(Vec3::splat(BIG)).all()
 }
 
 /// `Ok(n)` if every length is `n`, else the `LengthMismatch` for the first that is not.
-fn lengths(lens: &[usize; 3], names: [&'static str; 3], n: usize) -> Result<usize, Error> {
+pub fn lengths(lens: &[usize; 3], names: [&'static str; 3], n: usize) -> Result<usize, Error> {
     for (&found, slice) in lens.iter().zip(names) {
         if found != n {
             return Err(Error::LengthMismatch {
@@ -478,18 +483,18 @@ fn lengths(lens: &[usize; 3], names: [&'static str; 3], n: usize) -> Result<usiz
 }
 
 /// Output channels of the lengths `lens`, every value [`SENTINEL`].
-fn sentinel(lens: [usize; 3]) -> [Vec<f32>; 3] {
+pub fn sentinel(lens: [usize; 3]) -> [Vec<f32>; 3] {
     lens.map(|n| vec![f32::from_bits(SENTINEL); n])
 }
 
 /// Whether every value is still [`SENTINEL`].
-fn untouched(o: &[Vec<f32>; 3]) -> bool {
+pub fn untouched(o: &[Vec<f32>; 3]) -> bool {
     o.iter().flatten().all(|x| x.to_bits() == SENTINEL)
 }
 
 /// Runs a `shade`-like entry point on sentinel-filled outputs: `Some(outputs)` if it must
 /// succeed, `None` after checking the error and that nothing was written.
-fn run_total(
+pub fn run_total(
     name: &str,
     lens: [usize; 3],
     expected: Result<usize, Error>,
@@ -512,10 +517,10 @@ fn run_total(
 }
 
 /// The `primary` and `secondary` outputs of a `shade_split`-like entry point.
-type Pair = ([Vec<f32>; 3], [Vec<f32>; 3]);
+pub type Pair = ([Vec<f32>; 3], [Vec<f32>; 3]);
 
 /// [`run_total`] for a `shade_split`-like entry point.
-fn run_split(
+pub fn run_split(
     name: &str,
     plens: [usize; 3],
     slens: [usize; 3],

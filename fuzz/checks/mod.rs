@@ -2,7 +2,8 @@
 //! `tests/fuzz_corpus.rs` (plain `cargo test`, replaying `fuzz/corpus/*/`), so that an input
 //! that once broke a property stays in the corpus and keeps being checked on stable.
 //!
-//! One module per target ([`batch_shade`], [`normal_matrix`], [`attenuation`]), each with a
+//! One module per target ([`batch_shade`], [`normal_matrix`], [`attenuation`], [`tiles`],
+//! [`shader`], [`levels`], [`specular`], [`decode`], [`encode`]), each with a
 //! `check(data)` entry point that decodes arbitrary bytes with the readers of [`read`] into
 //! parameters of every kind, valid and invalid, and panics if a property fails; each module's
 //! docs say which properties, and for which inputs.
@@ -20,9 +21,17 @@
 
 pub mod attenuation;
 pub mod batch_shade;
+pub mod decode;
+pub mod encode;
+pub mod levels;
 pub mod normal_matrix;
 pub mod read;
+pub mod shader;
+pub mod specular;
+pub mod tiles;
 
+use phong::Error;
+use phong::dispatch::{Isa, Level};
 use phong::glam::Vec3;
 
 /// Every target: its name (the corpus directory's and the fuzz binary's) and its check.
@@ -30,6 +39,12 @@ pub const TARGETS: &[(&str, fn(&[u8]))] = &[
     ("batch_shade", batch_shade::check),
     ("normal_matrix", normal_matrix::check),
     ("attenuation", attenuation::check),
+    ("tiles", tiles::check),
+    ("shader", shader::check),
+    ("levels", levels::check),
+    ("specular", specular::check),
+    ("decode", decode::check),
+    ("encode", encode::check),
 ];
 
 /// Runs the check named by a corpus directory (one of [`TARGETS`]).
@@ -48,4 +63,36 @@ pub fn same(a: f32, b: f32) -> bool {
 /// [`same`] for every component.
 pub fn same3(a: Vec3, b: Vec3) -> bool {
     (0..3).all(|c| same(a[c], b[c]))
+}
+
+/// Every instruction-set level this CPU has, each once (on other architectures than x86_64
+/// only the baseline).
+pub fn levels() -> std::vec::Vec<Level> {
+    let best = Level::detect_or_baseline();
+    let mut l: std::vec::Vec<Level> = [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512]
+        .into_iter()
+        .map(|i| best.at_most(i))
+        .collect();
+    l.dedup();
+    l
+}
+
+/// The length three slices share, as the crate's length checks define it: the one most of
+/// them have (the first one's on a tie), or `LengthMismatch` naming the first slice that
+/// differs from it.
+pub fn outvote(lens: [usize; 3], names: [&'static str; 3]) -> Result<usize, Error> {
+    let votes = |l: usize| lens.iter().filter(|&&x| x == l).count();
+    let best = if votes(lens[1]) > votes(lens[0]) {
+        lens[1]
+    } else {
+        lens[0]
+    };
+    match lens.iter().zip(names).find(|(l, _)| **l != best) {
+        Some((&found, slice)) => Err(Error::LengthMismatch {
+            slice,
+            expected: best,
+            found,
+        }),
+        None => Ok(best),
+    }
 }

@@ -313,3 +313,149 @@ pub fn material_of(r: &mut Reader) -> Material {
         shininess: exponent(r),
     }
 }
+
+// --------------------------------------------------------------------------------------------
+// The G-buffer and display formats: one reader per format (`decode`, `encode`).
+
+/// A length of a slice meant to be `n` long: `n` mostly, now and then 1 to 3 off (how the
+/// codec targets make a length mismatch).
+pub fn len_near(r: &mut Reader, n: usize) -> usize {
+    match r.u8() {
+        0..=233 => n,
+        b if b & 1 == 0 => n + 1 + usize::from(b % 3),
+        b => n.saturating_sub(1 + usize::from(b % 3)),
+    }
+}
+
+/// IEEE binary16 bits: any pattern mostly, the format's edges (zeros, the smallest and largest
+/// subnormal and normal, 1, the largest finite, infinities, NaNs) now and then.
+pub fn f16_bits(r: &mut Reader) -> u16 {
+    const EDGES: [u16; 14] = [
+        0x0000, 0x8000, 0x0001, 0x03ff, 0x0400, 0x3c00, 0xbc00, 0x7bff, 0xfbff, 0x7c00, 0xfc00,
+        0x7e00, 0x7c01, 0xfe00,
+    ];
+    match r.u8() {
+        0..=199 => r.u16(),
+        b => EDGES[usize::from(b) % EDGES.len()],
+    }
+}
+
+/// An 8-bit unorm code.
+pub fn unorm8_byte(r: &mut Reader) -> u8 {
+    r.u8()
+}
+
+/// An octahedral coordinate: a grid of `[-1, 1]` mostly, its edges (`±1`, `±0`), a hair
+/// outside, specials or raw bits.
+pub fn octahedral_coord(r: &mut Reader) -> f32 {
+    match r.u8() {
+        0..=159 => f32::from(r.i8()) / 127.0,
+        160..=199 => f32::from(r.u16() as i16) / 32767.0,
+        200..=219 => [1.0, -1.0, 0.0, -0.0, 1.0 + f32::EPSILON, -1.0 - f32::EPSILON, 0.5][usize::from(r.u8() % 7)],
+        220..=239 => special(r),
+        _ => r.raw(),
+    }
+}
+
+/// A sphere-map coordinate: a grid of `[0, 1]` mostly (the disc and the corners outside it),
+/// its edges, a hair outside, specials or raw bits.
+pub fn sphere_map_coord(r: &mut Reader) -> f32 {
+    match r.u8() {
+        0..=159 => f32::from(r.u8()) / 255.0,
+        160..=199 => f32::from(r.u16()) / 65535.0,
+        200..=219 => [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON, 0.25][usize::from(r.u8() % 7)],
+        220..=239 => special(r),
+        _ => r.raw(),
+    }
+}
+
+/// A depth-buffer value: a grid of `[0, 1]` mostly (and values crowding 1, as perspective
+/// depth does), the ends, a hair outside, specials or raw bits.
+pub fn depth(r: &mut Reader) -> f32 {
+    match r.u8() {
+        0..=119 => f32::from(r.u16()) / 65535.0,
+        120..=169 => 1.0 - exp2_neg(u32::from(r.u8() % 25)),
+        170..=199 => [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON][usize::from(r.u8() % 6)],
+        200..=229 => special(r),
+        _ => r.raw(),
+    }
+}
+
+/// An inverse projection: of a perspective (either depth range; fields of view from 10° to
+/// 170°, aspects from 1/4 to 4, near planes from `2⁻¹⁰` to 16, far ones up to `2¹⁶` times
+/// farther), of an orthographic box, or any matrix of scalars (singular ones too).
+pub fn inverse_projection(r: &mut Reader) -> phong::glam::Mat4 {
+    use phong::decode::DepthRange;
+    use phong::glam::{Mat4, Vec4};
+    let range = if r.bool() {
+        DepthRange::ZeroToOne
+    } else {
+        DepthRange::MinusOneToOne
+    };
+    match r.u8() % 4 {
+        0 | 1 => {
+            let fovy = (10.0 + f32::from(r.u8()) * (160.0 / 255.0)).to_radians();
+            let aspect = 0.25 + f32::from(r.u8()) / 255.0 * 3.75;
+            let near = exp2_neg(u32::from(r.u8() % 15)) * 16.0;
+            let far = near * (1.0 + f32::from(r.u16()));
+            phong_reference::fixtures::perspective(fovy, aspect, near, far, range).inverse()
+        }
+        2 => {
+            let (w, h) = (1.0 + f32::from(r.u8()), 1.0 + f32::from(r.u8()));
+            let (near, far) = (f32::from(r.i8()), 1.0 + f32::from(r.u8()) * 4.0);
+            // The box `[-w, w] × [-h, h] × [-near - far, -near]` (right-handed, looking down -z).
+            let f = near + far;
+            let (a, b) = match range {
+                DepthRange::ZeroToOne => (-1.0 / (f - near), -near / (f - near)),
+                DepthRange::MinusOneToOne => (-2.0 / (f - near), -(f + near) / (f - near)),
+            };
+            Mat4::from_cols(
+                Vec4::new(1.0 / w, 0.0, 0.0, 0.0),
+                Vec4::new(0.0, 1.0 / h, 0.0, 0.0),
+                Vec4::new(0.0, 0.0, a, 0.0),
+                Vec4::new(0.0, 0.0, b, 1.0),
+            )
+            .inverse()
+        }
+        _ => {
+            let mut col = || Vec4::new(scalar(r, 2.0), scalar(r, 2.0), scalar(r, 2.0), scalar(r, 2.0));
+            let (a, b, c, d) = (col(), col(), col(), col());
+            Mat4::from_cols(a, b, c, d)
+        }
+    }
+}
+
+/// A linear value to encode: `[0, 1]` on a fine grid mostly, values a few ulps from a
+/// boundary between two codes (where the polynomial may round the other way) or from the
+/// curve's knee, above 1 (tone curves), negative, specials or raw bits.
+pub fn linear(r: &mut Reader) -> f32 {
+    match r.u8() {
+        0..=99 => f32::from(r.u16()) / 65535.0,
+        100..=159 => {
+            // The boundary between codes k and k + 1: srgb = (k + 1/2) / 255, inverted in f64.
+            let s = (f64::from(r.u8()) + 0.5) / 255.0;
+            let c = if s <= 0.040_45 {
+                s / 12.92
+            } else {
+                ((s + 0.055) / 1.055).powf(2.4)
+            };
+            let ulps = i32::from(r.i8() % 4);
+            f32::from_bits((c as f32).to_bits().wrapping_add_signed(ulps))
+        }
+        160..=179 => f32::from_bits(0.003_130_8f32.to_bits().wrapping_add_signed(i32::from(r.i8() % 4))),
+        180..=209 => f32::from(r.u16()) / 4096.0,
+        210..=219 => -f32::from(r.u8()) / 64.0,
+        220..=239 => special(r),
+        _ => r.raw(),
+    }
+}
+
+/// A tone curve of `phong::encode::ToneMap`, with its index in `phong_reference::codecs::tone`.
+pub fn tone_map(r: &mut Reader) -> (phong::encode::ToneMap, usize) {
+    use phong::encode::ToneMap;
+    match r.u8() % 3 {
+        0 => (ToneMap::None, 0),
+        1 => (ToneMap::Reinhard, 1),
+        _ => (ToneMap::AcesFitted, 2),
+    }
+}

@@ -35,6 +35,7 @@
 use phong::glam::{DVec3, Vec3};
 use phong::{Light, Material, Scene, Source, Specular, SpotEdge, Viewer};
 
+pub mod codecs;
 pub mod fixtures;
 
 /// The range table `Attenuation::for_range` documents and reproduces exactly, `[range, c2, c3]`

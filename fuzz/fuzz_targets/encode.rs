@@ -1,0 +1,8 @@
+//! Fuzz target `encode`: its properties are in `fuzz/checks/encode.rs`, shared with
+//! `tests/fuzz_corpus.rs`, which replays the committed corpus under plain `cargo test`.
+#![no_main]
+
+#[path = "../checks/mod.rs"]
+mod checks;
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| checks::encode::check(data));
