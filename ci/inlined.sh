@@ -11,7 +11,12 @@
 # are right); the disassembly can.
 #
 # Reads the optimized bench binaries that `cargo bench --no-run` left in target/release/deps
-# (or in $DEPS).
+# (or in $DEPS), and the optimized `dispatch` test binary (`cargo test --release --test
+# dispatch`), which runs every dispatched entry point at every level (shade_with,
+# shade_split_with, tiles::shade_with, transform_normals_with, the encoders' `_at` forms), so
+# every kind of body is compiled into it, including those no bench builds. A call through a
+# register counts too, unless the register was loaded from the GOT entry of `memcpy`,
+# `memset` or `memmove` in the same kernel.
 #
 #   bash ci/inlined.sh
 set -euo pipefail
@@ -30,27 +35,41 @@ fi
 command -v objdump >/dev/null 2>&1 || { echo "FAIL: objdump (binutils) is needed" >&2; exit 1; }
 
 status=0
-for bench in shade tiles encode; do
+for bench in shade tiles encode dispatch; do
     bin=$(ls -t "${DEPS:-target/release/deps}"/"$bench"-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
     if [ -z "$bin" ]; then
-        echo "FAIL: no bench binary for $bench (run cargo bench --no-run first)" >&2
+        echo "FAIL: no optimized binary for $bench (run cargo bench --no-run and cargo test --release --test dispatch first)" >&2
         status=1
         continue
     fi
-    # Call targets inside the kernels' bodies, but the C library's memory functions (indirect
-    # through a register loaded from the GOT, or named).
-    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk '
-        /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = $0; n++; next }
+    # Call targets inside the kernels' bodies, but the C library's memory functions (named,
+    # or through a register loaded from their GOT entry: `mov ...(%rip),%reg  # <memcpy...>`).
+    kernels=$(mktemp)
+    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk -v counts="$kernels" '
+        /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = $0; n++; delete loaded; next }
         /^[0-9a-f]+ </ { k = ""; next }
-        k != "" && /\tcall/ { sub(/.*\tcall[ \t]*/, ""); print k " -> " $0 }
-        END { print "kernels: " n > "/dev/stderr" }
-    ' 2> >(sed "s/^/$bench /" >&2) | grep -v -e 'mem\(cpy\|set\|move\)' -e '-> \*%r' || true)
-    if [ -n "$report" ]; then
+        k != "" && /\tmov[a-z]*[ \t].*\(%rip\),%[a-z0-9]+/ {
+            reg = $0; sub(/.*\(%rip\),/, "", reg); sub(/[ \t].*/, "", reg)
+            what = ""; if (match($0, /<[^>]*>/)) what = substr($0, RSTART, RLENGTH)
+            loaded[reg] = what
+        }
+        k != "" && /\tcall/ {
+            target = $0; sub(/.*\tcall[a-z]*[ \t]*/, "", target)
+            if (target ~ /^\*%/) { reg = substr(target, 2); sub(/[ \t].*/, "", reg); target = target " via " (reg in loaded ? loaded[reg] : "an unknown register") }
+            print k " -> " target
+        }
+        END { print n > counts }
+    ' | grep -v -e '-> \(\*[^ ]* via \)\?.*<\(mem\(cpy\|set\|move\)\)[@>]' || true)
+    n=$(cat "$kernels"); rm -f "$kernels"
+    if [ "${n:-0}" -eq 0 ]; then
+        echo "FAIL: $bench: no dispatched kernel found (avx512_body / avx2_body): the check sees nothing" >&2
+        status=1
+    elif [ -n "$report" ]; then
         echo "FAIL: $bench: the dispatched kernels call out of line:" >&2
         echo "$report" | sed 's/^[0-9a-f]* <\(.*\)>:/\1/' | sort | uniq -c | sort -rn | head -20 >&2
         status=1
     else
-        echo "ok: $bench: no call leaves a dispatched kernel"
+        echo "ok: $bench: $n kernels, no call leaves a dispatched kernel"
     fi
 done
 exit $status

@@ -207,3 +207,53 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(if cfg!(miri) { 2 } else { 64 }))]
+
+    /// `tiles::shade_with` at every level is `batch::shade_with` at that level (one row of at
+    /// most 67 points and 20 lights, 8 with visibility: every tile takes one pass, so bit for
+    /// bit, a zero's sign aside).
+    #[test]
+    fn tiles_at_every_level_are_the_batch_at_that_level((s, b) in with_surfaces(scene(0..=20), 1..=67)) {
+        prop_assume!(b.visibility.is_none() || s.lights.len() <= 8);
+        let n = b.len();
+        let vis = b.visibility_slices();
+        let surf = b.surfaces(vis.as_deref());
+        let scene = s.scene();
+        for l in levels() {
+            let mut tiled = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            phong::tiles::shade_with(l, &scene, &s.material, &surf, n, tiled.each_mut().map(|c| &mut c[..]))
+                .expect("valid input");
+            let mut flat = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            batch::shade_with(l, &scene, &s.material, &surf, flat.each_mut().map(|c| &mut c[..]))
+                .expect("valid input");
+            for (t, f) in tiled.iter().flatten().zip(flat.iter().flatten()) {
+                prop_assert!(t.to_bits() == f.to_bits() || (*t == 0.0 && *f == 0.0), "{:?}: {} != {}", l.isa(), t, f);
+            }
+        }
+    }
+
+    /// `encode::rgba8_at` at every level is the channels' `srgb8_at` codes at that level, and
+    /// the alpha byte.
+    #[test]
+    fn rgba8_at_every_level_is_the_channel_codes(
+        rgb in proptest::array::uniform3(proptest::collection::vec(-0.5f32..2.0, 17)),
+        alpha in any::<u8>(),
+    ) {
+        for l in levels() {
+            let tone = phong::encode::ToneMap::Reinhard;
+            let chans = [&rgb[0][..], &rgb[1][..], &rgb[2][..]];
+            let mut px = vec![[0u8; 4]; 17];
+            phong::encode::rgba8_at(l, chans, alpha, tone, &mut px).expect("same lengths");
+            for (c, ch) in chans.iter().enumerate() {
+                let mut codes = vec![0u8; 17];
+                phong::encode::srgb8_at(l, ch, tone, &mut codes).expect("same lengths");
+                for i in 0..17 {
+                    prop_assert_eq!(px[i][c], codes[i], "{:?} pixel {} channel {}", l.isa(), i, c);
+                    prop_assert_eq!(px[i][3], alpha);
+                }
+            }
+        }
+    }
+}

@@ -61,7 +61,7 @@ fn shade_at(case: &BatchCase, level: Level) -> Outputs {
         lengths(&case.out_len, ["primary[0]", "primary[1]", "primary[2]"], n)?;
         lengths(&case.sec_len, ["secondary[0]", "secondary[1]", "secondary[2]"], n)
     });
-    // One row: every tile one pass (at most 20 lights), so `tiles` is `batch` at each level.
+    // One row, as `tiles` shades it at each level (compared with the baseline's tiles).
     let width = case.points.len().max(1);
     let tiled = total.and_then(|n| {
         if n % width == 0 {

@@ -14,8 +14,8 @@
 //! - for points of `batch_shade`'s finite domain (amounts up to `2²⁰`), every lane type
 //!   within `shade_point`'s bound of the model (`f32`) or that bound plus the lanes' and
 //!   their flush (SIMD, dispatched): as `tests/specular.rs`;
-//! - `tiles::shade` as one row (every tile one pass: at most 20 lights) is `batch::shade`'s
-//!   result, bit for bit (a zero's sign aside).
+//! - `tiles::shade` as one row is `batch::shade`'s result, bit for bit (a zero's sign aside),
+//!   where every tile takes one pass (at most 20 lights, or 8 with visibility).
 
 use std::vec::Vec;
 
@@ -101,7 +101,9 @@ pub fn check(data: &[u8]) {
     let (Some(tiled), Some(flat)) = (tiled, &outs[4].1) else {
         return;
     };
-    for c in 0..3 {
+    // (One pass takes 8 lights with visibility, 64 without.)
+    let one_pass = k <= if surf.visibility.is_some() { 8 } else { 64 };
+    for c in (0..3).filter(|_| one_pass) {
         for i in 0..n {
             let (t, b) = (tiled[c][i], flat[c][i]);
             assert!(
