@@ -136,7 +136,9 @@ fn target_features_are_all_that_rustc_implies() {
     let lower: std::collections::BTreeSet<&str> =
         Isa::Avx2Fma.target_features().iter().copied().collect();
     assert!(
-        lower.iter().all(|f| Isa::Avx512.target_features().contains(f)),
+        lower
+            .iter()
+            .all(|f| Isa::Avx512.target_features().contains(f)),
         "a CPU with a level has every level below it"
     );
 }

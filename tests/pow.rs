@@ -130,6 +130,9 @@ fn two_to_the_127_6_is_finite() {
         phong::pow::pow(2.0f32, &e),
     ] {
         let err = (f64::from(got) - want).abs() / want;
-        assert!(err <= (8.0 + 4.0 * 127.6) * 2f64.powi(-24), "{got:e} vs {want:e}");
+        assert!(
+            err <= (8.0 + 4.0 * 127.6) * 2f64.powi(-24),
+            "{got:e} vs {want:e}"
+        );
     }
 }

@@ -38,7 +38,9 @@ fn sentinels(len: usize) -> Vec<f32> {
 
 /// Whether every value is still the sentinel.
 fn untouched(v: &[Vec<f32>]) -> bool {
-    v.iter().flatten().all(|x| x.to_bits() == SENTINEL.to_bits())
+    v.iter()
+        .flatten()
+        .all(|x| x.to_bits() == SENTINEL.to_bits())
 }
 
 /// `Err` for an output of `found` values where `expected` are due.
@@ -73,7 +75,10 @@ fn run<const K: usize>(
     let got = f(&mut out);
     assert_eq!(got, want, "{name}: result");
     if want.is_err() {
-        assert!(untouched(&out), "{name}: wrote output, then returned {got:?}");
+        assert!(
+            untouched(&out),
+            "{name}: wrote output, then returned {got:?}"
+        );
         return None;
     }
     Some(out)
@@ -105,7 +110,10 @@ fn f16(r: &mut Reader, n: usize) {
 fn nearest(got: f32, x: f64, what: &str) {
     let err = (f64::from(got) - x).abs();
     let half_ulp = f64::from(got.abs().max(f32::MIN_POSITIVE)) * U;
-    assert!(err <= half_ulp, "{what}: {got:e} is not the f32 nearest {x:e}");
+    assert!(
+        err <= half_ulp,
+        "{what}: {got:e} is not the f32 nearest {x:e}"
+    );
 }
 
 /// `unorm8` and `rgba8`: `b / 255`, correctly rounded.
@@ -120,7 +128,14 @@ fn unorm(r: &mut Reader, n: usize) {
         }
     }
     let texels: Vec<[u8; 4]> = (0..n)
-        .map(|_| [unorm8_byte(r), unorm8_byte(r), unorm8_byte(r), unorm8_byte(r)])
+        .map(|_| {
+            [
+                unorm8_byte(r),
+                unorm8_byte(r),
+                unorm8_byte(r),
+                unorm8_byte(r),
+            ]
+        })
         .collect();
     let lens = [len_near(r, n), len_near(r, n), len_near(r, n)];
     if let Some(out) = run("rgba8", lens, outputs(lens, n), |[a, b, c]| {
@@ -128,14 +143,22 @@ fn unorm(r: &mut Reader, n: usize) {
     }) {
         for (i, t) in texels.iter().enumerate() {
             for c in 0..3 {
-                nearest(out[c][i], codecs::unorm8(t[c]), &format!("rgba8 {t:?}[{c}]"));
+                nearest(
+                    out[c][i],
+                    codecs::unorm8(t[c]),
+                    &format!("rgba8 {t:?}[{c}]"),
+                );
             }
         }
     }
 }
 
 /// The `(u, v)` slices of a normal decoder and the expected result of its length checks.
-fn uv(r: &mut Reader, n: usize, coord: fn(&mut Reader) -> f32) -> ([Vec<f32>; 2], [usize; 3], Result<(), Error>) {
+fn uv(
+    r: &mut Reader,
+    n: usize,
+    coord: fn(&mut Reader) -> f32,
+) -> ([Vec<f32>; 2], [usize; 3], Result<(), Error>) {
     let mut u: Vec<f32> = (0..n).map(|_| coord(r)).collect();
     let mut v: Vec<f32> = (0..n).map(|_| coord(r)).collect();
     u.truncate(len_near(r, n));
@@ -177,13 +200,22 @@ fn octahedral(r: &mut Reader, n: usize) {
         return;
     };
     for i in 0..uv[0].len() {
-        alone("octahedral_normals", decode::octahedral_normals, &uv, &out, i);
+        alone(
+            "octahedral_normals",
+            decode::octahedral_normals,
+            &uv,
+            &out,
+            i,
+        );
         let (u, v) = (uv[0][i], uv[1][i]);
         if !(u.is_finite() && v.is_finite()) {
             continue;
         }
         // A unit vector for every finite input (the docs' promise).
-        let len = (0..3).map(|c| f64::from(out[c][i]).powi(2)).sum::<f64>().sqrt();
+        let len = (0..3)
+            .map(|c| f64::from(out[c][i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         assert!(
             (len - 1.0).abs() <= 8.0 * U,
             "octahedral ({u:e}, {v:e}): length {len}"
@@ -213,7 +245,13 @@ fn sphere(r: &mut Reader, n: usize) {
         return;
     };
     for i in 0..uv[0].len() {
-        alone("sphere_map_normals", decode::sphere_map_normals, &uv, &out, i);
+        alone(
+            "sphere_map_normals",
+            decode::sphere_map_normals,
+            &uv,
+            &out,
+            i,
+        );
         let (u, v) = (uv[0][i], uv[1][i]);
         if !(u.abs() <= 1_048_576.0 && v.abs() <= 1_048_576.0) {
             continue;
@@ -256,7 +294,10 @@ fn view(r: &mut Reader, n: usize) {
         1 => n.max(1),
         2 => 1,
         3 => 1 + usize::from(r.u8() % 20),
-        _ => (1..=n.max(1)).filter(|w| n % w == 0).nth(usize::from(r.u8() % 4)).unwrap_or(1),
+        _ => (1..=n.max(1))
+            .filter(|w| n % w == 0)
+            .nth(usize::from(r.u8() % 4))
+            .unwrap_or(1),
     };
     let d: Vec<f32> = (0..n).map(|_| depth(r)).collect();
     let lens = [len_near(r, n), len_near(r, n), len_near(r, n)];
@@ -287,7 +328,8 @@ fn view(r: &mut Reader, n: usize) {
                 continue;
             }
             let (p, mag) = codecs::view_position(dinv, ndc);
-            let w = (dinv.row(3) * phong::glam::DVec4::new(ndc[0], ndc[1], ndc[2], 1.0)).element_sum();
+            let w =
+                (dinv.row(3) * phong::glam::DVec4::new(ndc[0], ndc[1], ndc[2], 1.0)).element_sum();
             // Each row's sum rounds 6 times in `f32`; skip where `w`'s rounding is near `w`.
             // (Plus `2⁻¹⁴⁷` absolute for the products that may round in the subnormal range.)
             let (ew, big) = (8.0 * U * mag[3] + 6e-45, 1e30);
@@ -295,7 +337,8 @@ fn view(r: &mut Reader, n: usize) {
                 continue;
             }
             for c in 0..3 {
-                let tol = (8.0 * U * mag[c] + 6e-45 + p[c].abs() * ew) / (w.abs() - ew) + 4.0 * U * p[c].abs();
+                let tol = (8.0 * U * mag[c] + 6e-45 + p[c].abs() * ew) / (w.abs() - ew)
+                    + 4.0 * U * p[c].abs();
                 let got = f64::from(out[c][k]);
                 assert!(
                     (got - p[c]).abs() <= tol,

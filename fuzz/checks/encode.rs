@@ -23,12 +23,16 @@ use phong::dispatch::Level;
 use phong::encode::{self, ToneMap};
 use phong_reference::codecs;
 
-use super::{levels, outvote};
 use super::read::{Reader, len_near, linear, tone_map};
+use super::{levels, outvote};
 
 /// The exact code's value before rounding, `255 · srgb(tone(max(c, 0)))`.
 fn exact(c: f32, curve: usize) -> f64 {
-    let c = if c.is_nan() { 0.0 } else { f64::from(c).max(0.0) };
+    let c = if c.is_nan() {
+        0.0
+    } else {
+        f64::from(c).max(0.0)
+    };
     codecs::srgb255(codecs::tone(curve, c))
 }
 
@@ -72,22 +76,32 @@ fn run<T: Copy + PartialEq + std::fmt::Debug>(
         let got = f(o);
         assert_eq!(got, want, "{name}: result");
         if want.is_err() {
-            assert!(o.iter().all(|&x| x == fill), "{name}: wrote output, then returned {got:?}");
+            assert!(
+                o.iter().all(|&x| x == fill),
+                "{name}: wrote output, then returned {got:?}"
+            );
         }
     }
     if want.is_err() {
         return None;
     }
-    assert_eq!(outs[0], outs[1], "{name}: the output depends on what was there before");
+    assert_eq!(
+        outs[0], outs[1],
+        "{name}: the output depends on what was there before"
+    );
     let [a, _] = outs;
     Some(a)
 }
 
 /// `srgb8_at` at `level`: `Some(codes)` if the lengths are right.
 fn srgb8(level: Level, c: &[f32], tone: ToneMap, len: usize) -> Option<Vec<u8>> {
-    run("srgb8_at", len, [0, 0xff], mismatch("out", c.len(), len), |o| {
-        encode::srgb8_at(level, c, tone, o)
-    })
+    run(
+        "srgb8_at",
+        len,
+        [0, 0xff],
+        mismatch("out", c.len(), len),
+        |o| encode::srgb8_at(level, c, tone, o),
+    )
 }
 
 /// Decodes a case and checks every encoder (module docs).
@@ -150,10 +164,18 @@ pub fn check(data: &[u8]) {
     }
     // The detecting form is the `_at` form at the detected level.
     let detected = Level::detect_or_baseline();
-    let auto = run("srgb8_with", out_len, [0, 0xff], mismatch("out", n, out_len), |o| {
-        encode::srgb8_with(&rgb[0], tone, o)
-    });
-    assert_eq!(auto, srgb8(detected, &rgb[0], tone, out_len), "srgb8_with != srgb8_at(detected)");
+    let auto = run(
+        "srgb8_with",
+        out_len,
+        [0, 0xff],
+        mismatch("out", n, out_len),
+        |o| encode::srgb8_with(&rgb[0], tone, o),
+    );
+    assert_eq!(
+        auto,
+        srgb8(detected, &rgb[0], tone, out_len),
+        "srgb8_with != srgb8_at(detected)"
+    );
     // The scalar form, with `libm::powf`.
     for &c in &rgb[0] {
         let e = exact(c, 0);

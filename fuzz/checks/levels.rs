@@ -59,7 +59,11 @@ fn shade_at(case: &BatchCase, level: Level) -> Outputs {
     let total = valid.and_then(|n| lengths(&case.out_len, ["out[0]", "out[1]", "out[2]"], n));
     let split = valid.and_then(|n| {
         lengths(&case.out_len, ["primary[0]", "primary[1]", "primary[2]"], n)?;
-        lengths(&case.sec_len, ["secondary[0]", "secondary[1]", "secondary[2]"], n)
+        lengths(
+            &case.sec_len,
+            ["secondary[0]", "secondary[1]", "secondary[2]"],
+            n,
+        )
     });
     // One row, as `tiles` shades it at each level (compared with the baseline's tiles).
     let width = case.points.len().max(1);
@@ -82,9 +86,12 @@ fn shade_at(case: &BatchCase, level: Level) -> Outputs {
             split,
             &|p, s| batch::shade_split_with(level, &scene, m, &surf, p, s),
         ),
-        run_total(&format!("tiles::shade_with({isa:?})"), case.out_len, tiled, &|o| {
-            tiles::shade_with(level, &scene, m, &surf, width, o)
-        }),
+        run_total(
+            &format!("tiles::shade_with({isa:?})"),
+            case.out_len,
+            tiled,
+            &|o| tiles::shade_with(level, &scene, m, &surf, width, o),
+        ),
     )
 }
 
@@ -114,7 +121,11 @@ fn transform(r: &mut Reader) {
         assert_eq!(got, want, "transform_normals_with({:?})", level.isa());
         if want.is_err() {
             let bits = |o: &[Vec<f32>; 3]| -> Vec<u32> { flat(o).map(f32::to_bits).collect() };
-            assert_eq!(bits(&c), bits(&before), "wrote normals, then returned {got:?}");
+            assert_eq!(
+                bits(&c),
+                bits(&before),
+                "wrote normals, then returned {got:?}"
+            );
             continue;
         }
         for (i, &v) in normals.iter().enumerate() {
@@ -147,13 +158,25 @@ pub fn check(data: &[u8]) {
         let isa = level.isa();
         let pairs = [
             ("shade_with", base.0.as_ref(), got.0.as_ref()),
-            ("shade_split_with primary", base.1.as_ref().map(|p| &p.0), got.1.as_ref().map(|p| &p.0)),
-            ("shade_split_with secondary", base.1.as_ref().map(|p| &p.1), got.1.as_ref().map(|p| &p.1)),
+            (
+                "shade_split_with primary",
+                base.1.as_ref().map(|p| &p.0),
+                got.1.as_ref().map(|p| &p.0),
+            ),
+            (
+                "shade_split_with secondary",
+                base.1.as_ref().map(|p| &p.1),
+                got.1.as_ref().map(|p| &p.1),
+            ),
             ("tiles::shade_with", base.2.as_ref(), got.2.as_ref()),
         ];
         for (what, b, g) in pairs {
             let (Some(b), Some(g)) = (b, g) else {
-                assert_eq!(b.is_some(), g.is_some(), "{what} at {isa:?}: success differs");
+                assert_eq!(
+                    b.is_some(),
+                    g.is_some(),
+                    "{what} at {isa:?}: success differs"
+                );
                 continue;
             };
             let n = b[0].len();

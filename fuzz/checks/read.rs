@@ -351,7 +351,15 @@ pub fn octahedral_coord(r: &mut Reader) -> f32 {
     match r.u8() {
         0..=159 => f32::from(r.i8()) / 127.0,
         160..=199 => f32::from(r.u16() as i16) / 32767.0,
-        200..=219 => [1.0, -1.0, 0.0, -0.0, 1.0 + f32::EPSILON, -1.0 - f32::EPSILON, 0.5][usize::from(r.u8() % 7)],
+        200..=219 => [
+            1.0,
+            -1.0,
+            0.0,
+            -0.0,
+            1.0 + f32::EPSILON,
+            -1.0 - f32::EPSILON,
+            0.5,
+        ][usize::from(r.u8() % 7)],
         220..=239 => special(r),
         _ => r.raw(),
     }
@@ -363,7 +371,9 @@ pub fn sphere_map_coord(r: &mut Reader) -> f32 {
     match r.u8() {
         0..=159 => f32::from(r.u8()) / 255.0,
         160..=199 => f32::from(r.u16()) / 65535.0,
-        200..=219 => [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON, 0.25][usize::from(r.u8() % 7)],
+        200..=219 => {
+            [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON, 0.25][usize::from(r.u8() % 7)]
+        }
         220..=239 => special(r),
         _ => r.raw(),
     }
@@ -375,7 +385,9 @@ pub fn depth(r: &mut Reader) -> f32 {
     match r.u8() {
         0..=119 => f32::from(r.u16()) / 65535.0,
         120..=169 => 1.0 - exp2_neg(u32::from(r.u8() % 25)),
-        170..=199 => [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON][usize::from(r.u8() % 6)],
+        170..=199 => {
+            [0.0, 1.0, 0.5, -0.0, 1.0 + f32::EPSILON, -f32::EPSILON][usize::from(r.u8() % 6)]
+        }
         200..=229 => special(r),
         _ => r.raw(),
     }
@@ -418,7 +430,14 @@ pub fn inverse_projection(r: &mut Reader) -> phong::glam::Mat4 {
             .inverse()
         }
         _ => {
-            let mut col = || Vec4::new(scalar(r, 2.0), scalar(r, 2.0), scalar(r, 2.0), scalar(r, 2.0));
+            let mut col = || {
+                Vec4::new(
+                    scalar(r, 2.0),
+                    scalar(r, 2.0),
+                    scalar(r, 2.0),
+                    scalar(r, 2.0),
+                )
+            };
             let (a, b, c, d) = (col(), col(), col(), col());
             Mat4::from_cols(a, b, c, d)
         }
@@ -442,7 +461,11 @@ pub fn linear(r: &mut Reader) -> f32 {
             let ulps = i32::from(r.i8() % 4);
             f32::from_bits((c as f32).to_bits().wrapping_add_signed(ulps))
         }
-        160..=179 => f32::from_bits(0.003_130_8f32.to_bits().wrapping_add_signed(i32::from(r.i8() % 4))),
+        160..=179 => f32::from_bits(
+            0.003_130_8f32
+                .to_bits()
+                .wrapping_add_signed(i32::from(r.i8() % 4)),
+        ),
         180..=209 => f32::from(r.u16()) / 4096.0,
         210..=219 => -f32::from(r.u8()) / 64.0,
         220..=239 => special(r),

@@ -63,7 +63,10 @@ pub fn check(data: &[u8]) {
         let (p, nrm, albedo, vis) = case.point(i);
         let want = phong::shade_point(&scene, m, p, nrm, albedo);
         let got = shader.shade(p, nrm, albedo);
-        assert!(same3(got, want), "point {i}: Shader {got} != shade_point {want}\n{case:?}");
+        assert!(
+            same3(got, want),
+            "point {i}: Shader {got} != shade_point {want}\n{case:?}"
+        );
         let (wp, ws) = phong::shade_point_split(&scene, m, p, nrm, albedo);
         let (gp, gs) = shader.shade_split(p, nrm, albedo);
         assert!(
@@ -73,7 +76,10 @@ pub fn check(data: &[u8]) {
         let all = shader
             .shade_visible(p, nrm, albedo, &ones)
             .expect("one visibility per light");
-        assert!(same3(all, want), "point {i}: visibility 1 {all} != shade_point {want}");
+        assert!(
+            same3(all, want),
+            "point {i}: visibility 1 {all} != shade_point {want}"
+        );
         let Some(v) = vis.filter(|v| v.len() == k) else {
             continue;
         };
@@ -82,7 +88,10 @@ pub fn check(data: &[u8]) {
             .expect("one visibility per light");
         if let Some(o) = &lanes {
             let bv = Vec3::new(o[0][i], o[1][i], o[2][i]);
-            assert!(same3(gv, bv), "point {i}: shade_visible {gv} != f32 lanes {bv}\n{case:?}");
+            assert!(
+                same3(gv, bv),
+                "point {i}: shade_visible {gv} != f32 lanes {bv}\n{case:?}"
+            );
         }
         if !(scene_ok && case.point_in_domain(p, nrm, albedo, Some(&v))) {
             continue;

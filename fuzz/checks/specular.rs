@@ -47,8 +47,16 @@ fn power(r: &mut Reader) -> f32 {
 }
 
 /// `shade_lanes::<L>` on the case.
-fn lanes<L: Lane>(scene: &Scene, case: &BatchCase, surf: &Surfaces, want: Result<usize, phong::Error>) -> Option<[Vec<f32>; 3]> {
-    let name = format!("shade_lanes::<{}>", phong_reference::fixtures::lane_name::<L>());
+fn lanes<L: Lane>(
+    scene: &Scene,
+    case: &BatchCase,
+    surf: &Surfaces,
+    want: Result<usize, phong::Error>,
+) -> Option<[Vec<f32>; 3]> {
+    let name = format!(
+        "shade_lanes::<{}>",
+        phong_reference::fixtures::lane_name::<L>()
+    );
     run_total(&name, case.out_len, want, &|o| {
         batch::shade_lanes::<L>(scene, &case.spec.material, surf, o)
     })
@@ -60,7 +68,8 @@ pub fn check(data: &[u8]) {
     let which = r.u8();
     let case = BatchCase::read(r);
     let n = case.points.len();
-    let mut amounts: Option<Vec<f32>> = (which & 1 == 1).then(|| (0..n).map(|_| amount(r)).collect());
+    let mut amounts: Option<Vec<f32>> =
+        (which & 1 == 1).then(|| (0..n).map(|_| amount(r)).collect());
     let mut powers: Option<Vec<f32>> = (which & 2 == 2).then(|| (0..n).map(|_| power(r)).collect());
     if let Some(a) = amounts.as_mut() {
         a.resize(len_near(r, n), 1.0);
@@ -136,10 +145,15 @@ pub fn check(data: &[u8]) {
         let flush = phong_reference::flush_magnitude_per_point(&scene, m, albedo, pp);
         for (name, out) in &outs {
             let out = out.as_ref().expect("valid input, an output");
-            let simd = if *name == "f32" { 0.0 } else { tolerance::LANES_IN_U };
+            let simd = if *name == "f32" {
+                0.0
+            } else {
+                tolerance::LANES_IN_U
+            };
             for c in 0..3 {
                 let mag = r.magnitude[c];
-                let tol = (tolerance::SCALAR + simd) * U * mag + flush[c] * tolerance::FLUSH + 1e-30;
+                let tol =
+                    (tolerance::SCALAR + simd) * U * mag + flush[c] * tolerance::FLUSH + 1e-30;
                 let outside = excess(out[c][i], r.total()[c], mag) * U * mag.max(1e-30);
                 assert!(
                     outside <= tol,

@@ -102,7 +102,9 @@ pub fn check(data: &[u8]) {
             tiles::par_shade(&scene, m, &surf, width, o)
         });
         if let (Some(t), Some(p)) = (&tiled, &par) {
-            let bits = |o: &[Vec<f32>; 3]| -> Vec<u32> { o.iter().flatten().map(|x| x.to_bits()).collect() };
+            let bits = |o: &[Vec<f32>; 3]| -> Vec<u32> {
+                o.iter().flatten().map(|x| x.to_bits()).collect()
+            };
             assert_eq!(bits(t), bits(p), "par_shade differs from shade");
         }
     }

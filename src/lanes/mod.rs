@@ -1,7 +1,8 @@
 //! The lane types: `f32` and `wide`'s `f32x4`, `f32x8`, `f32x16`, behind one trait.
 //!
 //! The lane backends live here, one file each: `f32` (`scalar.rs`), `wide` (`wide.rs`: the only
-//! file that names `wide`'s vector types) and, on x86_64, the intrinsics lanes of the run-time
+//! file that implements the trait on `wide`'s vector types; `width.rs` names the widest of them
+//! for the build, and tests compare with them) and, on x86_64, the intrinsics lanes of the run-time
 //! dispatch (`x86.rs`), with the dispatch level ([`dispatch`]) and what runs a kernel at a level
 //! (`run.rs`). Everything else in the crate is written once, generic over [`Lane`], so the scalar path ([`crate::shade_point`]) and every SIMD width run the
 //! same arithmetic in the same order.

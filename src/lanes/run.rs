@@ -22,9 +22,9 @@
 
 use core::marker::PhantomData;
 
+use super::dispatch::Level;
 #[cfg(target_arch = "x86_64")]
 use super::dispatch::{Isa, with_features};
-use super::dispatch::Level;
 use super::lane::Lane;
 use super::width::Fast;
 
@@ -128,3 +128,161 @@ with_features!(
         super::x86::Y16,
     )
 );
+
+#[cfg(all(test, target_arch = "x86_64", feature = "std"))]
+mod tests {
+    //! The intrinsics lanes (`Z16`, `Y16`) against `wide`'s `f32x16`, operation by operation, in
+    //! the `#[target_feature]` functions themselves: bit for bit for every operation but the
+    //! polynomial's fused `poly_mul_add` (against `f32::mul_add`). Under Miri (`ci/miri.sh`,
+    //! built with the AVX2 features) this runs the `Y16` intrinsics through Miri's checks;
+    //! `Z16` is skipped there (Miri lacks `llvm.x86.avx512.max.ps.512`, `min.ps.512` and
+    //! `mask.cmp.ps.512`, behind `_mm512_max_ps`, `_mm512_min_ps`, `_mm512_cmp_ps_mask`).
+
+    use super::super::lane::Lane;
+    use super::super::pow::Exponent;
+    use super::{Body, On};
+    use crate::lanes::Exec;
+
+    /// The inputs: IEEE edges, signed zeros, NaN, subnormals, and ordinary values.
+    const A: [f32; 16] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.5,
+        f32::NAN,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        1e-40,
+        3.25,
+        0.7,
+        f32::MAX,
+        f32::MIN_POSITIVE,
+        -2.0,
+        0.5,
+        1e30,
+        -7.0e-3,
+    ];
+    const B: [f32; 16] = [
+        -0.0,
+        0.0,
+        1.0,
+        2.0,
+        1.0,
+        f32::NAN,
+        5.0,
+        -1e-40,
+        3.25,
+        0.25,
+        2.0,
+        1e-38,
+        -2.0,
+        0.5,
+        -1e30,
+        9.0,
+    ];
+    /// Rows of results: one per operation below, and the bytes of `low_bytes`.
+    const ROWS: usize = 26;
+
+    /// Every lane operation on `A` and `B`, a lane group at a time, each result into a row.
+    struct Ops<'a>(&'a mut [[f32; 16]; ROWS]);
+
+    impl Body for Ops<'_> {
+        fn run<L: Lane>(self) {
+            let rows = self.0;
+            let mut at = 0;
+            while at < 16 {
+                let (a, b) = (L::load_at(&A, at), L::load_at(&B, at));
+                let (pos, small) = (a.abs(), a.abs().min(L::splat(1.0)));
+                let ops = [
+                    a + b,
+                    a - b,
+                    a * b,
+                    a / b,
+                    -a,
+                    a.max(b),
+                    a.min(b),
+                    pos.sqrt(),
+                    L::select(a.gt(b), a, b),
+                    L::select(a.ge(b), a, b),
+                    L::select(a.eq(b), a, b),
+                    L::select(L::and(a.gt(b), L::not(b.eq(b))), a, b),
+                    L::splat(if L::any(a.gt(b)) { 1.0 } else { 0.0 }),
+                    L::splat(L::mask_bits(a.gt(b)) as f32),
+                    a.abs(),
+                    a.mul_add(b, a),
+                    small.poly_mul_add(L::splat(0.3), L::splat(0.1)),
+                    pos.max(L::splat(f32::MIN_POSITIVE))
+                        .split_exponent_normal()
+                        .0,
+                    pos.max(L::splat(f32::MIN_POSITIVE))
+                        .split_exponent_normal()
+                        .1,
+                    (L::splat(12_582_912.0) + L::splat(17.0)).half_exp2_from_shifted(),
+                    small.pow(&Exponent::new(37.0)),
+                    small.pow_sq(&Exponent::new(5.0)),
+                    pos.split_exponent().0,
+                    a.flush_weight(),
+                    L::load(B.get(at..).unwrap_or(&[])),
+                ];
+                for (row, v) in rows.iter_mut().zip(ops) {
+                    v.store_at(row, at);
+                }
+                let mut bytes = [0u8; 16];
+                let codes = a * L::splat(0.0) + L::splat(8_388_608.0 + 200.0);
+                codes.low_bytes(bytes.get_mut(at..).unwrap_or(&mut []));
+                for (d, &b) in rows[ROWS - 1].iter_mut().zip(&bytes).skip(at) {
+                    *d = f32::from(b);
+                }
+                at += L::LANES;
+            }
+        }
+    }
+
+    fn results(exec: impl Exec) -> [[f32; 16]; ROWS] {
+        let mut rows = [[0.0; 16]; ROWS];
+        exec.run(Ops(&mut rows));
+        rows
+    }
+
+    /// The row of `poly_mul_add`, fused in the intrinsics lanes.
+    const FUSED: usize = 16;
+
+    fn check(name: &str, got: &[[f32; 16]; ROWS]) {
+        let want = results(On::<wide::f32x16>::LANES);
+        for (r, (g, w)) in got.iter().zip(&want).enumerate() {
+            for i in 0..16 {
+                let w = if r == FUSED {
+                    A[i].abs().min(1.0).mul_add(0.3, 0.1)
+                } else {
+                    w[i]
+                };
+                let same = g[i].to_bits() == w.to_bits() || (g[i].is_nan() && w.is_nan());
+                assert!(same, "{name}: operation {r}, lane {i}: {} != {w}", g[i]);
+            }
+        }
+    }
+
+    #[test]
+    #[allow(unsafe_code)]
+    fn the_intrinsics_lanes_are_the_wide_lanes() {
+        use std::is_x86_feature_detected as has;
+        let mut ran = 0;
+        if has!("avx2") && has!("fma") {
+            let mut rows = [[0.0; 16]; ROWS];
+            // SAFETY: the CPU (or Miri's target) has AVX2 and FMA, and so the rest of
+            // `with_features!`'s list for that level (`avx` down to `sse3`).
+            unsafe { super::avx2_body(Ops(&mut rows)) };
+            check("Y16", &rows);
+            ran += 1;
+        }
+        let avx512 = has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx512bw");
+        if !cfg!(miri) && avx512 {
+            let mut rows = [[0.0; 16]; ROWS];
+            // SAFETY: as above, for the AVX-512 features (and `f16c`, which they imply).
+            unsafe { super::avx512_body(Ops(&mut rows)) };
+            check("Z16", &rows);
+            ran += 1;
+        }
+        std::eprintln!("intrinsics lanes checked: {ran} of 2");
+    }
+}

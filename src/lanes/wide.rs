@@ -174,7 +174,7 @@ mod tests {
             f32::NEG_INFINITY,
             f32::MIN_POSITIVE,
         ];
-        for (i, &a) in v.iter().enumerate() {
+        for i in 0..v.len() {
             let a16: [f32; 16] = core::array::from_fn(|k| v[(i + k) % v.len()]);
             for &b in &v {
                 let (x, y) = (L::load(&a16), L::splat(b));
