@@ -27,4 +27,6 @@ export CARGO_TARGET_DIR=target/miri
 export RUSTFLAGS="-C target-feature=+avx2,+fma"
 # Miri's own build of the standard library, once per toolchain.
 cargo +nightly miri setup >/dev/null
-cargo +nightly miri test --lib --test miri
+# (`libm/force-soft-floats`: Miri runs no inline assembly, which `libm` uses for `sqrtf` on
+# x86; its software square root is correctly rounded too, the same bits.)
+cargo +nightly miri test --features libm/force-soft-floats --lib --test miri

@@ -404,7 +404,8 @@ mod tests {
             (state >> 40) as f32 / (1u64 << 24) as f32
         };
         let mut culled = 0;
-        for _ in 0..3000 {
+        let boxes = if cfg!(miri) { 30 } else { 3000 };
+        for _ in 0..boxes {
             let mut v = || Vec3::new(next(), next(), next());
             let apex = (v() * 2.0 - Vec3::ONE) * 3.0;
             let dir = v() * 2.0 - Vec3::ONE;
@@ -434,7 +435,7 @@ mod tests {
                 assert!(c < spot.cos_cutoff, "{p} is inside the cone of {light:?}");
             }
         }
-        assert!(culled > 300, "only {culled} boxes culled");
+        assert!(culled > boxes / 10, "only {culled} boxes culled");
     }
 
     /// The lane test gives [`cull::sphere_intersects_box`]'s answer for every light, boxes
@@ -458,7 +459,7 @@ mod tests {
             }
         }
         let s = Spheres::new(&lights);
-        for _ in 0..2000 {
+        for _ in 0..if cfg!(miri) { 20 } else { 2000 } {
             let a = Vec3::new(next(), next(), next());
             let b = a + Vec3::new(next(), next(), next()).abs() * 0.5;
             let mut at = 0;
@@ -508,7 +509,8 @@ mod tests {
         let all: std::vec::Vec<usize> = cull.survivors(None).collect();
         assert_eq!(all, (0..lights.len()).collect::<std::vec::Vec<_>>());
         let mut kept = 0;
-        for _ in 0..200 {
+        let boxes = if cfg!(miri) { 3 } else { 200 };
+        for _ in 0..boxes {
             let lo = Vec3::new(next(), next(), next());
             let hi = lo + Vec3::new(next(), next(), next()).abs() * 0.3;
             let got: std::vec::Vec<usize> = cull.survivors(Some((lo, hi))).collect();
@@ -519,6 +521,6 @@ mod tests {
             kept += got.len();
         }
         // The boxes neither keep every light nor none.
-        assert!(kept > 200 && kept < 200 * lights.len() / 2, "{kept}");
+        assert!(kept > boxes && kept < boxes * lights.len() / 2, "{kept}");
     }
 }

@@ -95,6 +95,16 @@ fn abs<L: Lane>(x: L) -> L {
     x.max(-x)
 }
 
+/// `(u, v) / 4` where `|u|` or `|v|` is above `2¹²⁶`, else `(u, v)` (NaN kept).
+#[inline(always)]
+fn unhuge<L: Lane>(u: L, v: L) -> (L, L) {
+    // 2¹²⁶.
+    const HUGE: f32 = f32::from_bits(0x7e80_0000);
+    let huge = abs(u).max(abs(v)).gt(L::splat(HUGE));
+    let s = L::select(huge, L::splat(0.25), L::splat(1.0));
+    (u * s, v * s)
+}
+
 /// `1` where `x >= 0` (`+0` included), else `-1`: the octahedral decode's `signNotZero`.
 #[inline(always)]
 fn sign_not_zero<L: Lane>(x: L) -> L {
@@ -113,11 +123,15 @@ fn sign_not_zero<L: Lane>(x: L) -> L {
 ///
 /// The upper half of the sphere fills the diamond `|u| + |v| <= 1`, the lower half is folded
 /// into its corners. The result is a unit vector for every finite input ([`Vec3x`]'s
-/// `normalize_robust`: never zero, since `|n.x| + |n.y| + |n.z| >= 1` on the square).
+/// `normalize_robust`: never zero, since `|n.x| + |n.y| + |n.z| >= 1` on the square): where
+/// `|u|` or `|v|` exceeds `2¹²⁶`, both are first scaled by `1/4` (exact, and the same direction
+/// up to rounding: the `1` is below their ulp there), so `|u| + |v|` cannot overflow (it did
+/// for `|u| = |v| = f32::MAX`, a NaN normal; found by the `decode` fuzz target).
 #[inline]
 #[must_use]
 pub fn octahedral<L: Lane>(u: L, v: L) -> Vec3x<L> {
     let one = L::splat(1.0);
+    let (u, v) = unhuge(u, v);
     let (au, av) = (abs(u), abs(v));
     let z = one - au - av;
     let fold = L::splat(0.0).gt(z);

@@ -173,7 +173,7 @@
 //! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
 //! | `width == 0` | [`tiles::shade`], `tiles::par_shade`, [`decode::view_positions`] | [`Error::ZeroWidth`]; nothing written |
 //! | a length that is not a multiple of `width` | [`tiles::shade`], `tiles::par_shade`, [`decode::view_positions`] | [`Error::NotRectangular`]; nothing written |
-//! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it |
+//! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it (a non-finite visibility of a light that cannot reach the tile is not read) |
 //! | a `specular_amount` or `specular_power` slice of another length | `batch::*`, `tiles::*` | [`Error::LengthMismatch`] naming it; nothing written |
 //! | a specular amount negative or not finite, a specular power outside `[0, 4096]` or NaN | `batch::*`, `tiles::*`, [`batch::Surfaces::validate`] | [`Error::PointOutOfRange`] naming the slice and the point; nothing written |
 //! | decoder inputs and outputs of different lengths | `decode::*` | [`Error::LengthMismatch`]; nothing written |

@@ -313,3 +313,26 @@ fn a_nan_spoils_only_its_own_pixel() {
         }
     }
 }
+
+/// Every finite input decodes to a unit vector, the largest ones too (`|u| + |v|` once
+/// overflowed to `∞` at `|u| = |v| = f32::MAX`, a NaN normal: the `decode` fuzz target's
+/// `octahedral-max` corpus file), in the direction of the `f64` decode.
+#[test]
+fn huge_octahedral_inputs_are_unit_vectors() {
+    let big = [f32::MAX, -f32::MAX, 1e38, 8.507_059e37, -3e37, 0.5];
+    let (u, v): (Vec<f32>, Vec<f32>) = big
+        .iter()
+        .flat_map(|&a| big.iter().map(move |&b| (a, b)))
+        .unzip();
+    let n = u.len();
+    let mut o = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
+    decode::octahedral_normals([&u, &v], o.each_mut().map(|c| &mut c[..])).unwrap();
+    for i in 0..n {
+        let len = (0..3).map(|c| f64::from(o[c][i]).powi(2)).sum::<f64>().sqrt();
+        assert!((len - 1.0).abs() <= 8.0 * U, "({}, {}): length {len}", u[i], v[i]);
+        let want = octahedral_reference(f64::from(u[i]), f64::from(v[i]));
+        for c in 0..3 {
+            assert!((f64::from(o[c][i]) - want[c]).abs() <= 16.0 * U, "({}, {})", u[i], v[i]);
+        }
+    }
+}

@@ -482,6 +482,14 @@ pub fn lengths(lens: &[usize; 3], names: [&'static str; 3], n: usize) -> Result<
     Ok(n)
 }
 
+/// `got` is the error `want` (compared as they print: an error may carry a NaN value, which
+/// `==` never equals).
+pub fn assert_same_error(got: &Result<(), Error>, want: &Error, name: &str) {
+    let got = format!("{got:?}");
+    let want = format!("{:?}", Err::<(), _>(want));
+    assert_eq!(got, want, "{name}: wrong result");
+}
+
 /// Output channels of the lengths `lens`, every value [`SENTINEL`].
 pub fn sentinel(lens: [usize; 3]) -> [Vec<f32>; 3] {
     lens.map(|n| vec![f32::from_bits(SENTINEL); n])
@@ -505,7 +513,7 @@ pub fn run_total(
     let got = f([a, b, c]);
     match expected {
         Err(e) => {
-            assert_eq!(got, Err(e), "{name}: wrong result");
+            assert_same_error(&got, &e, name);
             assert!(untouched(&o), "{name}: wrote output, then returned {e:?}");
             None
         }
@@ -532,7 +540,7 @@ pub fn run_split(
     let got = f(p.each_mut().map(|c| &mut c[..]), [s0, s1, s2]);
     match expected {
         Err(e) => {
-            assert_eq!(got, Err(e), "{name}: wrong result");
+            assert_same_error(&got, &e, name);
             assert!(
                 untouched(&p) && untouched(&s),
                 "{name}: wrote output, then returned {e:?}"

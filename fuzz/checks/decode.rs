@@ -73,7 +73,8 @@ fn run<const K: usize>(
 ) -> Option<[Vec<f32>; K]> {
     let mut out = lens.map(sentinels);
     let got = f(&mut out);
-    assert_eq!(got, want, "{name}: result");
+    // (As they print: an error may carry a NaN, which `==` never equals.)
+    assert_eq!(format!("{got:?}"), format!("{want:?}"), "{name}: result");
     if want.is_err() {
         assert!(
             untouched(&out),
@@ -340,6 +341,10 @@ fn view(r: &mut Reader, n: usize) {
                 let tol = (8.0 * U * mag[c] + 6e-45 + p[c].abs() * ew) / (w.abs() - ew)
                     + 4.0 * U * p[c].abs();
                 let got = f64::from(out[c][k]);
+                // Beyond `f32`'s range the result may be `±∞`.
+                if p[c].abs() + tol >= f64::from(f32::MAX) && got.is_infinite() {
+                    continue;
+                }
                 assert!(
                     (got - p[c]).abs() <= tol,
                     "view_positions pixel ({i}, {j}) [{c}]: {got:e} vs {:e} (tol {tol:e}), depth {}, inverse {inv:?}",

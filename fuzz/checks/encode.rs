@@ -74,7 +74,7 @@ fn run<T: Copy + PartialEq + std::fmt::Debug>(
     let mut outs = fills.map(|v| vec![v; len]);
     for (o, fill) in outs.iter_mut().zip(fills) {
         let got = f(o);
-        assert_eq!(got, want, "{name}: result");
+        assert_eq!(format!("{got:?}"), format!("{want:?}"), "{name}: result");
         if want.is_err() {
             assert!(
                 o.iter().all(|&x| x == fill),

@@ -25,11 +25,12 @@ use super::batch_shade::{BatchCase, Pair, lengths, magnitude, run_split, run_tot
 use super::read::{Reader, len_near, normal, scalar};
 use super::{levels, outvote, same};
 
-/// Every exponent of the case rounded to an integer in `0..=128` (NaN and invalid ones kept).
+/// Every valid exponent of the case made an integer in `0..=128` (rounded, and at most 128:
+/// integers above take the polynomial too); NaN and invalid ones kept.
 fn integer_exponents(case: &mut BatchCase) {
     let int = |n: &mut f32| {
-        if n.is_finite() && (0.0..=128.0).contains(n) {
-            *n = n.round();
+        if (0.0..=phong::pow::MAX_EXPONENT).contains(n) {
+            *n = n.round().min(128.0);
         }
     };
     int(&mut case.spec.material.shininess);
@@ -118,7 +119,7 @@ fn transform(r: &mut Reader) {
         let before = c.clone();
         let [x, y, z] = &mut c;
         let got = batch::transform_normals_with(level, &nm, [x, y, z]);
-        assert_eq!(got, want, "transform_normals_with({:?})", level.isa());
+        assert_eq!(format!("{got:?}"), format!("{want:?}"), "transform_normals_with({:?})", level.isa());
         if want.is_err() {
             let bits = |o: &[Vec<f32>; 3]| -> Vec<u32> { flat(o).map(f32::to_bits).collect() };
             assert_eq!(

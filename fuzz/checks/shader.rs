@@ -32,7 +32,7 @@ pub fn check(data: &[u8]) {
     let shader = match (Shader::new(&scene, m), valid) {
         (Ok(s), Ok(())) => s,
         (Err(e), Err(w)) => {
-            assert_eq!(e, w, "Shader::new's error");
+            assert_eq!(format!("{e:?}"), format!("{w:?}"), "Shader::new's error");
             return;
         }
         (got, want) => panic!("Shader::new: {:?}, validate: {want:?}", got.err()),

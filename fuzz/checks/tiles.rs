@@ -10,7 +10,9 @@
 //! - the result is `batch::shade`'s checks, then `ZeroWidth` for width 0, then
 //!   `NotRectangular` for a length that is not whole rows; on an error nothing is written;
 //! - where no tile can take more than one pass (at most 64 lights, 8 with visibility), every
-//!   output is `batch::shade`'s, bit for bit (a zero's sign aside): culling is exact;
+//!   output is `batch::shade`'s, bit for bit (a zero's sign aside): culling is exact (but where
+//!   `batch` gives NaN from a non-finite visibility, which `tiles` reads only for the lights
+//!   it keeps);
 //! - otherwise, for points of `batch_shade`'s finite domain, within the module's multi-pass
 //!   bound `(2k + 3p)·2⁻²⁴·S` of `batch::shade` (`k` the lights, `p` their passes, `S` from
 //!   above by the reference model's magnitude, plus 1);
@@ -75,7 +77,11 @@ pub fn check(data: &[u8]) {
     let width = width_of(r, width_sel, n);
     let mut out_len = [n; 3];
     if resize >= 240 {
-        out_len[usize::from(resize % 3)] = n + 1 - usize::from(resize & 2);
+        out_len[usize::from(resize % 3)] = if resize & 2 == 0 {
+            n + 1
+        } else {
+            n.saturating_sub(1)
+        };
     }
 
     let scene = case.spec.scene();
@@ -125,6 +131,13 @@ pub fn check(data: &[u8]) {
         let got = Vec3::new(tiled[0][i], tiled[1][i], tiled[2][i]);
         let want = Vec3::new(flat[0][i], flat[1][i], flat[2][i]);
         if passes == 1 {
+            // A culled light's visibility is not read (module docs of `tiles`): where a
+            // non-finite one made `batch`'s output NaN, the tile may give a number.
+            let (.., vis) = case.point(i);
+            let bad_vis = vis.is_some_and(|v| v.iter().any(|x| !x.is_finite()));
+            if bad_vis && (0..3).any(|c| want[c].is_nan()) {
+                continue;
+            }
             assert!(
                 (0..3).all(|c| same_or_zero(got[c], want[c])),
                 "point {i} (width {width}, {k} lights, one pass): tiles {got} != batch {want}\n{case:?}"

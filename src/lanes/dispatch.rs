@@ -54,6 +54,7 @@ macro_rules! with_features {
         $m! { $($pre)* ["avx2", "fma", "avx", "sse4.2", "sse4.1", "ssse3", "sse3"] }
     };
 }
+#[cfg(target_arch = "x86_64")]
 pub(crate) use with_features;
 
 /// The features of [`with_features`] as a slice.

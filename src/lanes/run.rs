@@ -18,7 +18,12 @@
 //! instruction set exists, and a `Level` is the proof that the CPU has it ([`Level::detect`] asks
 //! the CPU; [`Level::new_unchecked`] is the caller's word, under its `# Safety` contract); the
 //! lane types [`Z16`](super::x86::Z16) and [`Y16`](super::x86::Y16) are made nowhere but in
-//! these functions' bodies.
+//! these functions' bodies. Each function is compiled with exactly the features of
+//! [`Isa::target_features`](super::dispatch::Isa::target_features) for its level (one list,
+//! `dispatch`'s `with_features!`, for the attribute, the detection and the contract), so what
+//! the compiler may use is what the `Level` vouches for. The tests below run both lane types
+//! operation by operation against `wide`'s; under Miri (`ci/miri.sh`) they run `Y16` only
+//! (`super::x86`'s "Safety" says what checks `Z16`).
 
 use core::marker::PhantomData;
 

@@ -21,12 +21,26 @@
 //! functions of `super::run`. Each `unsafe` block below holds intrinsics (or unaligned loads and
 //! stores through a pointer to a whole `[f32; 16]` or to its halves, in bounds by their types)
 //! of the instruction sets its comment names. They need: AVX-512 F (and DQ for `xorps` on
-//! `zmm`) for [`Z16`]; AVX, AVX2 (the integer lanes) and FMA (the polynomial's `vfmadd`) for
-//! [`Y16`]; SSE2 for the 16-byte stores of both. Both types are private to the crate and made
-//! in one place each, as the lane type of the function compiled with those features
-//! (`avx512_body`, `avx2_body`), which runs only after a [`crate::dispatch::Level`] of that
-//! instruction set was found (the CPU has it: `Level`'s contract). No value of either type
-//! exists anywhere else, so no intrinsic here runs on a CPU without its instructions.
+//! `zmm`) for [`Z16`]; AVX, AVX2 (the integer lanes and `vpshufb`) and FMA (the polynomial's
+//! `vfmadd`) for [`Y16`]; SSE2 for the 16-byte stores of both. Both types are private to the
+//! crate and made in one place each, as the lane type of the function compiled with those
+//! features and every feature rustc implies from them (`avx512_body`, `avx2_body`: the list is
+//! [`crate::dispatch::Isa::target_features`]), which runs only after a
+//! [`crate::dispatch::Level`] of that instruction set was found (the CPU has every feature of
+//! the list: `Level`'s contract, which `Level::detect` checks feature by feature). No value of
+//! either type exists anywhere else, so no intrinsic here runs on a CPU without its
+//! instructions.
+//!
+//! What checks it: `tests/dispatch.rs` asks rustc that the feature list is closed under its
+//! implications; `super::run`'s tests compare every operation of both types with `wide`'s
+//! `f32x16`, lane by lane, on IEEE edge values; and Miri (`ci/miri.sh`, built with AVX2 and FMA)
+//! runs those tests over [`Y16`], checking its loads, stores and casts. Miri does not run
+//! [`Z16`]: it lacks three of the LLVM intrinsics it uses (`llvm.x86.avx512.max.ps.512`,
+//! `min.ps.512` and `mask.cmp.ps.512`, behind `_mm512_max_ps`, `_mm512_min_ps` and
+//! `_mm512_cmp_ps_mask`; the others are generic SIMD operations Miri implements). For `Z16` the
+//! argument rests on the types (its loads and stores take whole `[f32; 16]` arrays; its masks
+//! are `u16` bit sets) and on the same lane-by-lane tests, the levels' agreement in
+//! `tests/dispatch.rs` and the `levels` fuzz target, run natively on AVX-512 hardware.
 
 #![allow(unsafe_code)]
 

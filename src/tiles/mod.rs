@@ -50,7 +50,11 @@
 //! A tile keeps **every** light if any of its points has a non-finite position or normal, or
 //! a normal longer than `√1.01` (outside the domain where a skipped light is exactly zero in
 //! [`batch::shade`] too: there, a far light's `0 · pow(...)` can be `0 · ∞`), so such a point
-//! gets what [`batch::shade`] gives it (NaN, where that is NaN).
+//! gets what [`batch::shade`] gives it (NaN, where that is NaN). Visibility is read only for
+//! the lights a tile keeps: a NaN or infinite visibility (outside its `[0, 1]` contract) of a
+//! light culled from the tile does not reach the point, where [`batch::shade`] gives NaN
+//! (`0 · NaN`; found by the `tiles` fuzz target, corpus `culled-nan-visibility`). That is the one
+//! place a one-pass tile differs from [`batch::shade`].
 //!
 //! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
 //! the stack; more lights are tested one by one), and tested against a tile's box a lane group
@@ -63,7 +67,7 @@
 //! point of the tile ([`crate::cull`]), and the survivors are summed in scene order. So:
 //!
 //! - where a tile's survivors fit one pass, each output is **bit-identical** to
-//!   [`batch::shade`]'s (a zero's sign aside);
+//!   [`batch::shade`]'s (a zero's sign aside; and a culled light's non-finite visibility, above);
 //! - a tile shaded in `p > 1` passes has the same terms (each light's, bit for bit), summed
 //!   in the same order but restarted at each pass, each pass's sums times the material, and
 //!   the passes added: it differs from [`batch::shade`] by the rounding of those sums and
