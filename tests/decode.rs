@@ -328,11 +328,24 @@ fn huge_octahedral_inputs_are_unit_vectors() {
     let mut o = [vec![0.0f32; n], vec![0.0; n], vec![0.0; n]];
     decode::octahedral_normals([&u, &v], o.each_mut().map(|c| &mut c[..])).unwrap();
     for i in 0..n {
-        let len = (0..3).map(|c| f64::from(o[c][i]).powi(2)).sum::<f64>().sqrt();
-        assert!((len - 1.0).abs() <= 8.0 * U, "({}, {}): length {len}", u[i], v[i]);
+        let len = (0..3)
+            .map(|c| f64::from(o[c][i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            (len - 1.0).abs() <= 8.0 * U,
+            "({}, {}): length {len}",
+            u[i],
+            v[i]
+        );
         let want = octahedral_reference(f64::from(u[i]), f64::from(v[i]));
         for c in 0..3 {
-            assert!((f64::from(o[c][i]) - want[c]).abs() <= 16.0 * U, "({}, {})", u[i], v[i]);
+            assert!(
+                (f64::from(o[c][i]) - want[c]).abs() <= 16.0 * U,
+                "({}, {})",
+                u[i],
+                v[i]
+            );
         }
     }
 }

@@ -6,6 +6,8 @@
 //! Under Miri every slice access, pointer cast and uninitialized read of those paths is
 //! checked.
 
+#![allow(clippy::needless_range_loop)]
+
 use phong::batch::{self, Surfaces};
 use phong::decode::{self, DepthRange};
 use phong::dispatch::Level;
@@ -150,7 +152,7 @@ fn decoders_are_their_f64_transcriptions() {
             } else {
                 f64::from(x) == want
             },
-            "{b:#x}"
+            "{b:#x}: {x:e} != {want:e}"
         );
     }
     let bytes: Vec<u8> = (0..17).map(|i| i * 15).collect();

@@ -296,7 +296,7 @@ fn view(r: &mut Reader, n: usize) {
         2 => 1,
         3 => 1 + usize::from(r.u8() % 20),
         _ => (1..=n.max(1))
-            .filter(|w| n % w == 0)
+            .filter(|w| n.is_multiple_of(*w))
             .nth(usize::from(r.u8() % 4))
             .unwrap_or(1),
     };

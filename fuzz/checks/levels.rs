@@ -119,7 +119,12 @@ fn transform(r: &mut Reader) {
         let before = c.clone();
         let [x, y, z] = &mut c;
         let got = batch::transform_normals_with(level, &nm, [x, y, z]);
-        assert_eq!(format!("{got:?}"), format!("{want:?}"), "transform_normals_with({:?})", level.isa());
+        assert_eq!(
+            format!("{got:?}"),
+            format!("{want:?}"),
+            "transform_normals_with({:?})",
+            level.isa()
+        );
         if want.is_err() {
             let bits = |o: &[Vec<f32>; 3]| -> Vec<u32> { flat(o).map(f32::to_bits).collect() };
             assert_eq!(

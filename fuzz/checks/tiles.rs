@@ -44,7 +44,7 @@ fn width_of(r: &mut Reader, sel: u8, n: usize) -> usize {
         1 => n.max(1),
         2 => 1,
         3 | 4 => {
-            let divisors: Vec<usize> = (1..=n.max(1)).filter(|d| n % d == 0).collect();
+            let divisors: Vec<usize> = (1..=n.max(1)).filter(|d| n.is_multiple_of(*d)).collect();
             divisors[usize::from(r.u8()) % divisors.len()]
         }
         5 => 1 + usize::from(r.u8() % 70),
@@ -65,12 +65,12 @@ pub fn check(data: &[u8]) {
     for _ in 1..copies {
         case.spec.lights.extend_from_slice(&lights);
     }
-    if let Some(v) = case.points.visibility.as_mut() {
-        if v.len() == count {
-            let vis = v.clone();
-            for _ in 1..copies {
-                v.extend(vis.iter().cloned());
-            }
+    if let Some(v) = case.points.visibility.as_mut()
+        && v.len() == count
+    {
+        let vis = v.clone();
+        for _ in 1..copies {
+            v.extend(vis.iter().cloned());
         }
     }
     let n = case.points.len();

@@ -13,11 +13,17 @@ pub fn f16(bits: u16) -> f64 {
     let e = i32::from(bits >> 10 & 0x1f);
     let m = f64::from(bits & 0x3ff);
     match (e, m == 0.0) {
-        (0, _) => sign * m * 2f64.powi(-24),
+        (0, _) => sign * m * pow2(-24),
         (31, true) => sign * f64::INFINITY,
         (31, false) => f64::NAN,
-        _ => sign * (1.0 + m / 1024.0) * 2f64.powi(e - 15),
+        _ => sign * (1.0 + m / 1024.0) * pow2(e - 15),
     }
+}
+
+/// `2^k` for `k` in `[-1022, 1023]`, exactly, from its bits (not `powi`, which need not be
+/// exact: Miri perturbs it).
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
 }
 
 /// An 8-bit unsigned normalized value: `b / 255`.

@@ -179,8 +179,7 @@ mod tests {
             for &b in &v {
                 let (x, y) = (L::load(&a16), L::splat(b));
                 let (mx, mn) = (x.max(y), x.min(y));
-                for k in 0..L::LANES {
-                    let a = a16[k];
+                for (k, &a) in a16.iter().enumerate().take(L::LANES) {
                     let (wmax, wmin) = (<f32 as Lane>::max(a, b), <f32 as Lane>::min(a, b));
                     assert_eq!(mx.lane(k).to_bits(), wmax.to_bits(), "max({a}, {b})");
                     assert_eq!(mn.lane(k).to_bits(), wmin.to_bits(), "min({a}, {b})");
