@@ -34,6 +34,12 @@ if ! command -v objdump >/dev/null 2>&1; then
 fi
 command -v objdump >/dev/null 2>&1 || { echo "FAIL: objdump (binutils) is needed" >&2; exit 1; }
 
+# Scalar helpers a kernel may call out of line: they touch no lanes, and run once per chunk of
+# lights, not per lane group.
+ALLOWED=(
+    "<phong::model::prepare::LightPlan::new>"  # blocked_body: a chunk of 16 lights prepared
+)
+
 status=0
 for bench in shade tiles encode dispatch; do
     bin=$(ls -t "${DEPS:-target/release/deps}"/"$bench"-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
@@ -42,24 +48,49 @@ for bench in shade tiles encode dispatch; do
         status=1
         continue
     fi
-    # Call targets inside the kernels' bodies, but the C library's memory functions (named,
-    # or through a register loaded from their GOT entry: `mov ...(%rip),%reg  # <memcpy...>`).
+    # Call targets inside the kernels' bodies, but the C library's memory functions and the
+    # allowed scalar helpers ($ALLOWED). A call through a register is followed to the load of
+    # that register from the GOT (`mov ...(%rip),%reg  # ADDR`), whose slot the dynamic
+    # relocations resolve: a symbol (GLOB_DAT) or an address in the binary (RELATIVE), named by
+    # the symbol table.
     kernels=$(mktemp)
-    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk -v counts="$kernels" '
+    got=$(mktemp)
+    { objdump -R "$bin" | awk '$2 ~ /GLOB_DAT|JUMP_SLOT/ { print "got", $1, $3 }
+                               $2 ~ /RELATIVE/ { t = $3; sub(/.*\+0x/, "", t); print "got", $1, "@" t }'
+      nm -C "$bin" | awk '$2 ~ /^[tTwW]$/ { a = $1; $1 = ""; $2 = ""; sub(/^  /, ""); print "sym", a, $0 }'
+    } >"$got"
+    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk -v counts="$kernels" -v table="$got" '
+        function hex(h) { sub(/^0+/, "", h); return h == "" ? "0" : h }
+        BEGIN {
+            while ((getline line < table) > 0) {
+                split(line, f, " ")
+                if (f[1] == "got") slot[hex(f[2])] = f[3]
+                else { name = line; sub(/^sym [0-9a-f]+ /, "", name); sym[hex(f[2])] = name }
+            }
+        }
+        function resolve(a,   t) {
+            t = slot[hex(a)]
+            if (t ~ /^@/) { t = sym[hex(substr(t, 2))]; }
+            return t == "" ? "an unknown slot " a : t
+        }
         /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = $0; n++; delete loaded; next }
         /^[0-9a-f]+ </ { k = ""; next }
-        k != "" && /\tmov[a-z]*[ \t].*\(%rip\),%[a-z0-9]+/ {
+        k != "" && /\tmov[a-z]*[ \t]+0x[0-9a-f]+\(%rip\),%[a-z0-9]+[ \t]+#/ {
             reg = $0; sub(/.*\(%rip\),/, "", reg); sub(/[ \t].*/, "", reg)
-            what = ""; if (match($0, /<[^>]*>/)) what = substr($0, RSTART, RLENGTH)
-            loaded[reg] = what
+            a = $0; sub(/.*#[ \t]*/, "", a); sub(/[ \t].*/, "", a)
+            loaded[reg] = resolve(a)
         }
         k != "" && /\tcall/ {
             target = $0; sub(/.*\tcall[a-z]*[ \t]*/, "", target)
-            if (target ~ /^\*%/) { reg = substr(target, 2); sub(/[ \t].*/, "", reg); target = target " via " (reg in loaded ? loaded[reg] : "an unknown register") }
+            if (target ~ /^\*%/) {
+                reg = substr(target, 2); sub(/[ \t].*/, "", reg)
+                target = "*" reg " -> <" (reg in loaded ? loaded[reg] : "an unknown register") ">"
+            }
             print k " -> " target
         }
         END { print n > counts }
-    ' | grep -v -e '-> \(\*[^ ]* via \)\?.*<\(mem\(cpy\|set\|move\)\)[@>]' || true)
+    ' | grep -v -e '<\(mem\(cpy\|set\|move\)\)[@>]' | grep -v -F -f <(printf '%s\n' "${ALLOWED[@]}") || true)
+    rm -f "$got"
     n=$(cat "$kernels"); rm -f "$kernels"
     if [ "${n:-0}" -eq 0 ]; then
         echo "FAIL: $bench: no dispatched kernel found (avx512_body / avx2_body): the check sees nothing" >&2

@@ -125,7 +125,8 @@
 //! On x86_64 with `std` (a default feature), [`batch::shade`] also chooses the instruction set
 //! at run time ([`dispatch`]): once per process it asks the CPU, and runs the kernels compiled
 //! for AVX-512 or for AVX2 + FMA when the CPU has them (no `-C target-cpu=native` needed); a
-//! `no_std` caller that knows the CPU passes a [`dispatch::Level`] to [`batch::shade_with`].
+//! `no_std` caller that knows the CPU passes a [`dispatch::Level`] to [`batch::shade_with`]
+//! (or [`tiles::shade_with`], `encode::*_at`, `batch::transform_normals_with`).
 //! The levels agree bit for bit except in the non-integer `pow`, within its bound.
 //! [`batch::shade_lanes`] takes the lane type explicitly (compiled for the build's features):
 //! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
