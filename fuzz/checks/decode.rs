@@ -26,7 +26,7 @@ use super::read::{
     Reader, depth, f16_bits, inverse_projection, len_near, octahedral_coord, sphere_map_coord,
     unorm8_byte,
 };
-use super::same;
+use super::{mismatch, same};
 
 /// What output slices are pre-filled with (a NaN no decoder makes).
 const SENTINEL: f32 = f32::from_bits(0x7fc0_5eed);
@@ -41,19 +41,6 @@ fn untouched(v: &[Vec<f32>]) -> bool {
     v.iter()
         .flatten()
         .all(|x| x.to_bits() == SENTINEL.to_bits())
-}
-
-/// `Err` for an output of `found` values where `expected` are due.
-fn mismatch(slice: &'static str, expected: usize, found: usize) -> Result<(), Error> {
-    if expected == found {
-        Ok(())
-    } else {
-        Err(Error::LengthMismatch {
-            slice,
-            expected,
-            found,
-        })
-    }
 }
 
 /// The check of `out = [x, y, z]` against `n` points, the outputs in order.

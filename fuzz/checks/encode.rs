@@ -24,7 +24,7 @@ use phong::encode::{self, ToneMap};
 use phong_reference::codecs;
 
 use super::read::{Reader, len_near, linear, tone_map};
-use super::{levels, outvote};
+use super::{levels, mismatch, outvote};
 
 /// The exact code's value before rounding, `255 · srgb(tone(max(c, 0)))`.
 fn exact(c: f32, curve: usize) -> f64 {
@@ -39,19 +39,6 @@ fn exact(c: f32, curve: usize) -> f64 {
 /// Whether `e` lies within `margin` of a boundary between codes (`k + 1/2`).
 fn near_boundary(e: f64, margin: f64) -> bool {
     (e - e.floor() - 0.5).abs() <= margin
-}
-
-/// `Err` for `found` values where `expected` are due.
-fn mismatch(slice: &'static str, expected: usize, found: usize) -> Result<(), Error> {
-    if expected == found {
-        Ok(())
-    } else {
-        Err(Error::LengthMismatch {
-            slice,
-            expected,
-            found,
-        })
-    }
 }
 
 /// The channels' length ([`outvote`]), then `out`'s.

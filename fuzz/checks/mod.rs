@@ -96,3 +96,17 @@ pub fn outvote(lens: [usize; 3], names: [&'static str; 3]) -> Result<usize, Erro
         None => Ok(best),
     }
 }
+
+/// `Ok` where an output of `found` values has the `expected` length, else the documented
+/// `LengthMismatch` naming `slice`.
+pub fn mismatch(slice: &'static str, expected: usize, found: usize) -> Result<(), Error> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(Error::LengthMismatch {
+            slice,
+            expected,
+            found,
+        })
+    }
+}
