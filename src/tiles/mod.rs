@@ -50,7 +50,11 @@
 //! A tile keeps **every** light if any of its points has a non-finite position or normal, or
 //! a normal longer than `√1.01` (outside the domain where a skipped light is exactly zero in
 //! [`batch::shade`] too: there, a far light's `0 · pow(...)` can be `0 · ∞`), so such a point
-//! gets what [`batch::shade`] gives it (NaN, where that is NaN).
+//! gets what [`batch::shade`] gives it (NaN, where that is NaN). Visibility is read only for
+//! the lights a tile keeps: a NaN or infinite visibility (outside its `[0, 1]` contract) of a
+//! light culled from the tile does not reach the point, where [`batch::shade`] gives NaN
+//! (`0 · NaN`; found by the `tiles` fuzz target, corpus `culled-nan-visibility`). That is the one
+//! place a one-pass tile differs from [`batch::shade`].
 //!
 //! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
 //! the stack; more lights are tested one by one), and tested against a tile's box a lane group
@@ -63,7 +67,7 @@
 //! point of the tile ([`crate::cull`]), and the survivors are summed in scene order. So:
 //!
 //! - where a tile's survivors fit one pass, each output is **bit-identical** to
-//!   [`batch::shade`]'s (a zero's sign aside);
+//!   [`batch::shade`]'s (a zero's sign aside; and a culled light's non-finite visibility, above);
 //! - a tile shaded in `p > 1` passes has the same terms (each light's, bit for bit), summed
 //!   in the same order but restarted at each pass, each pass's sums times the material, and
 //!   the passes added: it differs from [`batch::shade`] by the rounding of those sums and
@@ -158,10 +162,35 @@ pub fn shade(
     width: usize,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
+    shade_with(
+        Level::detect_or_baseline(),
+        scene,
+        material,
+        surfaces,
+        width,
+        out,
+    )
+}
+
+/// [`shade`] with its kernels at the instruction-set level `level` ([`crate::dispatch`]), as
+/// [`batch::shade_with`]: for `no_std` callers that detected the CPU themselves (without `std`,
+/// [`shade`] runs the build's baseline), and for comparing levels. The same tiles, lights and
+/// passes as [`shade`] at every level, so, per tile, the levels differ as
+/// [`batch::shade_with`]'s do (only in the `pow` polynomial's fused multiply-adds).
+///
+/// # Errors
+/// As [`shade`].
+pub fn shade_with(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
     let mut out = out;
     let height = check(scene, material, surfaces, width, &out)?;
     let cull = LightCull::new(scene.lights);
-    let level = Level::detect_or_baseline();
     let image = Image::new(level, scene, material, surfaces, width, &cull);
     image.band(0, height, &mut out, &mut Buffers::new());
     Ok(())

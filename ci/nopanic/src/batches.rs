@@ -85,7 +85,7 @@ pub fn batches() {
         } else {
             Level::detect_or_baseline().at_most(isa)
         };
-        sink((level.isa(), Level::compiled()));
+        sink((level.isa(), Level::compiled(), isa.target_features().len()));
         sink(batch::shade_with(level, scene, &m, surf, again!(out)));
         sink(batch::shade_split_with(
             level,
@@ -135,7 +135,9 @@ pub fn tiled() {
             *c = *m;
         }
         let coverage = black_box(coverage.get(..n).unwrap_or(&[]));
-        sink(tiles::shade_covered(scene, &m, &spec, black_box(9), coverage, out));
+        sink(tiles::shade_covered(scene, &m, &spec, black_box(9), coverage, again!(out)));
+        let level = black_box(Level::detect_or_baseline());
+        sink(tiles::shade_with(level, scene, &m, surf, black_box(15), out));
         sink(o);
     });
 }
