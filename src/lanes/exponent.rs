@@ -19,8 +19,9 @@ pub const MAX_EXPONENT: f32 = 4096.0;
 pub struct Exponent {
     value: f32,
     integer: Option<u8>,
-    /// `2^(-64/n)` (`0` for `n = 0`): bases below it have `x^n < 2⁻⁶⁴` and are flushed to 0
-    /// before squaring, so no intermediate leaves the normal range.
+    /// `2^(-64/n)` for an integer `n > 0` (else `0`: the squaring path alone reads it): bases
+    /// below it have `x^n < 2⁻⁶⁴` and are flushed to 0 before squaring, so no intermediate
+    /// leaves the normal range.
     floor: f32,
     /// `2^(-128/n)`: the same for [`pow_sq`](crate::pow::pow_sq)'s squared base.
     floor_sq: f32,
@@ -47,12 +48,12 @@ impl Exponent {
         } else {
             None
         };
-        let (floor, floor_sq) = if n > 0.0 {
-            // `powf`, not `exp2f`: the scalar path links `powf` anyway (8 KiB budget on a
-            // Cortex-M4 for `shade_point`, `ci/nopanic.sh`).
-            (libm::powf(2.0, -64.0 / n), libm::powf(2.0, -128.0 / n))
-        } else {
-            (0.0, 0.0)
+        // Only the squaring path flushes (the polynomial has a floor of its own), so only an
+        // integer exponent needs the floors; the scalar reference, which prepares an exponent
+        // at every `shade_point` call, never reads them.
+        let (floor, floor_sq) = match integer {
+            Some(k) if k > 0 => (two_to_minus(64, k), two_to_minus(128, k)),
+            _ => (0.0, 0.0),
         };
         Exponent {
             value: n,
@@ -84,6 +85,21 @@ impl Exponent {
     }
 }
 
+/// `2^(-m/k)` for `k` in `1..=128`, as `libm::powf(2.0, -(m as f32) / k as f32)` gives it: an
+/// exponent's flush floor. Where `k` divides `m` and the power is a normal number, its bits
+/// directly (the power of two `powf` returns exactly, `tests` below check every `k`), so the
+/// usual shininess (a power of two) costs no `powf`; `powf` otherwise. (`powf`, not `exp2f`:
+/// the scalar path links `powf` anyway, 8 KiB budget on a Cortex-M4 for `shade_point`,
+/// `ci/nopanic.sh`.)
+fn two_to_minus(m: u32, k: u8) -> f32 {
+    let k = u32::from(k);
+    if k != 0 && m % k == 0 && m / k <= 126 {
+        f32::from_bits((127 - m / k) << 23)
+    } else {
+        libm::powf(2.0, -(m as f32) / k as f32)
+    }
+}
+
 impl Exponent {
     /// `2^(-64/n)` (`0` for `n = 0`): the squaring path's flush floor (`crate::pow`).
     #[inline(always)]
@@ -95,5 +111,32 @@ impl Exponent {
     #[inline(always)]
     pub(crate) fn floor_sq(&self) -> f32 {
         self.floor_sq
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Exponent;
+
+    /// The floors are `powf`'s, bit for bit, for every integer exponent, with or without the
+    /// shortcut for powers of two; the polynomial path has none.
+    #[test]
+    fn floors_are_powf_s() {
+        for k in 1..=128_u8 {
+            let n = f32::from(k);
+            let e = Exponent::new(n);
+            assert_eq!(
+                e.floor().to_bits(),
+                libm::powf(2.0, -64.0 / n).to_bits(),
+                "n = {n}"
+            );
+            assert_eq!(
+                e.floor_sq().to_bits(),
+                libm::powf(2.0, -128.0 / n).to_bits(),
+                "n = {n}"
+            );
+        }
+        assert_eq!(Exponent::new(0.0).floor(), 0.0);
+        assert_eq!(Exponent::new(32.5).floor_sq(), 0.0);
     }
 }

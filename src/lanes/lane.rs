@@ -64,6 +64,37 @@ pub(crate) mod sealed {
             self.store(dst.get_mut(at..).unwrap_or(&mut []));
         }
 
+        /// Lane-wise `a || b`.
+        fn or(
+            a: <Self as super::Lane>::Mask,
+            b: <Self as super::Lane>::Mask,
+        ) -> <Self as super::Lane>::Mask
+        where
+            Self: super::Lane;
+
+        /// Whether every lane of `m` is set.
+        #[inline(always)]
+        fn all(m: <Self as super::Lane>::Mask) -> bool
+        where
+            Self: super::Lane,
+        {
+            !Self::any(Self::not(m))
+        }
+
+        /// The squared base below which [`super::Lane::pow_sq`] with the exponent `n` is
+        /// exactly `+0` (`0`: no such base). The SIMD lanes' squaring path flushes bases below
+        /// `Exponent::floor_sq` to 0 before it squares (`crate::pow`), so for an integer
+        /// `n >= 1` any `y` below that floor gives `+0` (also for an odd `n`: `0^k · √0`); the
+        /// polynomial's own flush is decided by its value, not by a threshold of `y`, and `f32`
+        /// (`libm::powf`) flushes nothing: `0` for both.
+        #[inline(always)]
+        fn pow_sq_zero_below(n: &super::Exponent) -> f32 {
+            match n.integer() {
+                Some(k) if k > 0 => n.floor_sq(),
+                _ => 0.0,
+            }
+        }
+
         /// The lanes of the mask `m` as bits: bit `i` set where lane `i` is.
         fn mask_bits(m: <Self as super::Lane>::Mask) -> u32
         where

@@ -29,6 +29,15 @@ impl sealed::Sealed for f32 {
         }
     }
     #[inline(always)]
+    fn or(a: bool, b: bool) -> bool {
+        a | b
+    }
+    #[inline(always)]
+    fn pow_sq_zero_below(_: &Exponent) -> f32 {
+        // `libm::powf` flushes nothing.
+        0.0
+    }
+    #[inline(always)]
     fn mask_bits(m: bool) -> u32 {
         u32::from(m)
     }
@@ -102,7 +111,14 @@ impl Lane for f32 {
         {
             f32::sqrt(self)
         }
-        #[cfg(not(feature = "std"))]
+        #[cfg(all(not(feature = "std"), target_arch = "arm", target_abi = "eabihf"))]
+        {
+            vsqrt(self)
+        }
+        #[cfg(all(
+            not(feature = "std"),
+            not(all(target_arch = "arm", target_abi = "eabihf"))
+        ))]
         {
             libm::sqrtf(self)
         }
@@ -144,4 +160,40 @@ impl Lane for f32 {
     fn pow_sq(self, n: &Exponent) -> Self {
         libm::powf(self, n.half())
     }
+}
+
+/// `√x` by the FPU's `vsqrt.f32`, on 32-bit ARM with the hard-float ABI (a Cortex-M4F, M7,
+/// M33, an ARMv7-A): `core` has no stable way to the instruction without `std`, and `libm`'s
+/// `sqrtf` is a software routine there (about 50 integer instructions against this one's 6,
+/// and `sqrt` is in every light's distance and every point's view direction: `ci/cross.sh m4f`
+/// counts the instructions per lane-light). The same bits: IEEE 754 requires a
+/// correctly rounded square root, and both are (`vsqrt.f32` rounds by FPSCR's mode, which is
+/// round-to-nearest-even as Rust assumes everywhere); `-0` gives `-0`, a NaN stays NaN, a
+/// negative number gives the default NaN, as `libm`'s. The determinism table on the Cortex-M4F
+/// (`ci/check_bits.py`) holds with it.
+#[cfg(all(not(feature = "std"), target_arch = "arm", target_abi = "eabihf"))]
+#[inline(always)]
+#[allow(unsafe_code)]
+fn vsqrt(x: f32) -> f32 {
+    let bits: u32;
+    // SAFETY: the hard-float ABI (`target_abi = "eabihf"`) means a VFP unit, and every VFP
+    // version (VFPv2 on, FPv4-SP of the Cortex-M4F) has `vsqrt.f32`. Rust names no `s`
+    // register class without its `vfp2` feature (double precision, which a Cortex-M4F lacks),
+    // so the operand and the result travel in core registers, and the block works in `s15`,
+    // declared clobbered (`out("s15") _`): no other register changes, no memory or stack is
+    // touched (`nomem`, `nostack`), and the result depends on the input alone (`pure`).
+    // FPSCR's cumulative exception bits may be set, as by any float operation (hence no
+    // `preserves_flags`).
+    unsafe {
+        core::arch::asm!(
+            "vmov s15, {x}",
+            "vsqrt.f32 s15, s15",
+            "vmov {r}, s15",
+            x = in(reg) x.to_bits(),
+            r = lateout(reg) bits,
+            out("s15") _,
+            options(pure, nomem, nostack),
+        );
+    }
+    f32::from_bits(bits)
 }

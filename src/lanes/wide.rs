@@ -29,6 +29,10 @@ macro_rules! wide_lane {
             }
             simd_common!(sealed, $n);
             #[inline(always)]
+            fn or(a: Self, b: Self) -> Self {
+                a | b
+            }
+            #[inline(always)]
             fn mask_bits(m: Self) -> u32 {
                 // (`u32` in wide 1.7, a narrower integer in 1.8.)
                 u32::from(m.to_bitmask())

@@ -174,6 +174,10 @@ impl Sealed for Z16 {
     }
     simd_common!(sealed, 16);
     #[inline(always)]
+    fn or(a: __mmask16, b: __mmask16) -> __mmask16 {
+        a | b
+    }
+    #[inline(always)]
     fn mask_bits(m: __mmask16) -> u32 {
         u32::from(m)
     }
@@ -365,6 +369,11 @@ impl Sealed for Y16 {
         }))
     }
     simd_common!(sealed, 16);
+    #[inline(always)]
+    fn or(a: M16, b: M16) -> M16 {
+        // SAFETY: AVX (module docs).
+        M16(y_zip!(a.0, b.0, |a, b| unsafe { _mm256_or_ps(a, b) }))
+    }
     #[inline(always)]
     fn mask_bits(m: M16) -> u32 {
         let [lo, hi] = m.0;

@@ -28,6 +28,7 @@ pub(crate) struct MaterialPlan {
 }
 
 impl MaterialPlan {
+    #[inline(always)]
     fn new(m: &Material, model: Specular) -> Self {
         let norm = match model {
             Specular::NormalizedBlinnPhong => (m.shininess + 8.0) / (8.0 * PI),
@@ -70,6 +71,9 @@ pub(crate) struct Prepared {
     pub(crate) normalized: bool,
     /// Some material has a nonzero specular color.
     pub(crate) specular_on: bool,
+    /// The kernels may skip, per lane group, the terms that are exactly zero in every lane
+    /// (`terms::begin`): always, but in the unit tests that compare them against not skipping.
+    pub(crate) skips: bool,
 }
 
 impl Prepared {
@@ -98,8 +102,70 @@ impl Prepared {
             phong: scene.specular == Specular::Phong,
             normalized: scene.specular == Specular::NormalizedBlinnPhong,
             specular_on: front.specular != Vec3::ZERO || (has_back && back.specular != Vec3::ZERO),
+            skips: skips(),
         }
     }
+}
+
+/// Whether the kernels skip what no lane needs: always, but where a unit test turned it off
+/// for its thread (`no_skips`), to compare the two bit for bit.
+#[inline(always)]
+fn skips() -> bool {
+    #[cfg(test)]
+    {
+        !tests::NO_SKIPS.with(core::cell::Cell::get)
+    }
+    #[cfg(not(test))]
+    {
+        true
+    }
+}
+
+/// `f` with the kernels' skips off on this thread (unit tests only).
+#[cfg(test)]
+pub(crate) fn no_skips<R>(f: impl FnOnce() -> R) -> R {
+    tests::NO_SKIPS.with(|c| c.set(true));
+    let r = f();
+    tests::NO_SKIPS.with(|c| c.set(false));
+    r
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    extern crate std;
+
+    std::thread_local! {
+        /// Set by `no_skips`.
+        pub(crate) static NO_SKIPS: core::cell::Cell<bool> = const { core::cell::Cell::new(false) };
+        /// How often each kind of skip fired on this thread ([`Skip`] as the index).
+        pub(crate) static FIRED: core::cell::Cell<[u64; 4]> = const { core::cell::Cell::new([0; 4]) };
+    }
+}
+
+/// The kinds of skip the kernels count in the unit tests ([`fired`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Skip {
+    /// A whole light: every lane facing away, outside the cone or beyond the reach.
+    Light,
+    /// A light's diffuse and specular terms (its ambient term added): every lane facing away.
+    Lit,
+    /// A highlight: every lane below the `pow` flush.
+    Flush,
+}
+
+/// Counts a skip of kind `k` (unit tests; nothing otherwise).
+#[inline(always)]
+pub(crate) fn fired(k: Skip) {
+    #[cfg(test)]
+    tests::FIRED.with(|c| {
+        let mut a = c.get();
+        if let Some(x) = a.get_mut(k as usize) {
+            *x += 1;
+        }
+        c.set(a);
+    });
+    #[cfg(not(test))]
+    let _ = k;
 }
 
 /// A light ready to shade with: plain fields, of which the light's [`key`] says which count.

@@ -12,7 +12,7 @@ use glam::Vec3;
 
 use super::bits::{flags, has, key};
 use super::cone::cone_factor;
-use super::prepare::{Eye, LightPlan, Prepared};
+use super::prepare::{Eye, LightPlan, Prepared, Skip, fired};
 use crate::lanes::{Lane, Vec3x};
 use crate::types::attenuation;
 
@@ -30,6 +30,12 @@ pub(crate) struct At<T: Lane> {
     n2: T,
     /// Back-facing lanes (none unless two-sided).
     back: T::Mask,
+    /// Lanes whose terms may be skipped where they are zero (`|N|² <= SKIP_N2`, so every
+    /// highlight is finite: see [`add_light_deferred`]); none where the skips are off.
+    tame: T::Mask,
+    /// The squared cosine below which every highlight is exactly `+0` (`0`: never), for the
+    /// front and the back exponent alike (`Sealed::pow_sq_zero_below`).
+    flush: f32,
     /// Per-point specular intensity, scaling the specular sum (`None`: 1).
     amount: Option<T>,
     /// Per-point specular exponent `n` (`None`: the material's shininess), and `n / 2`.
@@ -43,6 +49,10 @@ impl<T: Lane> At<T> {
     pub(crate) fn with_specular(mut self, amount: Option<T>, power: Option<T>) -> Self {
         self.amount = amount;
         self.power = power.map(|n| (n, n * T::splat(0.5)));
+        if self.power.is_some() {
+            // The general `pow`, with no threshold of its own.
+            self.flush = 0.0;
+        }
         self
     }
 }
@@ -100,6 +110,17 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
     };
     let ndv = n.dot(v);
     let n2 = n.length_squared();
+    let (tame, flush) = if pre.skips {
+        let f = T::pow_sq_zero_below(&pre.front.exponent);
+        let f = if pre.back_exponent {
+            f.min(T::pow_sq_zero_below(&pre.back.exponent))
+        } else {
+            f
+        };
+        (T::splat(SKIP_N2).ge(n2), f)
+    } else {
+        (zero.gt(zero), 0.0)
+    };
     At {
         p,
         n,
@@ -107,6 +128,8 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
         ndv,
         n2,
         back,
+        tame,
+        flush,
         amount: None,
         power: None,
     }
@@ -120,6 +143,40 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 ///
 /// `K` is `0` (test the light's key at run time) or [`flags::FIXED`] plus the light's key (tests
 /// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
+///
+/// # What is skipped, bit-exactly
+/// Where every lane of the group needs none of it, this skips the rest of the light (every lane
+/// facing away from it, with no per-light ambient term; every lane outside a point spot's cone
+/// or beyond a windowed light's reach), its diffuse and specular terms (every lane facing away,
+/// after the ambient term), or its highlight (every lane's squared cosine below the `pow`
+/// flush: no `pow` evaluated). Each gives the bits of not skipping:
+/// - **The sums are never `-0`**: they start at `+0`, and an IEEE sum is `-0` only when both
+///   addends are. So adding `±0` changes no sum (`x + ±0 = x` for every `x` but `-0`, NaN
+///   included), and a skipped term only has to be exactly `±0` in every lane: a product
+///   `c · t` of a (validated, finite) light color `c` and a lane value `t` is `±0` where `t` is.
+/// - **Facing away**, `0 >= N·d` (`N·L` for a directional light), with the normal as `begin`
+///   left it: flipped to the face toward the viewer under two-sided lighting, so each lane's
+///   own lit face is the one tested, front or back. Then `N·L = (N·d)·(1/|d|) <= 0` (`1/|d|`
+///   is finite and `>= 0`, or the `L = 0` of a light at the point), the gate is closed, the
+///   diffuse term is `w · (+0)` and the highlight's weight is `+0`. These are `±0` where `w`
+///   (attenuation, spot factor, visibility) and `y^(n/2)` are finite: a NaN `N·d` (a NaN
+///   position or normal) fails `0 >= N·d`, so no NaN lane is skipped; with `N·d` not NaN,
+///   `d` is not NaN, so each attenuation is finite (the polynomial's is at most its clamp,
+///   `f32::MAX` for GL's; the window's in `[0, 1]`, `0` at an infinite distance) and so is
+///   the spot factor; a visibility is taken only where `|v| <= 1` ([`At::tame`] with
+///   `vis_ok`, a NaN fails it); and `|N|² <= 1.01` ([`SKIP_N2`], in `tame`) bounds every
+///   squared cosine (Blinn-Phong's by `|N|²` through `blinn_sq`'s `min`, NaN included; a NaN
+///   cosine squares to `0`), so `y^(n/2)` is finite for every exponent up to
+///   [`crate::pow::MAX_EXPONENT`].
+/// - **Outside the cone** (`c < cos_cutoff`; `c <= cos_cutoff` for a smooth edge, where the
+///   smoothstep is `+0`), **beyond the reach** (`|d|² >= reach²`, as [`beyond_reach`]): the
+///   weight `w` is exactly `0` (the attenuation above is finite, times a spot factor of `0`;
+///   a NaN `c` or `|d|²` fails the test), so every term, the ambient one too, is `±0` under
+///   the same conditions on visibility and `y`.
+/// - **Below the flush**, `y < At::flush` in every lane (an integer exponent on SIMD lanes:
+///   `Sealed::pow_sq_zero_below`): `pow` is exactly `+0` there (the test is the flush's own,
+///   `floor > y`, false for NaN), and the weight is finite (a lit lane's `d` is finite, so is
+///   its `w`; visibility as above).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
@@ -135,11 +192,36 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     let zero = T::splat(0.0);
     let spec = has(k, key::SPECULAR);
     let phong = has(k, key::PHONG);
-    let (lit, ndl, w, y) = if has(k, key::POINT) {
+    let ambient = has(k, key::AMBIENT);
+    let vis = match vis {
+        Some(v) if !has(K, flags::FIXED) || has(K, flags::VIS) => Some(v),
+        _ => None,
+    };
+    // The lanes that may be skipped at all, and those whose visibility allows the highlight's.
+    let (tame, vis_ok) = match vis {
+        Some(v) => {
+            let ok = T::splat(1.0).ge(v.abs());
+            (T::and(at.tame, ok), Some(ok))
+        }
+        None => (at.tame, None),
+    };
+    let (lit, ndl, w, y, away) = if has(k, key::POINT) {
         let d = Vec3x::splat(light.at) - at.p;
         let d2 = d.length_squared();
-        let dist = d2.sqrt();
         let nd = at.n.dot(d);
+        let away = T::and(tame, zero.ge(nd));
+        // Lanes where every term of this light is zero, ambient included (beyond the reach;
+        // outside the cone, below).
+        let mut gone = if has(k, key::ATT_WINDOW) {
+            T::and(tame, d2.ge(T::splat(light.att[1])))
+        } else {
+            zero.gt(zero)
+        };
+        if !has(k, key::CONE) && T::all(if ambient { gone } else { T::or(gone, away) }) {
+            fired(Skip::Light);
+            return None;
+        }
+        let dist = d2.sqrt();
         // A light at the point (closer than 2⁻⁶⁰: its squared distance may have underflowed)
         // has no direction: L = 0, so no diffuse and no specular, and no NaN.
         let inv = T::select(d2.gt(T::splat(NEAR2)), T::splat(1.0) / dist, zero);
@@ -155,12 +237,19 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
             T::splat(1.0)
         };
         if has(k, key::CONE) {
-            let c = cone_factor(
-                &light.cone,
-                &light.cone_exponent,
-                k,
-                -d.dot(Vec3x::splat(light.cone.axis)) * inv,
-            );
+            let c = -d.dot(Vec3x::splat(light.cone.axis)) * inv;
+            let edge = T::splat(light.cone.cos_cutoff);
+            let outside = if has(k, key::SMOOTH) {
+                edge.ge(c)
+            } else {
+                edge.gt(c)
+            };
+            gone = T::or(gone, T::and(tame, outside));
+            if T::all(if ambient { gone } else { T::or(gone, away) }) {
+                fired(Skip::Light);
+                return None;
+            }
+            let c = cone_factor(&light.cone, &light.cone_exponent, k, c);
             w = (w * c.flush_weight()).flush_weight();
         }
         let y = if !spec {
@@ -174,10 +263,15 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
             blinn_sq(at.ndv.mul_add(dist, nd), hu.length_squared(), at.n2)
         };
         // The gate: N·L > 0, which is N·d > 0 except for a light at the point (L = 0).
-        (ndl.gt(zero), ndl, w, y)
+        (ndl.gt(zero), ndl, w, y, T::or(gone, away))
     } else {
         let l = Vec3x::splat(light.at);
         let ndl = at.n.dot(l);
+        let away = T::and(tame, zero.ge(ndl));
+        if !ambient && T::all(away) {
+            fired(Skip::Light);
+            return None;
+        }
         let y = if !spec {
             zero
         } else if phong {
@@ -187,26 +281,39 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         } else {
             blinn_sq(ndl + at.ndv, (l + at.v).length_squared(), at.n2)
         };
-        (ndl.gt(zero), ndl, T::splat(1.0), y)
+        (ndl.gt(zero), ndl, T::splat(1.0), y, away)
     };
-    if has(k, key::AMBIENT) {
+    if ambient {
         sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
+        if T::all(away) {
+            fired(Skip::Lit);
+            return None;
+        }
     }
     let wv = match vis {
-        Some(v) if !has(K, flags::FIXED) || has(K, flags::VIS) => (w * v).flush_weight(),
-        _ => w,
+        Some(v) => (w * v).flush_weight(),
+        None => w,
     };
     let diffuse = T::select(lit, ndl, zero);
     sums.diffuse = Vec3x::splat(light.diffuse).scale_add(wv * diffuse, sums.diffuse);
-    if spec {
-        Some(Highlight {
-            y,
-            weight: T::select(lit, wv, zero),
-            color: light.specular,
-        })
-    } else {
-        None
+    if !spec {
+        return None;
     }
+    if at.flush > 0.0 {
+        let below = T::splat(at.flush).gt(y);
+        if T::all(match vis_ok {
+            Some(ok) => T::and(below, ok),
+            None => below,
+        }) {
+            fired(Skip::Flush);
+            return None;
+        }
+    }
+    Some(Highlight {
+        y,
+        weight: T::select(lit, wv, zero),
+        color: light.specular,
+    })
 }
 
 /// A light's specular term, computed up to the `pow`: `weight · color · y^(n/2)` is still to be
@@ -232,14 +339,17 @@ const SKIP_N2: f32 = 1.01;
 /// radius padded by `2⁻²⁰`, as [`crate::cull::reach`]'s, squared: `LightPlan::att[1]`), so the
 /// kernels skip it, bit-exactly (the sums are never `-0`, and adding `+0` changes no other
 /// value). Never where a lane's distance or normal is NaN, or a normal is longer than
-/// `√1.01` (where `pow` could overflow and `0 · ∞` would not be zero).
+/// `√1.01` (where `pow` could overflow and `0 · ∞` would not be zero: `At::tame`, which also
+/// turns the skip off where the skips are). [`add_light_deferred`] skips such lanes too, with
+/// the others it may skip; this test, before the light's visibility is read and its kernel
+/// chosen, keeps the blocked loop's many-light scenes cheap.
 #[inline(always)]
 pub(crate) fn beyond_reach<T: Lane>(light: &LightPlan, k: u32, at: &At<T>) -> bool {
     if !(has(k, key::POINT) && has(k, key::ATT_WINDOW)) {
         return false;
     }
     let d2 = (Vec3x::splat(light.at) - at.p).length_squared();
-    let out = T::and(d2.ge(T::splat(light.att[1])), T::splat(SKIP_N2).ge(at.n2));
+    let out = T::and(d2.ge(T::splat(light.att[1])), at.tame);
     !T::any(T::not(out))
 }
 
