@@ -76,6 +76,8 @@ mod kernel;
 #[cfg(feature = "rayon")]
 mod par;
 mod sink;
+#[cfg(test)]
+mod skips;
 mod surfaces;
 mod transform;
 

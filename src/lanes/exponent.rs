@@ -93,7 +93,7 @@ impl Exponent {
 /// `ci/nopanic.sh`.)
 fn two_to_minus(m: u32, k: u8) -> f32 {
     let k = u32::from(k);
-    if k != 0 && m % k == 0 && m / k <= 126 {
+    if k != 0 && m.is_multiple_of(k) && m / k <= 126 {
         f32::from_bits((127 - m / k) << 23)
     } else {
         libm::powf(2.0, -(m as f32) / k as f32)

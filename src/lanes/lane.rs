@@ -131,6 +131,19 @@ pub(crate) mod sealed {
         /// `crate::pow`): `2^k`, where `k = -127` gives `0` and `k = 128` gives `+∞`.
         fn exp2_from_shifted(self) -> Self;
 
+        /// `self · 2^k` for `shifted = k + 1.5·2^23` as in [`Self::exp2_from_shifted`] (`k`
+        /// the same integer, as `f32`) and `self` the polynomial's `2^f` in `[√½, √2]`: the
+        /// product with `exp2_from_shifted`, exact (a power of two) but at `k = 128`, `+∞`.
+        /// [`crate::lanes`]'s AVX-512 lanes may compute it with `vscalefps` instead.
+        #[inline(always)]
+        fn mul_exp2(self, shifted: Self, k: Self) -> Self
+        where
+            Self: super::Lane,
+        {
+            let _ = k;
+            self * shifted.exp2_from_shifted()
+        }
+
         /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
         /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `crate::pow::pow_lanes` (the polynomial
         /// on every lane) for the SIMD types, `libm::powf` for `f32` (the scalar reference's

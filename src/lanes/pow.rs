@@ -220,7 +220,7 @@ fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
     let shifted = y + T::splat(SHIFT);
     let k = shifted - T::splat(SHIFT);
     let f = y - k;
-    let r = horner(f, &EXP2_Q) * shifted.exp2_from_shifted();
+    let r = horner(f, &EXP2_Q).mul_exp2(shifted, k);
     // Below 2⁻⁶⁴: 0, as the squaring path (the product above is then still normal).
     T::select(T::splat(-64.0).gt(y), T::splat(0.0), r)
 }

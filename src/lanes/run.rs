@@ -74,12 +74,17 @@ fn on<L: Lane, B: Body>(body: B) {
 }
 
 impl Exec for Level {
-    /// The AVX-512 or AVX2 + FMA compilation of `body` where the level is above what the build's
-    /// own target features give (x86_64), else the build's [`Fast`] lanes.
+    /// The AVX-512 or AVX2 + FMA compilation of `body` at those levels (x86_64), else the
+    /// build's [`Fast`] lanes. Also where the build's own target features already include the
+    /// level (`-C target-cpu=native`): then a native build runs exactly the kernels the default
+    /// build dispatches to, on the intrinsics lanes, never slower for being built for the CPU
+    /// (`wide` spells some operations less well than the intrinsics lanes: the encoders'
+    /// narrowing ran 3x slower on its AVX-512 lanes). `tests` below check the lane type per
+    /// level, and `.ci/run` runs them in a native build.
     #[inline(always)]
     fn run<B: Body>(self, body: B) {
         #[cfg(target_arch = "x86_64")]
-        if self.isa() > Level::compiled().isa() {
+        {
             match self.isa() {
                 // SAFETY: a `Level` of this instruction set exists, so the CPU has every feature
                 // `avx512_body` is compiled with (`Level`'s contract, kept by `Level::detect`
@@ -108,4 +113,44 @@ fn avx512_body<B: Body>(body: B) {
 #[target_feature(enable = "avx2,fma")]
 fn avx2_body<B: Body>(body: B) {
     body.run::<super::x86::Y16>();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Body, Exec, Lane};
+    use crate::dispatch::{Isa, Level};
+
+    /// Records the name of the lane type it runs on.
+    struct Name<'a>(&'a mut &'static str);
+
+    impl Body for Name<'_> {
+        fn run<L: Lane>(self) {
+            *self.0 = core::any::type_name::<L>();
+        }
+    }
+
+    fn lanes_at(level: Level) -> &'static str {
+        let mut name = "";
+        level.run(Name(&mut name));
+        name
+    }
+
+    /// Every level runs its own lane type in every build (the default one, and a native one,
+    /// whose own lanes are `wide`'s at the CPU's instruction set: `.ci/run` runs this test
+    /// there too), so a native build runs the kernels the default build dispatches to.
+    #[test]
+    fn each_level_runs_its_lanes_in_any_build() {
+        let best = Level::detect_or_baseline();
+        let want = |isa| match isa {
+            Isa::Avx512 => "phong::lanes::x86::Z16",
+            Isa::Avx2Fma => "phong::lanes::x86::Y16",
+            Isa::Baseline => core::any::type_name::<crate::lanes::Fast>(),
+        };
+        for isa in [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512] {
+            let level = best.at_most(isa);
+            assert_eq!(lanes_at(level), want(level.isa()), "{:?}", level.isa());
+        }
+        // The compiled level (what a `no_std` build without detection runs) too.
+        assert_eq!(lanes_at(Level::compiled()), want(Level::compiled().isa()));
+    }
 }

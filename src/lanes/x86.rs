@@ -122,6 +122,56 @@ fn z_i2f(a: __m512i) -> Z16 {
     Z16(unsafe { _mm512_cvtepi32_ps(a) })
 }
 
+/// Whether [`Z16`] splits exponents (`pow`'s `log2`) with `vgetexpps`/`vgetmantps` and scales by
+/// `2^k` with `vscalefps` (`--cfg phong_avx512_exp`), instead of the integer arithmetic on the
+/// bits that every other lane type does. The same bits either way for normal inputs (`tests`
+/// below, over whole binades and every exponent), so a benchmark can compare the two builds.
+const AVX512_EXP: bool = cfg!(phong_avx512_exp);
+
+/// `split_exponent_normal` on the bits: `e = (bits - bits(√½)) >> 23`, `m = bits - (e << 23)`,
+/// so `m` in `[√½, √2)`.
+#[inline(always)]
+fn z_split_int(x: Z16) -> (Z16, Z16) {
+    let bits = x.bits();
+    let e = z_sar23(z_sub_i(bits, SQRT_HALF_BITS.cast_signed()));
+    // SAFETY: AVX-512 F (module docs).
+    let m = Z16::from_bits(unsafe { _mm512_sub_epi32(bits, z_shl23(e)) });
+    (m - Z16::splat(1.0), z_i2f(e))
+}
+
+/// `split_exponent_normal` by `vgetmantps` (`1.M` in `[1, 2)`) and `vgetexpps` (`E`, exactly),
+/// halved and raised by one where `1.M >= √2` (the bits of `√½`'s mantissa as `z_split_int`
+/// compares them): the same `m`, `e` for every normal `x`, so the same `t = m - 1` (`m - 1`
+/// and `m/2 - 1` are exact: `m/2` is, and so is its difference with 1, Sterbenz). A zero or
+/// subnormal `x` gives its own exponent (`-∞` for 0), which the callers flush as they do
+/// `z_split_int`'s `-127`.
+#[inline(always)]
+fn z_split_getexp(x: Z16) -> (Z16, Z16) {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe {
+        let m = _mm512_getmant_ps::<_MM_MANT_NORM_1_2, _MM_MANT_SIGN_SRC>(x.0);
+        let e = _mm512_getexp_ps(x.0);
+        let top = _mm512_set1_ps(f32::from_bits(SQRT_HALF_BITS + (1 << 23)));
+        let high = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(m, top);
+        let m = _mm512_mask_mul_ps(m, high, m, _mm512_set1_ps(0.5));
+        let e = _mm512_mask_add_ps(e, high, e, _mm512_set1_ps(1.0));
+        (Z16(_mm512_sub_ps(m, _mm512_set1_ps(1.0))), Z16(e))
+    }
+}
+
+/// `q · 2^k` by `vscalefps` (exact wherever the product is normal, as the multiplication by
+/// the power of two is), for `k` an integer in `[-65, 128]`: at `k = 128` the bits give `+∞`,
+/// so the scale is `max(k, 2k - 127)` (`129` there, `k` elsewhere), and `q · 2^129` overflows
+/// to `+∞` as `q · ∞` does.
+#[inline(always)]
+fn z_scalef(q: Z16, k: Z16) -> Z16 {
+    // SAFETY: AVX-512 F (module docs).
+    unsafe {
+        let k2 = _mm512_fmsub_ps(k.0, _mm512_set1_ps(2.0), _mm512_set1_ps(127.0));
+        Z16(_mm512_scalef_ps(q.0, _mm512_max_ps(k.0, k2)))
+    }
+}
+
 /// `+ - * /` and unary `-` for the lane type `$t`: each operator's intrinsic applied to the
 /// operands by the macro `$lift!(a, b, intrinsic)` (negation: `xor` with `-0.0`, which flips the
 /// sign bit alone).
@@ -188,16 +238,24 @@ impl Sealed for Z16 {
     }
     #[inline(always)]
     fn split_exponent_normal(self) -> (Self, Self) {
-        let bits = self.bits();
-        let e = z_sar23(z_sub_i(bits, SQRT_HALF_BITS.cast_signed()));
-        // SAFETY: AVX-512 F (module docs).
-        let m = Z16::from_bits(unsafe { _mm512_sub_epi32(bits, z_shl23(e)) });
-        (m - Z16::splat(1.0), z_i2f(e))
+        if AVX512_EXP {
+            z_split_getexp(self)
+        } else {
+            z_split_int(self)
+        }
     }
     #[inline(always)]
     fn exp2_from_shifted(self) -> Self {
         let k = z_sub_i(self.bits(), SHIFT_BITS.cast_signed());
         Z16::from_bits(z_shl23(z_add_i(k, 127)))
+    }
+    #[inline(always)]
+    fn mul_exp2(self, shifted: Self, k: Self) -> Self {
+        if AVX512_EXP {
+            z_scalef(self, k)
+        } else {
+            self * shifted.exp2_from_shifted()
+        }
     }
 }
 
@@ -495,5 +553,105 @@ impl Lane for Y16 {
     fn any(m: M16) -> bool {
         // SAFETY: AVX (module docs).
         unsafe { _mm256_movemask_ps(_mm256_or_ps(m.0[0], m.0[1])) != 0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every lane of `a` and `b` bit for bit (NaN included).
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    fn same(a: Z16, b: Z16) -> bool {
+        a.to_array()
+            .iter()
+            .zip(b.to_array())
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    /// The split of `xs` (16 values) both ways, bit for bit.
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    fn split_agrees(xs: &[f32; 16]) -> bool {
+        let x = Z16::from_array(xs);
+        let (t0, e0) = z_split_int(x);
+        let (t1, e1) = z_split_getexp(x);
+        same(t0, t1) && same(e0, e1)
+    }
+
+    /// Every normal `f32` of `[½, 2)` (two whole binades, both sides of the `√½` and `√2`
+    /// boundary), then every exponent with 2,048 mantissas each, spread over the binade.
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    fn check_split() -> Result<(), u32> {
+        let check = |first: u32, count: u32, step: u32| {
+            let mut xs = [0.0; 16];
+            let mut i = 0;
+            while i < count {
+                for (j, x) in xs.iter_mut().enumerate() {
+                    *x = f32::from_bits(first + (i + j as u32).min(count - 1) * step);
+                }
+                if !split_agrees(&xs) {
+                    return Err(first + i * step);
+                }
+                i += 16;
+            }
+            Ok(())
+        };
+        check(0x3f00_0000, 2 << 23, 1)?;
+        for biased in 1..255 {
+            check(biased << 23, 2048, 4096)?;
+            check((biased << 23) | 0x0034_f000, 4096, 1)?;
+        }
+        Ok(())
+    }
+
+    /// `q · 2^k` both ways, for every `k` of `[-65, 128]` with 8,192 `q` spread over the
+    /// polynomial's `[√½, √2]`, and every `q` there (about 4.9 million) with `k` in
+    /// `{-65, -1, 0, 1, 127, 128}`.
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")]
+    fn check_scale() -> Result<(), (u32, i32)> {
+        let lo = 0x3f35_04f3_u32;
+        let hi = 0x3fb5_04f4_u32;
+        let run = |k: i32, step: u32| {
+            let kf = Z16::splat(k as f32);
+            let shifted = Z16::splat(k as f32 + 12_582_912.0);
+            let mut q = lo;
+            while q < hi {
+                let qs: [f32; 16] =
+                    core::array::from_fn(|j| f32::from_bits((q + j as u32 * step).min(hi)));
+                let qv = Z16::from_array(&qs);
+                if !same(qv * shifted.exp2_from_shifted(), z_scalef(qv, kf)) {
+                    return Err((q, k));
+                }
+                q += 16 * step;
+            }
+            Ok(())
+        };
+        for k in -65..=128 {
+            run(k, (hi - lo) / 8192)?;
+        }
+        for k in [-65, -1, 0, 1, 127, 128] {
+            run(k, 1)?;
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn getexp_getmant_scalef_give_the_integer_bits() {
+        if !std::is_x86_feature_detected!("avx512f")
+            || !std::is_x86_feature_detected!("avx512dq")
+            || !std::is_x86_feature_detected!("avx512vl")
+            || !std::is_x86_feature_detected!("avx512bw")
+            || !std::is_x86_feature_detected!("fma")
+        {
+            std::eprintln!(
+                "no AVX-512 on this CPU: the AVX-512 exponent instructions are not checked"
+            );
+            return;
+        }
+        // SAFETY: the CPU has every feature these functions are compiled with (checked above).
+        unsafe {
+            assert_eq!(check_split(), Ok(()));
+            assert_eq!(check_scale(), Ok(()));
+        }
     }
 }

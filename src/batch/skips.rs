@@ -1,0 +1,275 @@
+//! The kernels' skips (`model::terms::add_light_deferred`, `beyond_reach`) against the same
+//! kernels with them off (`model::prepare::no_skips`), bit for bit, on every lane type and
+//! level, over random coherent scenes where they fire: points on a plane with one normal (some
+//! lanes NaN or too long), lights behind it, spots aimed away, windowed lights out of reach,
+//! grazing highlights below the `pow` flush, with and without per-light ambient terms,
+//! visibility, two-sided lighting and per-point specular data. And that each kind of skip did
+//! fire (the counters of `model::prepare::fired`), so the comparison is not vacuous.
+
+extern crate std;
+
+use std::vec::Vec;
+
+use glam::Vec3;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestRunner};
+
+use crate::batch::{self, Surfaces};
+use crate::dispatch::{Isa, Level};
+use crate::lanes::Lane;
+use crate::model::prepare::{Skip, no_skips, tests::FIRED};
+use crate::{Attenuation, Light, Material, Scene, Specular, Spot, Viewer};
+
+/// A deterministic generator (xorshift64*), seeded by proptest.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f32 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        ((self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32) / (1u64 << 24) as f32
+    }
+    fn range(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * self.next()
+    }
+    fn chance(&mut self, p: f32) -> bool {
+        self.next() < p
+    }
+    fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = Vec3::new(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            if (0.01..=1.0).contains(&v.length_squared()) {
+                return v.normalize();
+            }
+        }
+    }
+}
+
+/// One random coherent scene, shaded through every path with and without the skips.
+struct Case {
+    lights: Vec<Light>,
+    material: Material,
+    back: Option<Material>,
+    viewer: Viewer,
+    specular: Specular,
+    two_sided: bool,
+    p: [Vec<f32>; 3],
+    n: [Vec<f32>; 3],
+    vis: Option<Vec<Vec<f32>>>,
+    amount: Option<Vec<f32>>,
+    power: Option<Vec<f32>>,
+}
+
+impl Case {
+    fn new(seed: u64) -> Case {
+        let mut r = Rng(seed | 1);
+        let m = r.unit();
+        let a = m.any_orthonormal_vector();
+        let b = m.cross(a);
+        let o = Vec3::new(r.range(-2.0, 2.0), r.range(-2.0, 2.0), r.range(-2.0, 2.0));
+        let count = 16 * (1 + (r.next() * 4.0) as usize) + (r.next() * 16.0) as usize;
+        let (mut p, mut n) = ([(); 3].map(|_| Vec::new()), [(); 3].map(|_| Vec::new()));
+        let spread = r.range(0.05, 2.0);
+        for i in 0..count {
+            let at = o + a * spread * r.range(-1.0, 1.0) + b * spread * r.range(-1.0, 1.0);
+            // Mostly the plane's normal; now and then a NaN one, a long one, or a flipped one.
+            let normal = match (r.chance(0.03), r.chance(0.03), i % 37 == 5) {
+                (true, _, _) => Vec3::new(f32::NAN, m.y, m.z),
+                (_, true, _) => m * 1.2,
+                (_, _, true) => -m,
+                _ => m,
+            };
+            for c in 0..3 {
+                p[c].push(at[c]);
+                n[c].push(normal[c]);
+            }
+        }
+        let mut lights = Vec::new();
+        for _ in 0..(1 + (r.next() * 6.0) as usize) {
+            // Behind the plane (facing away) most of the time.
+            let side = if r.chance(0.7) { -1.0 } else { 1.0 };
+            // Now and then just off the plane, where the decisions are close.
+            let off = if r.chance(0.3) {
+                r.range(0.0, 0.05)
+            } else {
+                r.range(0.1, 3.0)
+            };
+            let at = o + m * side * off + a * r.range(-2.0, 2.0);
+            let color = Vec3::new(r.next(), r.next(), r.next());
+            let mut light = match (r.next() * 5.0) as u32 {
+                0 => Light::directional(-m * side + a * r.range(-0.3, 0.3), color),
+                1 => Light::point(at, color, Attenuation::NONE),
+                2 => Light::point(at, color, Attenuation::windowed(r.range(0.2, 3.0)).unwrap()),
+                3 => Light::point(at, color, Attenuation::unclamped(0.0, 0.0, 1.0).unwrap()),
+                _ => Light::point(at, color, Attenuation::new(1.0, 0.09, 0.032).unwrap()),
+            };
+            if r.chance(0.3) {
+                light = light.with_ambient(Vec3::splat(r.range(0.0, 0.3)));
+            }
+            if matches!(light.source, crate::Source::Point(_)) && r.chance(0.4) {
+                // Aimed away from the plane or at it.
+                let dir = if r.chance(0.6) { m * side } else { -m * side } + a * r.range(-0.5, 0.5);
+                let spot = Spot::from_degrees(dir, r.range(10.0, 80.0), r.range(0.0, 8.0)).unwrap();
+                light = light.with_spot(spot);
+                if r.chance(0.5) {
+                    light = light.with_smooth_edge(spot.cos_cutoff + 0.5 * (1.0 - spot.cos_cutoff));
+                }
+            }
+            lights.push(light);
+        }
+        // Integer exponents mostly (the squaring path, whose flush the skip follows).
+        let shininess = match (r.next() * 6.0) as u32 {
+            0 => 32.5,
+            1 => 1.0,
+            2 => 0.0,
+            3 => 128.0,
+            _ => (1 + (r.next() * 64.0) as u32) as f32,
+        };
+        let material = Material {
+            emissive: Vec3::splat(0.01),
+            ..Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, shininess)
+        };
+        let back = r.chance(0.3).then(|| Material {
+            shininess: (r.next() * 20.0).floor(),
+            ..material
+        });
+        let viewer = if r.chance(0.5) {
+            Viewer::Local(o + m * r.range(-3.0, 3.0) + b * r.range(-3.0, 3.0))
+        } else {
+            Viewer::Infinite(r.unit())
+        };
+        let specular = [
+            Specular::BlinnPhong,
+            Specular::Phong,
+            Specular::NormalizedBlinnPhong,
+        ][(r.next() * 3.0) as usize % 3];
+        let two_sided = r.chance(0.4);
+        let vis = r.chance(0.3).then(|| {
+            (0..lights.len())
+                .map(|_| {
+                    (0..count)
+                        .map(|i| if i == 7 { f32::NAN } else { r.next() })
+                        .collect()
+                })
+                .collect()
+        });
+        let specular_data = r.chance(0.2);
+        let amount = specular_data.then(|| (0..count).map(|_| r.next()).collect());
+        let power = (specular_data && r.chance(0.5))
+            .then(|| (0..count).map(|_| r.range(0.0, 64.0)).collect());
+        Case {
+            lights,
+            material,
+            back,
+            viewer,
+            specular,
+            two_sided,
+            p,
+            n,
+            vis,
+            amount,
+            power,
+        }
+    }
+
+    fn scene(&self) -> Scene<'_> {
+        let mut scene = Scene::new(&self.lights, self.viewer);
+        scene.ambient = Vec3::splat(0.2);
+        scene.specular = self.specular;
+        scene.two_sided = self.two_sided;
+        scene.back = self.back;
+        scene
+    }
+
+    /// `shade` on the lanes `L` (`None`: at `level`), as bits.
+    fn shade<L: Lane>(&self, level: Option<Level>, vis: &[&[f32]]) -> Vec<u32> {
+        let [p0, p1, p2] = &self.p;
+        let [n0, n1, n2] = &self.n;
+        let mut s = Surfaces::new([p0, p1, p2], [n0, n1, n2]);
+        if self.vis.is_some() {
+            s.visibility = Some(vis);
+        }
+        s.specular_amount = self.amount.as_deref();
+        s.specular_power = self.power.as_deref();
+        let count = p0.len();
+        let (mut r, mut g, mut b) = (
+            std::vec![0.0; count],
+            std::vec![0.0; count],
+            std::vec![0.0; count],
+        );
+        let scene = self.scene();
+        let res = match level {
+            Some(level) => {
+                batch::shade_with(level, &scene, &self.material, &s, [&mut r, &mut g, &mut b])
+            }
+            None => batch::shade_lanes::<L>(&scene, &self.material, &s, [&mut r, &mut g, &mut b]),
+        };
+        assert_eq!(res, Ok(()));
+        r.iter().chain(&g).chain(&b).map(|x| x.to_bits()).collect()
+    }
+
+    /// `shade_point` at every point, as bits (no visibility or per-point data: its inputs).
+    fn points(&self) -> Vec<u32> {
+        let scene = self.scene();
+        (0..self.p[0].len())
+            .flat_map(|i| {
+                let at = |c: &[Vec<f32>; 3]| Vec3::new(c[0][i], c[1][i], c[2][i]);
+                let c =
+                    crate::shade_point(&scene, &self.material, at(&self.p), at(&self.n), Vec3::ONE);
+                [c.x.to_bits(), c.y.to_bits(), c.z.to_bits()]
+            })
+            .collect()
+    }
+
+    /// Every path with the skips equals itself without them.
+    fn check(&self) -> Result<(), TestCaseError> {
+        let vis: Vec<&[f32]> = self.vis.iter().flatten().map(Vec::as_slice).collect();
+        macro_rules! same {
+            ($what:expr, $e:expr) => {
+                let with = $e;
+                let without = no_skips(|| $e);
+                prop_assert!(with == without, "{} differs with the skips", $what);
+            };
+        }
+        same!("f32", self.shade::<f32>(None, &vis));
+        same!("f32x4", self.shade::<wide::f32x4>(None, &vis));
+        same!("f32x8", self.shade::<wide::f32x8>(None, &vis));
+        same!("f32x16", self.shade::<wide::f32x16>(None, &vis));
+        let best = Level::detect_or_baseline();
+        for isa in [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512] {
+            let level = best.at_most(isa);
+            same!(
+                std::format!("{:?}", level.isa()),
+                self.shade::<f32>(Some(level), &vis)
+            );
+        }
+        if self.vis.is_none() && self.amount.is_none() {
+            same!("shade_point", self.points());
+        }
+        Ok(())
+    }
+}
+
+/// The skips give the bits of not skipping, and every kind of them fires.
+#[test]
+fn skips_are_bit_exact() {
+    FIRED.with(|c| c.set([0; 4]));
+    let mut runner = TestRunner::new(Config {
+        cases: 96,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    runner
+        .run(&any::<u64>(), |seed| Case::new(seed).check())
+        .unwrap();
+    let fired = FIRED.with(core::cell::Cell::get);
+    std::eprintln!("skips fired (light, lit, flush): {fired:?}");
+    for kind in [Skip::Light, Skip::Lit, Skip::Flush] {
+        assert!(fired[kind as usize] > 0, "{kind:?} never fired: {fired:?}");
+    }
+}
