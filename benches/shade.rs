@@ -301,6 +301,51 @@ fn workload(c: &mut Criterion) {
     group(c, "shade/1M/n=32", 1_048_576, 32.0, false);
 }
 
+/// The workload's scene and lights on coherent points (issue 22's skips): 16,384 points on
+/// two planes, a 128 × 64 grid each, one facing `+z` at `z = 0` (the light at `(1, 0, -2.5)`
+/// behind it for every lane) and one facing `-x` at `x = -2.5` (three of the four lights behind
+/// it), the workload's albedo. `coherent/16k/n=*` against `sweep/16k/n=*` (random points) shows
+/// what skipping saves where neighbouring points agree, as in a deferred frame.
+fn coherent(c: &mut Criterion) {
+    let count = 16_384;
+    let mut pts = Points::new(count);
+    for i in 0..count {
+        let (u, v) = (
+            (i % 128) as f32 / 64.0 - 1.0,
+            ((i / 128) % 64) as f32 / 32.0 - 1.0,
+        );
+        let (p, n) = if i < count / 2 {
+            ([u, v, 0.0], [0.0, 0.0, 1.0])
+        } else {
+            ([-2.5, u, v], [-1.0, 0.0, 0.0])
+        };
+        for k in 0..3 {
+            pts.p[k][i] = p[k];
+            pts.n[k][i] = n[k];
+        }
+    }
+    let lights = lights();
+    let mut scene = Scene::new(&lights, Viewer::Local(EYE));
+    scene.ambient = Vec3::splat(AMBIENT);
+    let s = pts.surfaces();
+    let mut out = soa::zeros(count);
+    for n in [32.0, 32.5] {
+        let m = material(n);
+        let mut g = c.benchmark_group(format!("coherent/16k/n={n}"));
+        g.throughput(Throughput::Elements((count * lights.len()) as u64));
+        bench_shade(&mut g, "batch::shade", None, (&scene, &m, &s), &mut out);
+        let baseline = Some(Level::BASELINE);
+        bench_shade(
+            &mut g,
+            "batch::shade_with(BASELINE)",
+            baseline,
+            (&scene, &m, &s),
+            &mut out,
+        );
+        g.finish();
+    }
+}
+
 /// A change to the reference scene.
 type SceneEdit = Box<dyn Fn(Scene) -> Scene>;
 
@@ -473,5 +518,5 @@ fn micro(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, sweep, workload, options, micro);
+criterion_group!(benches, sweep, coherent, workload, options, micro);
 criterion_main!(benches);

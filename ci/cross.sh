@@ -138,6 +138,23 @@ if want m4f; then
             -semihosting-config enable=on,target=native -icount shift=0 \
             -kernel "$elf" > "$out" 2>&1 </dev/null; then
             python3 ci/check_bits.py tests/data/determinism.txt "$out" || failed+=(m4f)
+            # The cost per light, as the footprint has its budget (ci/nopanic.sh): executed
+            # instructions per lane-light on the reference workload, every shininess printed.
+            # Targets of issue 22: batch::shade 300, shade_point 500 (BENCHMARKS.md).
+            if ! awk -v batch="${M4F_BUDGET_BATCH:-350}" -v point="${M4F_BUDGET_POINT:-500}" '
+                /^# \| (batch::shade|shade_point) \|/ {
+                    split($0, f, "|"); name = f[2]; gsub(/ /, "", name); v = f[5] + 0
+                    limit = (name == "shade_point") ? point : batch
+                    seen[name] = 1
+                    if (v > limit) { printf "!! %s: %d instructions per lane-light > %d (n = %s)\n", name, v, limit, f[3]; bad = 1 }
+                }
+                END {
+                    if (!seen["batch::shade"] || !seen["shade_point"]) { print "!! no instruction counts in the firmware output"; bad = 1 }
+                    if (!bad) printf "ok: per lane-light within budget (batch::shade %d, shade_point %d)\n", batch, point
+                    exit bad
+                }' "$out"; then
+                failed+=(m4f-budget)
+            fi
         else
             tail -n 20 "$out"
             echo "!! the firmware failed or timed out"

@@ -137,7 +137,10 @@
 //! The crate is `#![no_std]` and never allocates; nothing in it panics (checked at link time for
 //! `thumbv7em-none-eabihf` by `ci/nopanic`). Its only `unsafe` code is the x86_64 SIMD of the
 //! run-time dispatch (`core::arch` intrinsics, reached only after the CPU was found to have
-//! them: `src/lanes/x86.rs` and `src/lanes/run.rs` state the proof).
+//! them: `src/lanes/x86.rs` and `src/lanes/run.rs` state the proof) and, without `std` on
+//! 32-bit ARM with the hard-float ABI (a Cortex-M4F), the FPU's `vsqrt.f32` for `f32`'s square
+//! root, where `libm`'s is a software routine (`src/lanes/scalar.rs`: the same bits, IEEE's
+//! square root being correctly rounded).
 //!
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
