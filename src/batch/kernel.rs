@@ -329,11 +329,7 @@ impl<S: Sink> Body for Blocked<'_, '_, S> {
     }
 }
 
-/// The loop of [`Blocked`]. With one chunk of lights (up to [`CHUNK`]: every scene of a
-/// `COMPACT` build), the lights are prepared once and each group goes through them and is
-/// finished at once, its state in locals (on a Cortex-M4F, preparing the lights per block and
-/// copying the groups' state in and out of the block were 70 of 360 instructions per
-/// lane-light); past one chunk, a block's state waits between chunks.
+/// The loop of [`Blocked`].
 #[inline(always)]
 fn blocked_body<L: Lane, S: Sink>(
     scene: &Scene,
@@ -343,11 +339,11 @@ fn blocked_body<L: Lane, S: Sink>(
     sink: &mut S,
 ) {
     let mut plans = [LightPlan::OFF; CHUNK];
-    let lights = scene.lights;
-    let one = lights.len() <= CHUNK;
-    let chunks = if one { 1 } else { lights.len().div_ceil(CHUNK) };
-    let mut k = if one {
-        prepare(pre, lights, &mut plans)
+    // One chunk of lights (every scene of a `COMPACT` build up to `CHUNK` lights) is prepared
+    // once, not for each block (on a Cortex-M4F, 16 of 360 instructions per lane-light).
+    let one = scene.lights.len() <= CHUNK;
+    let prepared = if one {
+        prepare(pre, scene.lights, &mut plans)
     } else {
         0
     };
@@ -356,44 +352,30 @@ fn blocked_body<L: Lane, S: Sink>(
     while at < n {
         let groups = (n - at).div_ceil(L::LANES).min(BLOCK);
         let block = state.get_mut(..groups).unwrap_or(&mut []);
-        if !one {
-            for (g, st) in block.iter_mut().enumerate() {
-                *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
-            }
+        for (g, st) in block.iter_mut().enumerate() {
+            *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
         }
-        for c in 0..chunks {
-            if !one {
-                let chunk = lights.get(c * CHUNK..).unwrap_or(&[]);
-                k = prepare(pre, chunk, &mut plans);
-            }
-            for (g, st) in block.iter_mut().enumerate() {
+        for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
+            let k = if one {
+                prepared
+            } else {
+                prepare(pre, chunk, &mut plans)
+            };
+            for (g, (p, sums)) in block.iter_mut().enumerate() {
                 let o = at + g * L::LANES;
-                let (p, mut sums) = if one {
-                    (load::<L, false>(pre, s, o), Sums::zero())
-                } else {
-                    *st
-                };
                 for (i, light) in plans.iter().take(k).enumerate() {
                     let vis = visibility::<L, false>(s, c * CHUNK + i, o);
-                    if vis.is_none() && beyond_reach(light, light.key, &p) {
+                    if vis.is_none() && beyond_reach(light, light.key, p) {
                         continue;
                     }
-                    light_kernel(pre, light, &p, vis, &mut sums);
-                }
-                if one {
-                    let (primary, secondary) = finish(pre, &p, albedo::<L, false>(s, o), &sums);
-                    sink.put::<L, false>(o, primary, secondary);
-                } else {
-                    *st = (p, sums);
+                    light_kernel(pre, light, p, vis, sums);
                 }
             }
         }
-        if !one {
-            for (g, (p, sums)) in block.iter().enumerate() {
-                let o = at + g * L::LANES;
-                let (primary, secondary) = finish(pre, p, albedo::<L, false>(s, o), sums);
-                sink.put::<L, false>(o, primary, secondary);
-            }
+        for (g, (p, sums)) in block.iter().enumerate() {
+            let o = at + g * L::LANES;
+            let (primary, secondary) = finish(pre, p, albedo::<L, false>(s, o), sums);
+            sink.put::<L, false>(o, primary, secondary);
         }
         at += groups * L::LANES;
     }

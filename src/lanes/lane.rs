@@ -81,6 +81,10 @@ pub(crate) mod sealed {
             !Self::any(Self::not(m))
         }
 
+        /// Whether `pow_sq` flushes small bases to 0 (the SIMD lanes; not `f32`, whose
+        /// `libm::powf` flushes nothing), so that the kernels test for it at all.
+        const FLUSHES: bool = true;
+
         /// The squared base below which [`super::Lane::pow_sq`] with the exponent `n` is
         /// exactly `+0` (`0`: no such base). The SIMD lanes' squaring path flushes bases below
         /// `Exponent::floor_sq` to 0 before it squares (`crate::pow`), so for an integer

@@ -32,6 +32,7 @@ impl sealed::Sealed for f32 {
     fn or(a: bool, b: bool) -> bool {
         a | b
     }
+    const FLUSHES: bool = false;
     #[inline(always)]
     fn pow_sq_zero_below(_: &Exponent) -> f32 {
         // `libm::powf` flushes nothing.

@@ -28,6 +28,8 @@ pub(crate) struct MaterialPlan {
 }
 
 impl MaterialPlan {
+    // Inlined: a plan built apart was copied into `Prepared` with two `memcpy` calls (230 of
+    // 1,850 instructions per `shade_point` on a Cortex-M4F).
     #[inline(always)]
     fn new(m: &Material, model: Specular) -> Self {
         let norm = match model {

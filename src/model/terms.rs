@@ -299,7 +299,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     if !spec {
         return None;
     }
-    if at.flush > 0.0 {
+    if T::FLUSHES && at.flush > 0.0 {
         let below = T::splat(at.flush).gt(y);
         if T::all(match vis_ok {
             Some(ok) => T::and(below, ok),
