@@ -82,9 +82,9 @@ for prog in size-point size-api; do
         fi
         row="$row | $t"
         if [ "$o" = z ]; then
-            # 8.25 KiB and 33 KiB since issue 20 (from 8 and 32): the color material modes and
-            # GL's clamp of the lit color are part of every `shade_point` (+290 B at opt-level
-            # "z": 8,026 -> 8,314 B), the per-point occlusion of every batch kernel.
+            # shade_point alone 8.25 KiB (from 8 KiB) since issue 20: the color material modes
+            # and GL's clamp of the lit color are part of every `shade_point` (8,026 -> 8,314 B
+            # at opt-level "z"); the whole API's budget is set below, after issue 22's skips.
             case $prog in size-point) limit=8448 ;; *) limit=33792 ;; esac
             case $t in
                 ''|*[!0-9]*) ;;

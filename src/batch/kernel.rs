@@ -370,6 +370,14 @@ fn blocked_body<L: Lane, S: Sink>(
     sink: &mut S,
 ) {
     let mut plans = [LightPlan::OFF; CHUNK];
+    // One chunk of lights (every scene of a `COMPACT` build up to `CHUNK` lights) is prepared
+    // once, not for each block (on a Cortex-M4F, 16 of 360 instructions per lane-light).
+    let one = scene.lights.len() <= CHUNK;
+    let prepared = if one {
+        prepare(pre, scene.lights, &mut plans)
+    } else {
+        0
+    };
     let mut state = [(load::<L, false>(pre, s, n), Sums::<L>::zero()); BLOCK];
     let mut at = 0;
     while at < n {
@@ -379,7 +387,11 @@ fn blocked_body<L: Lane, S: Sink>(
             *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
         }
         for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
-            let k = prepare(pre, chunk, &mut plans);
+            let k = if one {
+                prepared
+            } else {
+                prepare(pre, chunk, &mut plans)
+            };
             for (g, (p, sums)) in block.iter_mut().enumerate() {
                 let o = at + g * L::LANES;
                 for (i, light) in plans.iter().take(k).enumerate() {

@@ -64,6 +64,41 @@ pub(crate) mod sealed {
             self.store(dst.get_mut(at..).unwrap_or(&mut []));
         }
 
+        /// Lane-wise `a || b`.
+        fn or(
+            a: <Self as super::Lane>::Mask,
+            b: <Self as super::Lane>::Mask,
+        ) -> <Self as super::Lane>::Mask
+        where
+            Self: super::Lane;
+
+        /// Whether every lane of `m` is set.
+        #[inline(always)]
+        fn all(m: <Self as super::Lane>::Mask) -> bool
+        where
+            Self: super::Lane,
+        {
+            !Self::any(Self::not(m))
+        }
+
+        /// Whether `pow_sq` flushes small bases to 0 (the SIMD lanes; not `f32`, whose
+        /// `libm::powf` flushes nothing), so that the kernels test for it at all.
+        const FLUSHES: bool = true;
+
+        /// The squared base below which [`super::Lane::pow_sq`] with the exponent `n` is
+        /// exactly `+0` (`0`: no such base). The SIMD lanes' squaring path flushes bases below
+        /// `Exponent::floor_sq` to 0 before it squares (`crate::pow`), so for an integer
+        /// `n >= 1` any `y` below that floor gives `+0` (also for an odd `n`: `0^k · √0`); the
+        /// polynomial's own flush is decided by its value, not by a threshold of `y`, and `f32`
+        /// (`libm::powf`) flushes nothing: `0` for both.
+        #[inline(always)]
+        fn pow_sq_zero_below(n: &super::Exponent) -> f32 {
+            match n.integer() {
+                Some(k) if k > 0 => n.floor_sq(),
+                _ => 0.0,
+            }
+        }
+
         /// The lanes of the mask `m` as bits: bit `i` set where lane `i` is.
         fn mask_bits(m: <Self as super::Lane>::Mask) -> u32
         where
@@ -100,6 +135,20 @@ pub(crate) mod sealed {
         /// `crate::pow`): `2^(k-1)`, a normal number for every such `k` (`2^127` at `k = 128`,
         /// so `crate::pow` reaches `2^y` for `y` just below 128 without `+∞`).
         fn half_exp2_from_shifted(self) -> Self;
+
+        /// `self · 2^(k-1)` for `shifted = k + 1.5·2^23` as in
+        /// [`Self::half_exp2_from_shifted`] (`k` the same integer, as `f32`) and `self` twice
+        /// the polynomial's `2^f` (in `[√2, 2√2]`): the product with `half_exp2_from_shifted`,
+        /// exact (a power of two, normal for every `k` in `[-126, 128]`).
+        /// [`crate::lanes`]'s AVX-512 lanes may compute it with `vscalefps` instead.
+        #[inline(always)]
+        fn mul_half_exp2(self, shifted: Self, k: Self) -> Self
+        where
+            Self: super::Lane,
+        {
+            let _ = k;
+            self * shifted.half_exp2_from_shifted()
+        }
 
         /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
         /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `crate::pow::pow_lanes` (the polynomial
