@@ -41,8 +41,9 @@
 //! - Normals are used as given (pass unit normals; OpenGL does not normalize them either).
 //!   [`NormalMatrix`] transforms and renormalizes them.
 //! - Degenerate geometry has defined answers: `L + V = 0` gives `H = 0` (no highlight); a light
-//!   at the surface point has no direction (`L = 0`, so only its ambient term, at `f_att(0)`);
-//!   an eye at the point gives `V = 0`; a singular matrix is an [`Error`], never a NaN normal.
+//!   at the surface point has no direction (`L = 0`, so only its ambient term, at `f_att(0)`
+//!   on the point itself, and within `2⁻⁶⁰` of it at `f_att` of some distance between 0 and
+//!   the true one: the `f32` squared distance has underflowed); an eye at the point gives `V = 0`; a singular matrix is an [`Error`], never a NaN normal.
 //!   "At the point" means closer than `2⁻⁶⁰` (a squared distance under `2⁻¹²⁰`), where `f32`'s
 //!   `|d|²` would underflow and no direction could be computed from it.
 //!

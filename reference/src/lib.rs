@@ -488,15 +488,14 @@ fn one_side(
                 let dv = d(q) - p;
                 let dist = dv.length();
                 // A light closer than 2⁻⁶⁰ is at the point: L = 0 (the crate's rule).
-                let l = if dist * dist > NEAR2 {
-                    dv / dist
-                } else {
-                    DVec3::ZERO
-                };
+                let near = dist * dist <= NEAR2;
+                let l = if near { DVec3::ZERO } else { dv / dist };
                 // The factor falls with distance: its range over the distance moved by `s`
-                // (relative). Steep near a window's radius, where that matters.
+                // (relative). Steep near a window's radius, where that matters. At the point
+                // the crate's `f32` distance comes from a squared length that may have
+                // underflowed (to 0, or to a subnormal): any distance in `[0, dist]`.
                 let att = R::new(
-                    attenuation(light, dist * (1.0 - s)),
+                    attenuation(light, if near { 0.0 } else { dist * (1.0 - s) }),
                     attenuation(light, dist * (1.0 + s)),
                 );
                 (l, att)
