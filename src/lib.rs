@@ -170,7 +170,7 @@
 //! | zero normal | `batch::*`, [`shade_point`] | emission and ambient only (`N·L = 0`: no diffuse, gate closed) |
 //! | zero light or viewer direction, zero spot axis | `validate`, `batch::*`, [`Spot::from_degrees`] | [`Error::ZeroVector`] |
 //! | `l + v = 0` | [`half_vector`], the shading | `Vec3::ZERO`: no highlight |
-//! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att(0)` |
+//! | light at the surface point (closer than `2⁻⁶⁰`) | the shading | `L = 0`: no diffuse or specular; its ambient term at `f_att` of a distance in `[0, d]` (`f_att(0)` at the point itself: the `f32` squared distance underflows) |
 //! | eye at the surface point (closer than `2⁻⁶⁰`) | the shading | `V = 0` |
 //! | mismatched slice lengths | `batch::*` | [`Error::LengthMismatch`] naming the slice the others outvote; nothing written |
 //! | `linear` and `out` (or the three channels) of different lengths | [`encode::srgb8`] and the other encoders | [`Error::LengthMismatch`]; nothing written |
@@ -181,6 +181,11 @@
 //! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it (a non-finite visibility of a light that cannot reach the tile is not read) |
 //! | a `specular_amount` or `specular_power` slice of another length | `batch::*`, `tiles::*` | [`Error::LengthMismatch`] naming it; nothing written |
 //! | a specular amount negative or not finite, a specular power outside `[0, 4096]` or NaN | `batch::*`, `tiles::*`, [`batch::Surfaces::validate`] | [`Error::PointOutOfRange`] naming the slice and the point; nothing written |
+//! | an `occlusion` slice of another length | `batch::*`, `tiles::*` | [`Error::LengthMismatch`] naming `occlusion`; nothing written |
+//! | an occlusion factor outside `[0, 1]` or NaN | `batch::*`, `tiles::*`, [`batch::Surfaces::validate`] | [`Error::PointOutOfRange`] naming `occlusion` and the point; nothing written |
+//! | a `coverage` mask of another length than the points | [`tiles::shade_covered`], `tiles::par_shade_covered`, [`decode::coverage`] | [`Error::LengthMismatch`] naming `coverage`; nothing written |
+//! | a zero, NaN or infinite normal | [`encode::octahedral_rg`], [`encode::sphere_map_rg`] and the lane encoders | the code of `+z` (octahedral `(0, 0)`), never a panic |
+//! | a non-finite `glLight` parameter, `w = 0` with `xyz = 0`, a cutoff other than 180 outside `[0, 90]` | [`Light::from_gl`] | [`Error::NotFinite`], [`Error::ZeroVector`], [`Error::OutOfRange`] naming the `gl.` field |
 //! | decoder inputs and outputs of different lengths | `decode::*` | [`Error::LengthMismatch`]; nothing written |
 //! | NaN or out-of-range encoded values (normals, depth) | `decode::*` | that pixel's output only |
 //! | a visibility slice of another length | `batch::*` | [`Error::VisibilityLength`] naming the light; nothing written |
@@ -231,11 +236,21 @@
 //! | `glMaterial(GL_EMISSION)` | `(0, 0, 0)` | [`Material::emissive`] |
 //! | `glMaterial(GL_SHININESS)` | `0` | [`Material::shininess`] |
 //! | `glMaterial(GL_FRONT / GL_BACK, ...)` | | the `material` argument / [`Scene::back`] |
-//! | `glColorMaterial(GL_AMBIENT_AND_DIFFUSE)` | | material ambient = diffuse = `1`, vertex color as the per-point albedo |
+//! | `glColorMaterial(GL_EMISSION)` | | [`Scene::color_material`] = [`ColorMaterial::Emission`], material emission `1`, the vertex color as the per-point albedo |
+//! | `glColorMaterial(GL_AMBIENT)` | | [`ColorMaterial::Ambient`], material ambient `1` |
+//! | `glColorMaterial(GL_DIFFUSE)` | | [`ColorMaterial::Diffuse`], material diffuse `1` (a GLSL shader with its albedo on the diffuse term only) |
+//! | `glColorMaterial(GL_SPECULAR)` | | [`ColorMaterial::Specular`], material specular `1` |
+//! | `glColorMaterial(GL_AMBIENT_AND_DIFFUSE)` | GL's default mode | [`ColorMaterial::AmbientAndDiffuse`] (the default), material ambient = diffuse = `1` |
+//! | `glDisable(GL_COLOR_MATERIAL)` | off | any mode, albedo `(1, 1, 1)` (GL then uses the material's colors alone) |
+//! | `glLight*` of one light, all at once | | [`Light::from_gl`]`(&`[`GlLight`]` { .. })`: homogeneous position, colors, spot, attenuation; [`GlLight::DEFAULT`], [`GlLight::LIGHT0`] |
+//! | the fixed function's light model | | [`Scene::gl`]: global ambient `0.2`, infinite viewer, one-sided, clamped |
+//! | `GL_CLAMP_VERTEX_COLOR` (always on in GL 2.1) | on | [`Scene::clamp_color`] (`false` in [`Scene::new`], `true` in [`Scene::gl`]): primary and secondary clamped to `[0, 1]`, their sum clamped again |
 //! | `glEnable(GL_NORMALIZE)` | off | [`NormalMatrix::transform`] normalizes; without it, pass `M⁻ᵀ n` as you have it |
 //!
-//! [`Material::GL_DEFAULT`] is GL's default material. Not modelled: alpha (GL takes it from the
-//! diffuse material), and GL's clamping of the lit color to `[0, 1]` (clamp the output yourself).
+//! [`Material::GL_DEFAULT`] is GL's default material. GL *replaces* the color-material colors by
+//! the vertex color where the crate *multiplies* them by the per-point albedo: a material color
+//! of `1` there gives GL's result exactly. Not modelled: alpha (GL takes it from the diffuse
+//! material).
 #![no_std]
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(unsafe_code)]

@@ -93,8 +93,9 @@ impl Ndc {
 /// ```
 ///
 /// The matrix product is evaluated row by row, `m₀ x + m₁ y + m₂ z + m₃`, with unfused
-/// operations (the same bits for every lane type). `w = 0` (a point at infinity: the far plane
-/// of an infinite projection) gives infinities or NaN in that lane only.
+/// operations (the same bits for every lane type), and each coordinate is one correctly
+/// rounded division by `w`. `w = 0` (a point at infinity: the far plane of an infinite
+/// projection) gives infinities or NaN in that lane only.
 #[inline]
 #[must_use]
 pub fn view_position<L: Lane>(inv: &Mat4, ndc: Vec3x<L>) -> Vec3x<L> {
@@ -112,8 +113,10 @@ pub fn view_position<L: Lane>(inv: &Mat4, ndc: Vec3x<L>) -> Vec3x<L> {
         row(inv.row(2)),
         row(inv.row(3)),
     );
-    let r = L::splat(1.0) / w;
-    Vec3x::new(x * r, y * r, z * r)
+    // Three divisions, not a reciprocal and three products: one rounding each, and no
+    // overflow of `1/w` for `|w|` below `2⁻¹²⁸` (where `x/w` may be anything: found by the
+    // `decode` fuzz target, with an inverse projection of `f32::MIN_POSITIVE` entries).
+    Vec3x::new(x / w, y / w, z / w)
 }
 
 /// View-space positions of a depth image under OpenGL's or Direct3D's (Y-up) NDC:
