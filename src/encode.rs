@@ -254,9 +254,13 @@ pub fn xrgb8888_at(
     tone: ToneMap,
     out: &mut [u32],
 ) -> Result<(), Error> {
-    pixels_at(level, rgb, tone, out, |[r, g, b]| {
-        u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b)
-    })
+    pixels_at(level, rgb, tone, out, pack_xrgb)
+}
+
+/// The `0RGB` word of three codes, `r << 16 | g << 8 | b`.
+#[inline(always)]
+pub(crate) fn pack_xrgb([r, g, b]: [u8; 3]) -> u32 {
+    u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b)
 }
 
 /// The pixel encoders: the lengths checked, then [`Pixels`] at `level`.
@@ -268,6 +272,21 @@ fn pixels_at<T: Copy + Default>(
     pack: impl Fn([u8; 3]) -> T,
 ) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
+    pixels_checked(level, rgb, n, tone, out, pack);
+    Ok(())
+}
+
+/// [`Pixels`] at `level` for a caller that checked the lengths (`n` values in each channel and
+/// in `out`): the loop of [`rgba8_at`] and [`xrgb8888_at`], and what
+/// [`crate::tiles::shade_gbuffer`] encodes each tile with (the same code, so the same bits).
+pub(crate) fn pixels_checked<T: Copy + Default>(
+    level: Level,
+    rgb: [&[f32]; 3],
+    n: usize,
+    tone: ToneMap,
+    out: &mut [T],
+    pack: impl Fn([u8; 3]) -> T,
+) {
     level.run(Pixels {
         rgb,
         n,
@@ -275,7 +294,6 @@ fn pixels_at<T: Copy + Default>(
         out,
         pack,
     });
-    Ok(())
 }
 
 /// The loop of [`rgba8_at`] and [`xrgb8888_at`] (lengths checked): `n` pixels, each packed

@@ -200,39 +200,60 @@ pub fn view_positions_ndc(
     }
     check_out(&out, OUT, n)?;
     let [x, y, z] = out;
-    let zero_to_one = ndc.depth == DepthRange::ZeroToOne;
-    let mut at = 0;
     for j in 0..height {
-        let up = 1.0 - (2 * j + 1) as f32 / height as f32;
-        let ny = if ndc.y_down { -up } else { up };
-        let mut i = 0;
-        while i < width {
-            let lanes = <Fast as Lane>::LANES;
-            let mut col = [0.0f32; 16];
-            for (k, c) in col.iter_mut().enumerate().take(lanes) {
-                // (2i + 1) / width - 1, exactly as written for each pixel.
-                *c = (2 * (i + k) + 1) as f32 / width as f32 - 1.0;
-            }
-            let d = Fast::load_at(depth, at);
-            let nz = if zero_to_one {
-                d
-            } else {
-                d * Fast::splat(2.0) - Fast::splat(1.0)
-            };
-            let ndc = Vec3x::new(Fast::load(&col), Fast::splat(ny), nz);
-            let p = view_position(&inverse_projection, ndc);
-            let row = (width - i).min(lanes);
-            let end = at + row;
-            p.store([
-                x.get_mut(at..end).unwrap_or(&mut []),
-                y.get_mut(at..end).unwrap_or(&mut []),
-                z.get_mut(at..end).unwrap_or(&mut []),
-            ]);
-            i += row;
-            at = end;
-        }
+        let (from, to) = (j * width, (j + 1) * width);
+        let row = depth.get(from..to).unwrap_or(&[]);
+        let out = [
+            x.get_mut(from..to).unwrap_or(&mut []),
+            y.get_mut(from..to).unwrap_or(&mut []),
+            z.get_mut(from..to).unwrap_or(&mut []),
+        ];
+        view_row(&inverse_projection, ndc, [width, height], [0, j], row, out);
     }
     Ok(())
+}
+
+/// Pixels `(i0 + k, j)`, `k < depth.len()`, of a `size = [width, height]` depth image whose
+/// depths are `depth`, to view-space positions in `out` (each as long as `depth`): the row
+/// loop of [`view_positions_ndc`] (`at = [i0, j]`), and what [`crate::tiles::shade_gbuffer`]
+/// decodes a tile's row with (the same lanes, so the same bits).
+pub(crate) fn view_row(
+    inv: &Mat4,
+    ndc: Ndc,
+    size: [usize; 2],
+    at: [usize; 2],
+    depth: &[f32],
+    out: [&mut [f32]; 3],
+) {
+    let ([width, height], [i0, j]) = (size, at);
+    let [x, y, z] = out;
+    let zero_to_one = ndc.depth == DepthRange::ZeroToOne;
+    let up = 1.0 - (2 * j + 1) as f32 / height as f32;
+    let ny = if ndc.y_down { -up } else { up };
+    let lanes = <Fast as Lane>::LANES;
+    let mut i = 0;
+    while i < depth.len() {
+        let mut col = [0.0f32; 16];
+        for (k, c) in col.iter_mut().enumerate().take(lanes) {
+            // (2i + 1) / width - 1, exactly as written for each pixel.
+            *c = (2 * (i0 + i + k) + 1) as f32 / width as f32 - 1.0;
+        }
+        let d = Fast::load_at(depth, i);
+        let nz = if zero_to_one {
+            d
+        } else {
+            d * Fast::splat(2.0) - Fast::splat(1.0)
+        };
+        let ndc = Vec3x::new(Fast::load(&col), Fast::splat(ny), nz);
+        let p = view_position(inv, ndc);
+        let end = (i + lanes).min(depth.len());
+        p.store([
+            x.get_mut(i..end).unwrap_or(&mut []),
+            y.get_mut(i..end).unwrap_or(&mut []),
+            z.get_mut(i..end).unwrap_or(&mut []),
+        ]);
+        i = end;
+    }
 }
 
 /// Which pixels of a depth buffer have a surface: `out[i] = depth[i]` is nearer than the far

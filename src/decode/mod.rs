@@ -65,3 +65,6 @@ pub use normals::{
     Rg, octahedral, octahedral_normals, octahedral_rg, sphere_map, sphere_map_normals,
     sphere_map_rg,
 };
+
+pub(crate) use depth::view_row;
+pub(crate) use normals::{rg_span, sphere_map_signed};

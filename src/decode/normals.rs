@@ -91,7 +91,7 @@ fn sphere_map_f<L: Lane>(fx: L, fy: L) -> Vec3x<L> {
 
 /// [`sphere_map`] from the signed form `t = 2u - 1` (in `[-1, 1]`): `f = 2t`, exactly.
 #[inline(always)]
-fn sphere_map_signed<L: Lane>(tx: L, ty: L) -> Vec3x<L> {
+pub(crate) fn sphere_map_signed<L: Lane>(tx: L, ty: L) -> Vec3x<L> {
     sphere_map_f(tx + tx, ty + ty)
 }
 
@@ -213,28 +213,41 @@ fn rg_with(
     out: [&mut [f32]; 3],
     decode: fn(Fast, Fast) -> Vec3x<Fast>,
 ) -> Result<(), Error> {
-    let n = src.len();
-    check_out(&out, OUT, n)?;
+    check_out(&out, OUT, src.len())?;
+    rg_span(src, 0, out, decode);
+    Ok(())
+}
+
+/// Texels `at..at + out[0].len()` of `src` to normals through `decode`, into `out` (each as
+/// long as `out[0]`; texels past the end of `src` read as zeros): the loop of [`octahedral_rg`]
+/// and [`sphere_map_rg`], and what [`crate::tiles::shade_gbuffer`] decodes a tile's row with
+/// (the same lanes, so the same bits).
+pub(crate) fn rg_span(
+    src: Rg,
+    at: usize,
+    out: [&mut [f32]; 3],
+    decode: fn(Fast, Fast) -> Vec3x<Fast>,
+) {
+    let n = out[0].len();
     let [x, y, z] = out;
     let (mut tx, mut ty) = ([0.0f32; 16], [0.0f32; 16]);
-    let mut at = 0;
-    while at < n {
-        src.signed(at, &mut tx, &mut ty);
+    let mut done = 0;
+    while done < n {
+        src.signed(at.saturating_add(done), &mut tx, &mut ty);
         let mut i = 0;
         while i < 16 {
             let normal = decode(
                 Fast::load(tx.get(i..).unwrap_or(&[])),
                 Fast::load(ty.get(i..).unwrap_or(&[])),
             );
-            let o = at + i;
+            let o = done + i;
             normal.x.store_at(x, o);
             normal.y.store_at(y, o);
             normal.z.store_at(z, o);
             i += <Fast as Lane>::LANES;
         }
-        at = at.saturating_add(16);
+        done = done.saturating_add(16);
     }
-    Ok(())
 }
 
 /// Octahedral normals straight from G-buffer texels (any [`Rg`] format): each texel read as

@@ -116,10 +116,14 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 
+mod frame;
+mod gbuffer;
 #[cfg(feature = "rayon")]
 mod par;
 mod tile;
 
+pub use frame::{shade_gbuffer, shade_gbuffer_with};
+pub use gbuffer::{GBuffer, Normals, Pixels};
 #[cfg(feature = "rayon")]
 pub use par::{par_shade, par_shade_covered};
 
@@ -128,7 +132,7 @@ use crate::cull::LightCull;
 use crate::lanes::dispatch::Level;
 use crate::types::checks::{OUT, check_out, expect_len};
 use crate::types::{Error, Material, Scene};
-use tile::{Buffers, Image};
+use tile::{Buffers, Image, Out};
 
 /// The width of a tile, in points: tiles are `TILE_WIDTH × TILE_HEIGHT` = `32 × 4`. Of the
 /// shapes measured on `examples/deferred.rs`'s frame (1024 lights; `BENCHMARKS.md`), from
@@ -188,11 +192,10 @@ pub fn shade_with(
     width: usize,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let mut out = out;
     let height = check(scene, material, surfaces, width, &out)?;
     let cull = LightCull::new(scene.lights);
     let image = Image::new(level, scene, material, surfaces, width, &cull);
-    image.band(0, height, &mut out, &mut Buffers::new());
+    image.band(0, height, &mut Out::Linear(out), &mut Buffers::new());
     Ok(())
 }
 
@@ -211,14 +214,29 @@ pub fn shade_covered(
     coverage: &[bool],
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let mut out = out;
+    let level = Level::detect_or_baseline();
+    shade_covered_with(level, scene, material, surfaces, width, coverage, out)
+}
+
+/// [`shade_covered`] with its kernels at the instruction-set level `level`, as [`shade_with`].
+///
+/// # Errors
+/// As [`shade_covered`].
+pub fn shade_covered_with(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    coverage: &[bool],
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
     let height = check(scene, material, surfaces, width, &out)?;
     expect_len(surfaces.len(), "coverage", coverage.len())?;
     let cull = LightCull::new(scene.lights);
-    let level = Level::detect_or_baseline();
     let image = Image::new(level, scene, material, surfaces, width, &cull);
     let image = image.with_coverage(Some(coverage));
-    image.band(0, height, &mut out, &mut Buffers::new());
+    image.band(0, height, &mut Out::Linear(out), &mut Buffers::new());
     Ok(())
 }
 

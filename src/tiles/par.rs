@@ -1,6 +1,6 @@
 //! [`par_shade`]: an image's rows of tiles across threads (feature `rayon`).
 
-use super::tile::{Buffers, Image};
+use super::tile::{Buffers, Image, Out};
 use super::{TILE_HEIGHT, check};
 use crate::batch::Surfaces;
 use crate::cull::LightCull;
@@ -81,6 +81,6 @@ fn bands(
         .for_each(|(i, ((r, g), bl))| {
             let rows = r.len() / width;
             let mut b = std::boxed::Box::new(Buffers::new());
-            image.band(i * TILE_HEIGHT, rows, &mut [r, g, bl], &mut b);
+            image.band(i * TILE_HEIGHT, rows, &mut Out::Linear([r, g, bl]), &mut b);
         });
 }

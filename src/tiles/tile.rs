@@ -1,12 +1,15 @@
 //! One tile of an image: its points gathered into stack buffers ([`Buffers`]) (only the covered
-//! ones, where a coverage mask is given), its box culled against the lights ([`crate::cull`]),
-//! shaded in passes through [`crate::batch`]'s kernels, and its results scattered back.
+//! ones, where a coverage mask is given), or decoded from an encoded G-buffer ([`GBuffer`]), its
+//! box culled against the lights ([`crate::cull`]), shaded in passes through [`crate::batch`]'s
+//! kernels, and its results scattered back, or encoded to display pixels ([`Pixels`]) first.
 
 use glam::Vec3;
 
+use super::gbuffer::{GBuffer, Pixels, Row};
 use super::{MAX_TILE_LIGHTS, TILE_HEIGHT, TILE_WIDTH, VIS_LIGHTS};
 use crate::batch::{self, Surfaces};
 use crate::cull::{self, LightCull};
+use crate::encode::{self, ToneMap};
 use crate::lanes::dispatch::Level;
 use crate::types::{Light, Material, Scene};
 
@@ -35,6 +38,10 @@ pub(super) struct Buffers {
     secondary: [[Col; 3]; 2],
     lights: [Light; MAX_TILE_LIGHTS],
     index: [usize; MAX_TILE_LIGHTS],
+    /// The tile's display pixels, where they are encoded.
+    rgba: [[u8; 4]; POINTS],
+    /// The same as `0RGB` words.
+    xrgb: [u32; POINTS],
 }
 
 impl Buffers {
@@ -52,8 +59,39 @@ impl Buffers {
             secondary: [[Z; 3]; 2],
             lights: [Light::directional(Vec3::Z, Vec3::ZERO); MAX_TILE_LIGHTS],
             index: [0; MAX_TILE_LIGHTS],
+            rgba: [[0; 4]; POINTS],
+            xrgb: [0; POINTS],
         }
     }
+}
+
+/// Where an image's points come from.
+#[derive(Clone, Copy)]
+enum Input<'a> {
+    /// Points as slices (checked), with the mask of those to shade (checked: the points'
+    /// length; `None`: all).
+    Points(&'a Surfaces<'a>, Option<&'a [bool]>),
+    /// An encoded G-buffer (checked) of this many rows, decoded a tile at a time; only its
+    /// covered pixels ([`GBuffer::covers`]) are shaded.
+    GBuffer(&'a GBuffer<'a>, usize),
+}
+
+/// Where an image's (or a band's) results go.
+pub(super) enum Out<'o> {
+    /// Linear RGB, `[r, g, b]`.
+    Linear([&'o mut [f32]; 3]),
+    /// Display pixels, after the tone curve.
+    Pixels(Pixels<'o>, ToneMap),
+}
+
+/// Which optional inputs the shaded points have.
+#[derive(Clone, Copy)]
+struct Has<'a> {
+    albedo: bool,
+    amount: bool,
+    power: bool,
+    occlusion: bool,
+    visibility: Option<&'a [&'a [f32]]>,
 }
 
 /// An image being shaded: the call's checked inputs, the level its kernels run at and the
@@ -62,11 +100,9 @@ pub(super) struct Image<'a> {
     level: Level,
     scene: &'a Scene<'a>,
     material: &'a Material,
-    surfaces: &'a Surfaces<'a>,
+    input: Input<'a>,
     width: usize,
     cull: &'a LightCull<'a>,
-    /// Which points have a surface (checked: the points' length); `None`: all.
-    coverage: Option<&'a [bool]>,
 }
 
 impl<'a> Image<'a> {
@@ -83,21 +119,66 @@ impl<'a> Image<'a> {
             level,
             scene,
             material,
-            surfaces,
+            input: Input::Points(surfaces, None),
             width,
             cull,
-            coverage: None,
         }
     }
 
-    /// The same image with only the points of `coverage` (checked: the points' length) shaded.
+    /// The image of the G-buffer `g` (checked: `height` rows), shaded at `level`.
+    pub(super) fn gbuffer(
+        level: Level,
+        scene: &'a Scene<'a>,
+        material: &'a Material,
+        g: &'a GBuffer<'a>,
+        height: usize,
+        cull: &'a LightCull<'a>,
+    ) -> Self {
+        Image {
+            level,
+            scene,
+            material,
+            input: Input::GBuffer(g, height),
+            width: g.width,
+            cull,
+        }
+    }
+
+    /// The same image with only the points of `coverage` (checked: the points' length) shaded
+    /// (of an image of points; a G-buffer's coverage is its depth's).
     pub(super) fn with_coverage(self, coverage: Option<&'a [bool]>) -> Self {
-        Image { coverage, ..self }
+        match self.input {
+            Input::Points(s, _) => Image {
+                input: Input::Points(s, coverage),
+                ..self
+            },
+            Input::GBuffer(..) => self,
+        }
+    }
+
+    /// The optional inputs of the shaded points.
+    fn has(&self) -> Has<'a> {
+        match self.input {
+            Input::Points(s, _) => Has {
+                albedo: s.albedo.is_some(),
+                amount: s.specular_amount.is_some(),
+                power: s.specular_power.is_some(),
+                occlusion: s.occlusion.is_some(),
+                visibility: s.visibility,
+            },
+            Input::GBuffer(g, _) => Has {
+                albedo: true,
+                amount: g.specular_amount.is_some(),
+                power: g.specular_power.is_some(),
+                occlusion: false,
+                visibility: None,
+            },
+        }
     }
 
     /// Rows `y0..y0 + rows` of the image, tile by tile. `out` holds those rows only (its index
     /// 0 is point `y0 · width`).
-    pub(super) fn band(&self, y0: usize, rows: usize, out: &mut [&mut [f32]; 3], b: &mut Buffers) {
+    pub(super) fn band(&self, y0: usize, rows: usize, out: &mut Out, b: &mut Buffers) {
         let mut ty = 0;
         while ty < rows {
             let th = (rows - ty).min(TILE_HEIGHT);
@@ -117,16 +198,23 @@ impl<'a> Image<'a> {
         }
     }
 
-    /// Shades one tile: gather, bound, cull, shade in passes, scatter. `ty` is the tile's
-    /// first row within `out`. A tile with no covered point is left as it is, at the cost of
-    /// reading its mask; a tile with some gathers, shades and writes only those.
-    fn tile(&self, t: Rect, ty: usize, out: &mut [&mut [f32]; 3], b: &mut Buffers) {
-        let (s, width) = (self.surfaces, self.width);
+    /// Shades one tile: gather (or decode), bound, cull, shade in passes, scatter (or encode
+    /// and scatter). `ty` is the tile's first row within `out`. A tile with no covered point is
+    /// left as it is, at the cost of reading its mask (or depths); a tile with some gathers,
+    /// shades and writes only those.
+    fn tile(&self, t: Rect, ty: usize, out: &mut Out, b: &mut Buffers) {
+        let width = self.width;
         // The gathered points' places in the tile, where a coverage mask drops some.
         let mut places = [0u8; POINTS];
-        let n = match self.coverage {
-            None => t.w * t.h,
-            Some(mask) => covered(mask, width, t, &mut places),
+        let n = match self.input {
+            Input::Points(_, None) => t.w * t.h,
+            Input::Points(_, Some(mask)) => covered(
+                |i| mask.get(i).copied().unwrap_or(false),
+                width,
+                t,
+                &mut places,
+            ),
+            Input::GBuffer(g, _) => covered(|i| g.covers(i), width, t, &mut places),
         };
         if n == 0 {
             return;
@@ -134,29 +222,55 @@ impl<'a> Image<'a> {
         // Every point of the tile, or the covered ones only.
         let slots = (n < t.w * t.h).then(|| places.get(..n).unwrap_or(&[]));
         let pick = Pick { width, t, slots };
-        for (d, src) in b.position.iter_mut().zip(s.position) {
-            pick.gather(d, src);
+        match self.input {
+            Input::Points(s, _) => gather_points(s, pick, b),
+            Input::GBuffer(g, height) => decode(g, height, pick, b),
         }
-        for (d, src) in b.normal.iter_mut().zip(s.normal) {
-            pick.gather(d, src);
+        self.shade(pick, n, b);
+        let y0 = t.y - ty;
+        match out {
+            Out::Linear(out) => {
+                for (d, src) in out.iter_mut().zip(&b.out) {
+                    pick.scatter(d, src, y0);
+                }
+            }
+            Out::Pixels(px, tone) => self.encode(pick, n, px, *tone, y0, b),
         }
-        if let Some(a) = s.albedo {
-            for (d, src) in b.albedo.iter_mut().zip(a) {
-                pick.gather(d, src);
+    }
+
+    /// Encodes the tile's `n` shaded points (in `b.out`) as `px` at the image's level (the
+    /// encoders' own loop: [`encode::rgba8_at`]'s and [`encode::xrgb8888_at`]'s bits) and
+    /// scatters them.
+    fn encode(
+        &self,
+        pick: Pick,
+        n: usize,
+        px: &mut Pixels,
+        tone: ToneMap,
+        y0: usize,
+        b: &mut Buffers,
+    ) {
+        let rgb = cut(&b.out, n);
+        match px {
+            Pixels::Rgba8 { pixels, alpha } => {
+                let alpha = *alpha;
+                let codes = b.rgba.get_mut(..n).unwrap_or(&mut []);
+                let pack = |[r, g, b]: [u8; 3]| [r, g, b, alpha];
+                encode::pixels_checked(self.level, rgb, n, tone, codes, pack);
+                pick.scatter(pixels, codes, y0);
+            }
+            Pixels::Xrgb8888(words) => {
+                let codes = b.xrgb.get_mut(..n).unwrap_or(&mut []);
+                encode::pixels_checked(self.level, rgb, n, tone, codes, encode::pack_xrgb);
+                pick.scatter(words, codes, y0);
             }
         }
-        let [amount, power] = &mut b.specular;
-        if let Some(a) = s.specular_amount {
-            pick.gather(amount, a);
-        }
-        if let Some(p) = s.specular_power {
-            pick.gather(power, p);
-        }
-        if let Some(o) = s.occlusion {
-            pick.gather(&mut b.occlusion, o);
-        }
+    }
+
+    /// The tile's `n` gathered points (in `b`) culled and shaded into `b.out`.
+    fn shade(&self, pick: Pick, n: usize, b: &mut Buffers) {
         let bounds = cull::tile_box(cut(&b.position, n), cut(&b.normal, n), n);
-        let cap = if s.visibility.is_some() {
+        let cap = if self.has().visibility.is_some() {
             VIS_LIGHTS
         } else {
             MAX_TILE_LIGHTS
@@ -192,10 +306,6 @@ impl<'a> Image<'a> {
                 }
             }
         }
-        let y0 = t.y - ty;
-        for (d, src) in out.iter_mut().zip(&b.out) {
-            pick.scatter(d, src, y0);
-        }
     }
 
     /// One pass over the tile's `n` gathered points with the first `k` lights of the list: into
@@ -204,7 +314,7 @@ impl<'a> Image<'a> {
     /// are unclamped and split (primary into `b.out`, secondary into `b.secondary[0]`), and the
     /// tile clamps their sums.
     fn pass(&self, pick: Pick, n: usize, k: usize, first: bool, b: &mut Buffers) {
-        let (scene, material, s) = (self.scene, self.material, self.surfaces);
+        let (scene, material, s) = (self.scene, self.material, self.has());
         let lights = b.lights.get(..k).unwrap_or(&[]);
         // Visibility: the pass's lights' slices, gathered for the tile.
         let mut vis: [&[f32]; VIS_LIGHTS] = [&[]; VIS_LIGHTS];
@@ -218,11 +328,11 @@ impl<'a> Image<'a> {
         }
         let [amount, power] = &b.specular;
         let tile = Surfaces {
-            albedo: s.albedo.map(|_| cut(&b.albedo, n)),
+            albedo: s.albedo.then(|| cut(&b.albedo, n)),
             visibility: s.visibility.map(|_| vis.get(..k).unwrap_or(&[])),
-            specular_amount: s.specular_amount.map(|_| amount.get(..n).unwrap_or(&[])),
-            specular_power: s.specular_power.map(|_| power.get(..n).unwrap_or(&[])),
-            occlusion: s.occlusion.map(|_| b.occlusion.get(..n).unwrap_or(&[])),
+            specular_amount: s.amount.then(|| amount.get(..n).unwrap_or(&[])),
+            specular_power: s.power.then(|| power.get(..n).unwrap_or(&[])),
+            occlusion: s.occlusion.then(|| b.occlusion.get(..n).unwrap_or(&[])),
             ..Surfaces::new(cut(&b.position, n), cut(&b.normal, n))
         };
         let clamp = scene.clamp_color;
@@ -276,15 +386,95 @@ fn add(acc: &mut [Col; 3], pass: &[Col; 3], n: usize) {
     }
 }
 
-/// The covered points of tile `t` of an image `width` wide (its `mask`): their places in the
-/// tile (`row · TILE_WIDTH + column`, in row-major order) into `slots`; returns how many.
-fn covered(mask: &[bool], width: usize, t: Rect, slots: &mut [u8; POINTS]) -> usize {
+/// The tile's points of `s`, the picked ones, into `b`.
+fn gather_points(s: &Surfaces, pick: Pick, b: &mut Buffers) {
+    for (d, src) in b.position.iter_mut().zip(s.position) {
+        pick.gather(d, src);
+    }
+    for (d, src) in b.normal.iter_mut().zip(s.normal) {
+        pick.gather(d, src);
+    }
+    if let Some(a) = s.albedo {
+        for (d, src) in b.albedo.iter_mut().zip(a) {
+            pick.gather(d, src);
+        }
+    }
+    let [amount, power] = &mut b.specular;
+    if let Some(a) = s.specular_amount {
+        pick.gather(amount, a);
+    }
+    if let Some(p) = s.specular_power {
+        pick.gather(power, p);
+    }
+    if let Some(o) = s.occlusion {
+        pick.gather(&mut b.occlusion, o);
+    }
+}
+
+/// The tile's pixels of the G-buffer `g` (`height` rows), decoded into `b` (positions,
+/// normals, albedo: every pixel of the tile, row after row, then the picked ones moved to the
+/// front), and the picked pixels' specular data.
+fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
+    let t = pick.t;
+    for r in 0..t.h {
+        let at = r * t.w;
+        let row = Row {
+            position: b
+                .position
+                .each_mut()
+                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
+            normal: b
+                .normal
+                .each_mut()
+                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
+            albedo: b
+                .albedo
+                .each_mut()
+                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
+        };
+        g.decode_row([t.x, t.y + r, t.w], height, row);
+    }
+    if let Some(slots) = pick.slots {
+        let columns = b.position.iter_mut().chain(&mut b.normal);
+        for c in columns.chain(&mut b.albedo) {
+            compact(c, slots, t.w);
+        }
+    }
+    let [amount, power] = &mut b.specular;
+    if let Some(a) = g.specular_amount {
+        pick.gather(amount, a);
+    }
+    if let Some(p) = g.specular_power {
+        pick.gather(power, p);
+    }
+}
+
+/// Moves the values of a tile `w` wide (row after row in `c`) at `slots` (places in the tile,
+/// `row · TILE_WIDTH + column`, increasing) to the front of `c`, in order. In place: the `k`-th
+/// slot's value is at `row · w + column >= k`, not yet overwritten.
+fn compact(c: &mut Col, slots: &[u8], w: usize) {
+    for (k, &slot) in slots.iter().enumerate() {
+        let (r, col) = (
+            usize::from(slot) / TILE_WIDTH,
+            usize::from(slot) % TILE_WIDTH,
+        );
+        if let Some(&v) = c.get(r * w + col)
+            && let Some(d) = c.get_mut(k)
+        {
+            *d = v;
+        }
+    }
+}
+
+/// The covered points of tile `t` of an image `width` wide (`on(i)`: point `i` has a surface):
+/// their places in the tile (`row · TILE_WIDTH + column`, in row-major order) into `slots`;
+/// returns how many.
+fn covered(on: impl Fn(usize) -> bool, width: usize, t: Rect, slots: &mut [u8; POINTS]) -> usize {
     let mut k = 0;
     for r in 0..t.h {
         let from = (t.y + r) * width + t.x;
-        let row = mask.get(from..from + t.w).unwrap_or(&[]);
-        for (c, &on) in row.iter().enumerate() {
-            if let (true, Some(slot)) = (on, slots.get_mut(k)) {
+        for c in 0..t.w {
+            if let (true, Some(slot)) = (on(from + c), slots.get_mut(k)) {
                 // r · TILE_WIDTH + c < POINTS = 128: a u8.
                 *slot = (r * TILE_WIDTH + c) as u8;
                 k += 1;
@@ -324,7 +514,7 @@ impl Pick<'_> {
     }
 
     /// The picked points' results `src` (in order) into `dst`, whose row 0 is image row `y0`.
-    fn scatter(&self, dst: &mut [f32], src: &[f32], y0: usize) {
+    fn scatter<T: Copy>(&self, dst: &mut [T], src: &[T], y0: usize) {
         match self.slots {
             None => scatter(dst, src, self.width, self.t, y0),
             Some(slots) => {
@@ -365,7 +555,7 @@ fn gather(dst: &mut [f32], src: &[f32], width: usize, t: Rect) {
 }
 
 /// Copies the tile's results `src` (row after row) into `dst`, whose row 0 is image row `y0`.
-fn scatter(dst: &mut [f32], src: &[f32], width: usize, t: Rect, y0: usize) {
+fn scatter<T: Copy>(dst: &mut [T], src: &[T], width: usize, t: Rect, y0: usize) {
     for r in 0..t.h {
         let to = (t.y - y0 + r) * width + t.x;
         let row = dst.get_mut(to..to + t.w).unwrap_or(&mut []);
