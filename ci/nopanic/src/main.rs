@@ -88,6 +88,7 @@ fn all() {
     batches::tiled();
     pixels::decoding();
     pixels::encoding();
+    pixels::frame();
     errors::errors();
     #[cfg(feature = "canary")]
     canary();

@@ -154,3 +154,75 @@ pub fn encoding() {
     sink(encode::sphere_map(Vec3x::new(f(0.5), f(-0.5), f(-0.7))));
     sink((halves, rg8, rg16, sn8, rg32));
 }
+
+/// A deferred frame in one pass: the encoded G-buffer (every normal encoding, per-pixel
+/// specular data or none) to both display formats, sizes the optimizer cannot see, a few
+/// lights and more than one tile pass takes, and `tiles::shade_covered_with`.
+pub fn frame() {
+    use phong::batch::Surfaces;
+    use phong::decode::{Ndc, Rg};
+    use phong::encode::ToneMap;
+    use phong::glam::Vec3;
+    use phong::tiles::{self, GBuffer, Normals, Pixels};
+    use phong::{Attenuation, Light};
+
+    use crate::inputs::{lights, material, scene, v};
+    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
+    let mut many = [lights()[0]; 70];
+    for (i, l) in many.iter_mut().enumerate() {
+        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), Vec3::ONE, windowed);
+    }
+    let many = black_box(many);
+    let m = material();
+    let n = black_box(45usize).min(45);
+    let depth = black_box([0.5f32; 45]);
+    let depth = black_box(depth.get(..n).unwrap_or(&[]));
+    let oct = black_box([[200u8, 17]; 45]);
+    let half = black_box([[0x3c00u16, 0xb800]; 45]);
+    let albedo = black_box([[10u8, 200, 30, 255]; 45]);
+    let spec = black_box([0.5f32; 45]);
+    let spec = black_box(spec.get(..n).unwrap_or(&[]));
+    let mut rgba = [[0u8; 4]; 45];
+    let mut words = [0u32; 45];
+    for count in black_box([3usize, 70]) {
+        let scene = scene(many.get(..count).unwrap_or(&[]));
+        for k in 0..2 {
+            let normals = if black_box(k) == 0 {
+                Normals::Octahedral(Rg::Rg8Unorm(oct.get(..n).unwrap_or(&[])))
+            } else {
+                Normals::SphereMap(Rg::Rg16Float(half.get(..n).unwrap_or(&[])))
+            };
+            sink((normals.len(), normals.is_empty()));
+            let ndc = black_box([Ndc::OPENGL, Ndc::VULKAN.reversed()])[k];
+            let albedo = albedo.get(..n).unwrap_or(&[]);
+            let inv = black_box(Mat4::IDENTITY);
+            let g = GBuffer::new(black_box(9), depth, inv, ndc, normals, albedo);
+            let g = if black_box(k) == 1 {
+                g.with_specular(spec, spec)
+            } else {
+                g
+            };
+            sink((g.len(), g.is_empty()));
+            let tone = black_box(ToneMap::Reinhard);
+            let out = Pixels::Rgba8 {
+                pixels: black_box(&mut rgba[..]),
+                alpha: black_box(255),
+            };
+            sink((out.len(), out.is_empty()));
+            sink(tiles::shade_gbuffer(&scene, &m, &g, tone, out));
+            let level = black_box(Level::detect_or_baseline());
+            let out = Pixels::Xrgb8888(black_box(&mut words[..]));
+            sink(tiles::shade_gbuffer_with(level, &scene, &m, &g, tone, out));
+        }
+        let c = black_box(spec);
+        let surf = Surfaces::new([c, c, c], [c, c, c]);
+        let coverage = black_box([true; 45]);
+        let coverage = coverage.get(..n).unwrap_or(&[]);
+        let mut o = [[0.0f32; 45]; 3];
+        let level = black_box(Level::detect_or_baseline());
+        let out = opaque3(&mut o);
+        sink(tiles::shade_covered_with(level, &scene, &m, &surf, black_box(9), coverage, out));
+        sink(o);
+    }
+    sink((rgba, words));
+}
