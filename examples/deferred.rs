@@ -1,17 +1,20 @@
 //! Deferred shading on the CPU: a procedural scene (spheres on a ground plane) ray-cast into a
-//! 1280 × 720 G-buffer as a GPU would store it (octahedral normals as two f16, RGBA8 albedo,
-//! an f32 depth buffer), decoded with `phong::decode`, shaded with 1024 colored point lights
-//! of windowed reach (radius 0.5 to 2, in a scene about 18 units deep) by `tiles::shade`, and
-//! encoded to 8-bit sRGB with `phong::encode`.
+//! 1280 × 720 G-buffer as a GPU would store it (octahedral normals as `RG16F`, `RGBA8_SRGB`
+//! albedo, an f32 depth buffer), shaded with 1024 colored point lights of windowed reach
+//! (radius 0.5 to 2, in a scene about 18 units deep) and encoded to 8-bit sRGB pixels in one
+//! pass by `tiles::shade_gbuffer` (each tile decoded, shaded and encoded in cache); and, for
+//! comparison, by the three passes it fuses: `phong::decode` into full-frame buffers,
+//! `tiles::shade_covered`, `phong::encode`.
 //!
 //! ```text
 //! cargo run --release --example deferred [-- OUT.png [FRAMES] [--brute]]
 //! ```
 //!
-//! Writes `OUT.png` (default `target/deferred.png`), prints the time per frame (the mean of
-//! `FRAMES` frames, default 5, of decode + shade + encode, and of the shading alone) and how
-//! many light-point evaluations the culling saved. `--brute` also times `batch::shade` over
-//! every light at every point and prints the largest difference.
+//! Writes `OUT.png` (default `target/deferred.png`), prints the time per frame of both (the
+//! mean of `FRAMES` frames, default 5; for the three passes, also of the shading alone), checks
+//! that their pixels are the same, and prints how many light-point evaluations the culling
+//! saved. `--brute` also times `batch::shade` over every light at every point and prints the
+//! largest difference.
 //!
 //! The scene (G-buffer, lights, material) is `phong_reference::fixtures::gbuffer`, which
 //! `benches/tiles.rs` times too.
@@ -19,17 +22,18 @@
 use std::time::Instant;
 
 use glam::Vec3;
+use phong::Light;
 use phong::batch;
 use phong::cull::{self, Reach};
-use phong::encode::{self, ToneMap};
-use phong::{Light, tiles};
-use phong_reference::fixtures::gbuffer::{self, Decoded, H, W};
+use phong::encode::ToneMap;
+use phong::tiles::{self, Pixels};
+use phong_reference::fixtures::gbuffer::{self, H, ThreePass, W};
 use phong_reference::fixtures::soa;
 
-/// The light-point evaluations tiled shading makes: per tile (as `tiles`), its points times
-/// the lights whose reach meets the box of its points; and how many of those pairs have the
-/// point within the light's reach.
-fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
+/// The light-point evaluations tiled shading makes: per tile (as `tiles`), its covered points
+/// times the lights whose reach meets the box of those points; and how many of those pairs
+/// have the point within the light's reach.
+fn evaluations(pos: &[Vec<f32>; 3], covered: &[bool], lights: &[Light]) -> (u64, u64) {
     let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
     let (mut total, mut reached) = (0u64, 0u64);
     for ty in (0..H).step_by(th) {
@@ -39,11 +43,17 @@ fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
             for y in ty..(ty + th).min(H) {
                 for x in tx..(tx + tw).min(W) {
                     let k = y * W + x;
+                    if !covered[k] {
+                        continue;
+                    }
                     let p = soa::at(pos, k);
                     lo = lo.min(p);
                     hi = hi.max(p);
                     count += 1;
                 }
+            }
+            if count == 0 {
+                continue;
             }
             let kept: Vec<Reach> = lights
                 .iter()
@@ -59,6 +69,9 @@ fn evaluations(pos: &[Vec<f32>; 3], lights: &[Light]) -> (u64, u64) {
             for y in ty..(ty + th).min(H) {
                 for x in tx..(tx + tw).min(W) {
                     let k = y * W + x;
+                    if !covered[k] {
+                        continue;
+                    }
                     let p = soa::at(pos, k);
                     reached += kept
                         .iter()
@@ -87,54 +100,68 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t0 = Instant::now();
     let g = gbuffer::gbuffer();
     println!(
-        "G-buffer {W}x{H} (f16 octahedral normals, RGBA8 albedo, f32 depth), ray-cast in {:.1} ms",
+        "G-buffer {W}x{H} (f16 octahedral normals, sRGB RGBA8 albedo, f32 depth), ray-cast in {:.1} ms",
         t0.elapsed().as_secs_f64() * 1e3
     );
-    let inv = gbuffer::projection().inverse();
+    let texels = gbuffer::normal_texels(&g);
+    let encoded = gbuffer::encoded(&g, &texels);
     let lights = gbuffer::lights();
     let scene = gbuffer::scene(&lights);
     let material = gbuffer::material();
+    let tone = ToneMap::Reinhard;
 
     let n = W * H;
-    let mut d = Decoded::new();
-    let mut color = soa::zeros(n);
-    let mut pixels = vec![[0u8; 4]; n];
+    let f = frames.max(1) as f64;
+    // One pass: G-buffer to pixels, a tile at a time (the background, sky, is left as it is).
+    let mut pixels = vec![[0u8, 0, 0, 255]; n];
+    let start = Instant::now();
+    for _ in 0..frames.max(1) {
+        let out = Pixels::Rgba8 {
+            pixels: &mut pixels,
+            alpha: 255,
+        };
+        tiles::shade_gbuffer(&scene, &material, &encoded, tone, out)?;
+    }
+    let one_pass = start.elapsed().as_secs_f64() / f;
+    println!(
+        "{} lights: {:.1} ms per frame (tiles::shade_gbuffer: G-buffer to RGBA8 in one pass, {frames} frames)",
+        lights.len(),
+        one_pass * 1e3
+    );
+
+    // Three passes over full-frame buffers: decode, shade, encode.
+    let mut three = ThreePass::new();
+    let mut pixels3 = vec![[0u8, 0, 0, 255]; n];
     let (mut total, mut shading) = (0.0f64, 0.0f64);
     for _ in 0..frames.max(1) {
         let start = Instant::now();
-        d.decode(&g, inv)?;
+        three.decode(&encoded)?;
         let s = Instant::now();
-        tiles::shade(
-            &scene,
-            &material,
-            &d.surfaces(),
-            W,
-            soa::slices_mut(&mut color),
-        )?;
+        three.shade(&scene, &material)?;
         shading += s.elapsed().as_secs_f64();
-        encode::rgba8(
-            [&color[0], &color[1], &color[2]],
-            255,
-            ToneMap::Reinhard,
-            &mut pixels,
-        )?;
+        three.encode(tone, &mut pixels3)?;
         total += start.elapsed().as_secs_f64();
     }
-    let f = frames.max(1) as f64;
     println!(
-        "{} lights: {:.1} ms per frame (decode + tiles::shade + sRGB encode), {:.1} ms of it tiles::shade ({frames} frames)",
+        "{} lights: {:.1} ms per frame (three passes: decode + tiles::shade_covered + sRGB encode), {:.1} ms of it tiles::shade_covered; one pass is {:.2}x as fast",
         lights.len(),
         total / f * 1e3,
-        shading / f * 1e3
+        shading / f * 1e3,
+        total / f / one_pass
     );
+    let differ = (0..n)
+        .filter(|&i| three.covered[i] && pixels[i] != pixels3[i])
+        .count();
+    println!("pixels with a surface that differ between one pass and three: {differ}");
 
-    let (tiled, reached) = evaluations(&d.position, &lights);
-    let all = (n * lights.len()) as u64;
+    let (tiled, reached) = evaluations(&three.position, &three.covered, &lights);
+    let surface = three.covered.iter().filter(|&&c| c).count();
+    let all = (surface * lights.len()) as u64;
     println!(
-        "light-point evaluations: {tiled} of {all} ({:.2}%): culling saved {} ({:.1} lights per point on average, {:.0}x fewer); {reached} of them ({:.0}%) have the point within the light's reach",
+        "light-point evaluations at the {surface} pixels with a surface: {tiled} of {all} ({:.2}%): culling saved {} ({:.1} lights per point on average, {:.0}x fewer); {reached} of them ({:.0}%) have the point within the light's reach",
         100.0 * tiled as f64 / all as f64,
         all - tiled,
-        tiled as f64 / n as f64,
+        tiled as f64 / surface as f64,
         all as f64 / tiled as f64,
         100.0 * reached as f64 / tiled as f64
     );
@@ -145,16 +172,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         batch::shade(
             &scene,
             &material,
-            &d.surfaces(),
+            &three.surfaces(),
             soa::slices_mut(&mut every),
         )?;
         let brute_s = s.elapsed().as_secs_f64();
         let diff = (0..3)
             .flat_map(|c| (0..n).map(move |i| (c, i)))
-            .map(|(c, i)| (color[c][i] - every[c][i]).abs())
+            .filter(|&(_, i)| three.covered[i])
+            .map(|(c, i)| (three.color[c][i] - every[c][i]).abs())
             .fold(0.0f32, f32::max);
         println!(
-            "batch::shade over every light: {:.1} ms ({:.1}x tiles::shade); largest difference {diff:e}",
+            "batch::shade over every light: {:.1} ms ({:.1}x tiles::shade_covered); largest difference where there is a surface {diff:e}",
             brute_s * 1e3,
             brute_s / (shading / f)
         );

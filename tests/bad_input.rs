@@ -768,3 +768,109 @@ fn encoders_give_bad_normals_a_code_and_decoders_check_lengths() {
         "nothing written"
     );
 }
+
+#[test]
+fn a_bad_gbuffer_is_an_error_and_no_pixel_is_written() {
+    use phong::decode::{Ndc, Rg};
+    use phong::encode::ToneMap;
+    use phong::glam::Mat4;
+    use phong::tiles::{self, GBuffer, Normals, Pixels};
+    let lights = [light()];
+    let (d6, d5) = ([0.5f32; 6], [0.5f32; 5]);
+    let (n6, n5) = ([[0u8; 2]; 6], [[0u8; 2]; 5]);
+    let (a6, a5) = ([[9u8; 4]; 6], [[9u8; 4]; 5]);
+    let (one, five) = ([1.0f32; 6], [1.0f32; 5]);
+    let (negative, huge) = (
+        [1.0f32, 1.0, -0.5, 1.0, 1.0, 1.0],
+        [1.0f32, 1.0, 1.0, 5000.0, 1.0, 1.0],
+    );
+    let g = |depth, normals, albedo| {
+        let normals = Normals::Octahedral(Rg::Rg8Unorm(normals));
+        GBuffer::new(3, depth, Mat4::IDENTITY, Ndc::OPENGL, normals, albedo)
+    };
+    let good = g(&d6, &n6, &a6);
+    let length = |slice, found| Error::LengthMismatch {
+        slice,
+        expected: 6,
+        found,
+    };
+    let range = |slice, index, value, max| Error::PointOutOfRange {
+        slice,
+        index,
+        value,
+        min: 0.0,
+        max,
+    };
+    let mut bad_light = light();
+    bad_light.diffuse.x = f32::NAN;
+    let bad_lights = [bad_light];
+    let cases: [(GBuffer, &[Light], usize, Error); 10] = [
+        (
+            GBuffer { width: 0, ..good },
+            &bad_lights,
+            6,
+            Error::NotFinite(Param::new("diffuse").of_light(0)),
+        ),
+        (g(&d6, &n5, &a6), &lights, 6, length("normals", 5)),
+        (g(&d6, &n6, &a5), &lights, 6, length("albedo", 5)),
+        (g(&d5, &n6, &a6), &lights, 6, length("depth", 5)),
+        (
+            good.with_specular(&five, &one),
+            &lights,
+            6,
+            length("specular_amount", 5),
+        ),
+        (good, &lights, 5, length("out", 5)),
+        (
+            good.with_specular(&negative, &one),
+            &lights,
+            6,
+            range("specular_amount", 2, -0.5, f32::MAX),
+        ),
+        (
+            good.with_specular(&one, &huge),
+            &lights,
+            6,
+            range("specular_power", 3, 5000.0, 4096.0),
+        ),
+        (GBuffer { width: 0, ..good }, &lights, 6, Error::ZeroWidth),
+        (
+            GBuffer { width: 4, ..good },
+            &lights,
+            6,
+            Error::NotRectangular { len: 6, width: 4 },
+        ),
+    ];
+    for (gb, lights, out_len, want) in cases {
+        let s = scene(lights);
+        let mut rgba = [[42u8; 4]; 6];
+        let mut words = [42u32; 6];
+        let r = tiles::shade_gbuffer(
+            &s,
+            &material(),
+            &gb,
+            ToneMap::Reinhard,
+            Pixels::Rgba8 {
+                pixels: &mut rgba[..out_len],
+                alpha: 255,
+            },
+        );
+        assert_eq!(r, Err(want.clone()));
+        assert!(!want.to_string().is_empty());
+        let level = phong::dispatch::Level::detect_or_baseline();
+        let out = Pixels::Xrgb8888(&mut words[..out_len]);
+        let r = tiles::shade_gbuffer_with(level, &s, &material(), &gb, ToneMap::None, out);
+        assert_eq!(r, Err(want));
+        assert!(rgba.iter().flatten().all(|&b| b == 42), "nothing written");
+        assert!(words.iter().all(|&w| w == 42), "nothing written");
+    }
+    // And the good G-buffer writes every pixel (all have a surface).
+    let s = scene(&lights);
+    let mut rgba = [[42u8; 4]; 6];
+    let out = Pixels::Rgba8 {
+        pixels: &mut rgba,
+        alpha: 7,
+    };
+    tiles::shade_gbuffer(&s, &material(), &good, ToneMap::None, out).unwrap();
+    assert!(rgba.iter().all(|p| p[3] == 7));
+}
