@@ -11,7 +11,12 @@
 //! - `tiles::par_shade` on a pool of 2 threads (with `--features rayon`);
 //! - `tiles::shade_covered` with every pixel covered (the mask's own cost: none, against
 //!   `tiles::shade`), and with the top 40% of the rows background (sky), which should take
-//!   about 60% of the frame's time: a background tile is skipped before anything is gathered.
+//!   about 60% of the frame's time: a background tile is skipped before anything is gathered;
+//! - the whole frame from the encoded G-buffer (f16 octahedral normals, sRGB albedo, depth) to
+//!   RGBA8 pixels (Reinhard), the G-buffer's own sky as background: `frame, one pass`
+//!   (`tiles::shade_gbuffer`, each tile decoded, shaded and encoded in cache) against `frame,
+//!   three passes` (`decode` into full-frame buffers, `tiles::shade_covered`, `encode::rgba8`:
+//!   the same pixels, `fixtures::gbuffer::ThreePass`).
 //!
 //! `Throughput::Elements` counts **lane-lights of the brute force**, points × lights
 //! (921,600 × 1024 = 943,718,400 per frame at 1024 lights), for every variant, so criterion's
@@ -22,8 +27,10 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use phong::batch;
+use phong::encode::ToneMap;
+use phong::tiles::Pixels;
 use phong::{Light, Material, tiles};
-use phong_reference::fixtures::gbuffer::{self, AMBIENT, Decoded, H, W};
+use phong_reference::fixtures::gbuffer::{self, AMBIENT, Decoded, H, ThreePass, W};
 use phong_reference::fixtures::soa;
 
 /// A light of the port: position, color, radius.
@@ -118,6 +125,10 @@ fn bench(c: &mut Criterion) {
     let n = W * H;
     let mut out = soa::zeros(n);
     let mut check = soa::zeros(n);
+    let texels = gbuffer::normal_texels(&g);
+    let encoded = gbuffer::encoded(&g, &texels);
+    let mut three = ThreePass::new();
+    let mut pixels = vec![[0u8; 4]; n];
     for count in [64usize, 256, 1024] {
         let lights = &all[..count];
         let port = port_lights(lights);
@@ -182,6 +193,23 @@ fn bench(c: &mut Criterion) {
                     soa::slices_mut(&mut out),
                 )
                 .unwrap()
+            })
+        });
+        group.bench_function("frame, one pass (tiles::shade_gbuffer)", |b| {
+            b.iter(|| {
+                let out = Pixels::Rgba8 {
+                    pixels: &mut pixels,
+                    alpha: 255,
+                };
+                tiles::shade_gbuffer(&scene, &m, black_box(&encoded), ToneMap::Reinhard, out)
+                    .unwrap()
+            })
+        });
+        group.bench_function("frame, three passes (decode, shade_covered, encode)", |b| {
+            b.iter(|| {
+                three.decode(black_box(&encoded)).unwrap();
+                three.shade(&scene, &m).unwrap();
+                three.encode(ToneMap::Reinhard, &mut pixels).unwrap()
             })
         });
         #[cfg(feature = "rayon")]
