@@ -855,7 +855,7 @@ fn a_bad_gbuffer_is_an_error_and_no_pixel_is_written() {
                 alpha: 255,
             },
         );
-        assert_eq!(r, Err(want.clone()));
+        assert_eq!(r, Err(want));
         assert!(!want.to_string().is_empty());
         let level = phong::dispatch::Level::detect_or_baseline();
         let out = Pixels::Xrgb8888(&mut words[..out_len]);
