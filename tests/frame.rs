@@ -310,11 +310,17 @@ fn check(s: &SceneSpec, f: &Frame, o: Output) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 
     /// Sizes from 1 × 1 to a few tiles each way (odd widths, heights not a multiple of 4).
     #[test]
     fn one_pass_equals_three((s, f, o) in case(1..=70, 1..=11)) {
+        check(&s, &f, o)?;
+    }
+
+    /// One pixel.
+    #[test]
+    fn one_pixel((s, f, o) in case(1..=1, 1..=1)) {
         check(&s, &f, o)?;
     }
 

@@ -7,9 +7,11 @@ use core::hint::black_box;
 use phong::batch::{self, Surfaces};
 use phong::dispatch::{Isa, Level};
 use phong::wide::{f32x4, f32x8, f32x16};
-use phong::{Attenuation, Lane, Light, Material, Scene, Viewer, tiles};
+use phong::{Lane, Material, Scene, Viewer, tiles};
 
-use crate::inputs::{Channels, f, lights, material, opaque3, sink, v, with_scenes};
+use crate::inputs::{
+    Channels, f, lights, many_windowed, material, opaque3, sink, v, with_scenes,
+};
 
 /// `shade_lanes::<L>` and `shade_split_lanes::<L>` into `out` (and `sec`).
 fn lanes<L: Lane>(
@@ -113,12 +115,7 @@ pub fn batches() {
 /// Tiled shading: an image whose width and length the optimizer cannot see, with albedo and
 /// visibility or without, and more lights than a tile's list holds (several passes).
 pub fn tiled() {
-    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
-    let mut many = [lights()[0]; 70];
-    for (i, l) in many.iter_mut().enumerate() {
-        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), v(1.0, 1.0, 1.0), windowed);
-    }
-    let many = black_box(many);
+    let many = many_windowed();
     let m = material();
     let ch = Channels::<45>::new();
     with_scenes(&many, [3, 70], &ch, |scene, surf| {

@@ -70,6 +70,16 @@ pub fn lights() -> [Light; 4] {
     ])
 }
 
+/// 70 windowed point lights in a row: more than a tile's list holds (several passes).
+pub fn many_windowed() -> [Light; 70] {
+    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
+    let mut many = [lights()[0]; 70];
+    for (i, l) in many.iter_mut().enumerate() {
+        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), v(1.0, 1.0, 1.0), windowed);
+    }
+    black_box(many)
+}
+
 /// An opaque material.
 pub fn material() -> Material {
     black_box(Material::from_coefficients(

@@ -162,17 +162,10 @@ pub fn frame() {
     use phong::batch::Surfaces;
     use phong::decode::{Ndc, Rg};
     use phong::encode::ToneMap;
-    use phong::glam::Vec3;
     use phong::tiles::{self, GBuffer, Normals, Pixels};
-    use phong::{Attenuation, Light};
 
-    use crate::inputs::{lights, material, scene, v};
-    let windowed = Attenuation::windowed(f(0.5)).unwrap_or(Attenuation::NONE);
-    let mut many = [lights()[0]; 70];
-    for (i, l) in many.iter_mut().enumerate() {
-        *l = Light::point(v(i as f32 * 0.1, 0.0, -1.0), Vec3::ONE, windowed);
-    }
-    let many = black_box(many);
+    use crate::inputs::{many_windowed, material, scene};
+    let many = many_windowed();
     let m = material();
     let n = black_box(45usize).min(45);
     let depth = black_box([0.5f32; 45]);
