@@ -8,7 +8,8 @@
 //! - `scalar tiled port`: the same tiled algorithm (tiles of `tiles::TILE_WIDTH ×
 //!   TILE_HEIGHT`, the box of a tile's positions, each light's sphere against it, the survivors
 //!   shaded) written plainly with glam and `f32::powf`, what a user writes without the crate;
-//! - `tiles::par_shade` on a pool of 2 threads (with `--features rayon`);
+//! - `tiles::par_shade` on a pool of 2 threads (with `--features rayon`), and the one-pass frame
+//!   (below) across them, `tiles::par_shade_gbuffer`;
 //! - `tiles::shade_covered` with every pixel covered (the mask's own cost: none, against
 //!   `tiles::shade`), and with the top 40% of the rows background (sky), which should take
 //!   about 60% of the frame's time: a background tile is skipped before anything is gathered;
@@ -218,6 +219,21 @@ fn bench(c: &mut Criterion) {
                 .num_threads(2)
                 .build()
                 .expect("a pool");
+            group.bench_function(
+                "frame, one pass, tiles::par_shade_gbuffer, 2 threads",
+                |b| {
+                    b.iter(|| {
+                        pool.install(|| {
+                            let out = Pixels::Rgba8 {
+                                pixels: &mut pixels,
+                                alpha: 255,
+                            };
+                            let g = black_box(&encoded);
+                            tiles::par_shade_gbuffer(&scene, &m, g, ToneMap::Reinhard, out).unwrap()
+                        })
+                    })
+                },
+            );
             group.bench_function("tiles::par_shade, 2 threads", |b| {
                 b.iter(|| {
                     pool.install(|| {

@@ -147,7 +147,7 @@
 //! | feature | default | what it adds | needs |
 //! | --- | --- | --- | --- |
 //! | `std` | **yes** | run-time CPU detection ([`dispatch::Level::detect`]): `batch::shade`, `batch::transform_normals` and `encode` run AVX-512 or AVX2 + FMA kernels on x86_64 CPUs that have them; `sqrt` from `std` (the hardware instruction; correctly rounded, so the same bits as `libm`'s). `powf`, `logf`, `expf`, `cosf` stay `libm`'s: `std`'s differ between targets. Embedded users set `default-features = false`: `no_std`, and these run the build's own lanes (or the level the caller passes: `shade_with`, `srgb8_at`, ...) | `std` |
-//! | `rayon` | no | `batch::par_shade`: the batch across threads (one task per thread, at most 16,384 points each); `tiles::par_shade`: rows of tiles across threads | `std` |
+//! | `rayon` | no | `batch::par_shade`: the batch across threads (one task per thread, at most 16,384 points each); `tiles::par_shade`, `tiles::par_shade_gbuffer`: rows of tiles across threads | `std` |
 //! | `proptest` | no | `strategies`: proptest strategies for valid (and invalid) inputs | `std` |
 //! | `compact` | no | smaller code on SIMD targets (x86, aarch64, wasm32 `simd128`): `batch` keeps only its general kernel (each light's kind tested at run time), not one per common kind of light. Same results, bit for bit; slower (`BENCHMARKS.md`). Targets without SIMD (a Cortex-M4F) always get this, with `f32` lanes: no feature to know about | |
 //! | `approx` | no | `approx` 0.5's `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3x`] (lane-wise), [`Material`], [`Light`], [`Source`], [`Spot`], [`SpotEdge`], [`Attenuation`] | |
@@ -176,8 +176,8 @@
 //! | `linear` and `out` (or the three channels) of different lengths | [`encode::srgb8`] and the other encoders | [`Error::LengthMismatch`]; nothing written |
 //! | NaN, ±∞ or out-of-range linear values | [`encode::srgb8`] and the other encoders | clamped to `[0, 1]`, NaN to 0 |
 //! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
-//! | `width == 0` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`], [`decode::view_positions`] | [`Error::ZeroWidth`]; nothing written |
-//! | a length that is not a multiple of `width` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`], [`decode::view_positions`] | [`Error::NotRectangular`]; nothing written |
+//! | `width == 0` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`] (and `par_shade_gbuffer`), [`decode::view_positions`] | [`Error::ZeroWidth`]; nothing written |
+//! | a length that is not a multiple of `width` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`] (and `par_shade_gbuffer`), [`decode::view_positions`] | [`Error::NotRectangular`]; nothing written |
 //! | a G-buffer's `depth`, `normals`, `albedo`, `specular_amount`, `specular_power` of different lengths, or output pixels of another length | [`tiles::shade_gbuffer`] | [`Error::LengthMismatch`] naming the slice the others outvote (then `out`); nothing written |
 //! | a G-buffer pixel with no surface (depth at the far plane, [`decode::Ndc::far_depth`], or beyond it, or NaN) | [`tiles::shade_gbuffer`] | not shaded: its output pixel is left untouched |
 //! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it (a non-finite visibility of a light that cannot reach the tile is not read) |

@@ -6,7 +6,8 @@
 //! out-of-range pixels; random texels in every normal format; random albedo bytes), random
 //! sizes (odd widths, heights that are not a multiple of the tile height, 1 × 1), scenes of a
 //! few lights and of more than one tile pass takes, every projection convention, at every
-//! instruction-set level of this CPU.
+//! instruction-set level of this CPU; and, with the feature `rayon`, `tiles::par_shade_gbuffer`
+//! against `shade_gbuffer`.
 
 use glam::{Mat4, Vec3};
 use phong::decode::{self, Ndc, Rg};
@@ -207,14 +208,26 @@ fn output() -> impl Strategy<Value = Output> {
         .prop_map(|(xrgb, alpha, tone)| Output { xrgb, alpha, tone })
 }
 
-/// The frame's pixels as `u32`s (RGBA8 as its bytes in order), through one pass or three, from
-/// pixels filled with `fill`.
-fn shade(s: &SceneSpec, f: &Frame, o: Output, level: Level, one_pass: bool, fill: u32) -> Vec<u32> {
+/// How a frame is shaded.
+#[derive(Clone, Copy, PartialEq)]
+enum Way {
+    /// `tiles::shade_gbuffer_with`.
+    OnePass,
+    /// `tiles::par_shade_gbuffer` (feature `rayon`; at the CPU's best level).
+    #[cfg(feature = "rayon")]
+    Par,
+    /// Decode, `tiles::shade_covered_with`, encode.
+    ThreePasses,
+}
+
+/// The frame's pixels as `u32`s (RGBA8 as its bytes in order), shaded `way`, from pixels
+/// filled with `fill`.
+fn shade(s: &SceneSpec, f: &Frame, o: Output, level: Level, way: Way, fill: u32) -> Vec<u32> {
     let n = f.depth.len();
     let scene = s.scene();
     let mut rgba = vec![fill.to_le_bytes(); n];
     let mut xrgb = vec![fill; n];
-    if one_pass {
+    if way != Way::ThreePasses {
         let out = if o.xrgb {
             Pixels::Xrgb8888(&mut xrgb)
         } else {
@@ -223,8 +236,13 @@ fn shade(s: &SceneSpec, f: &Frame, o: Output, level: Level, one_pass: bool, fill
                 alpha: o.alpha,
             }
         };
-        tiles::shade_gbuffer_with(level, &scene, &s.material, &f.gbuffer(), o.tone, out)
-            .expect("valid input");
+        let (m, g) = (&s.material, &f.gbuffer());
+        let r = match way {
+            #[cfg(feature = "rayon")]
+            Way::Par => tiles::par_shade_gbuffer(&scene, m, g, o.tone, out),
+            _ => tiles::shade_gbuffer_with(level, &scene, m, g, o.tone, out),
+        };
+        r.expect("valid input");
     } else {
         let zeros = || vec![0.0f32; n];
         let (mut p, mut nr, mut a) = (
@@ -284,8 +302,8 @@ fn check(s: &SceneSpec, f: &Frame, o: Output) -> Result<(), TestCaseError> {
     const FILL: u32 = 0xa5c3_5a3c;
     let g = f.gbuffer();
     for level in levels() {
-        let one = shade(s, f, o, level, true, FILL);
-        let three = shade(s, f, o, level, false, FILL);
+        let one = shade(s, f, o, level, Way::OnePass, FILL);
+        let three = shade(s, f, o, level, Way::ThreePasses, FILL);
         for i in 0..f.depth.len() {
             let surface = if f.ndc.reverse_z {
                 f.depth[i] > 0.0
@@ -305,6 +323,14 @@ fn check(s: &SceneSpec, f: &Frame, o: Output) -> Result<(), TestCaseError> {
                 prop_assert_eq!(one[i], FILL, "background pixel {} written", i);
             }
         }
+    }
+    #[cfg(feature = "rayon")]
+    {
+        // Across threads: the same pixels as one thread, at the CPU's best level.
+        let best = Level::detect_or_baseline();
+        let one = shade(s, f, o, best, Way::OnePass, FILL);
+        let par = shade(s, f, o, best, Way::Par, FILL);
+        prop_assert_eq!(one, par, "par_shade_gbuffer differs");
     }
     Ok(())
 }
@@ -404,7 +430,7 @@ fn multi_pass_tiles_and_a_background_tile() {
             tone: ToneMap::None,
         },
         Level::detect_or_baseline(),
-        true,
+        Way::OnePass,
         0,
     );
     assert!(px.iter().filter(|&&p| p != 0).count() > n / 2);

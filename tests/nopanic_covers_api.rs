@@ -21,6 +21,10 @@ const EXEMPT: &[(&str, &str)] = &[
         "feature `rayon` needs std and threads: not on a microcontroller",
     ),
     (
+        "par_shade_gbuffer",
+        "feature `rayon` needs std and threads: not on a microcontroller",
+    ),
+    (
         "detect",
         "feature `std` (CPU detection): not on a microcontroller (detect_or_baseline is called)",
     ),

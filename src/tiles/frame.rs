@@ -96,8 +96,14 @@ pub fn shade_gbuffer_with(
     Ok(())
 }
 
-/// The checks of [`shade_gbuffer`], in its order: returns the height.
-fn check(scene: &Scene, material: &Material, g: &GBuffer, out: &Pixels) -> Result<usize, Error> {
+/// The checks of [`shade_gbuffer`] and `par_shade_gbuffer`, in their order: returns the
+/// height.
+pub(super) fn check(
+    scene: &Scene,
+    material: &Material,
+    g: &GBuffer,
+    out: &Pixels,
+) -> Result<usize, Error> {
     scene.validate()?;
     material.validate()?;
     // The slices that are there vote (an absent optional one has no say).

@@ -136,7 +136,7 @@ mod tile;
 pub use frame::{shade_gbuffer, shade_gbuffer_with};
 pub use gbuffer::{GBuffer, Normals, Pixels};
 #[cfg(feature = "rayon")]
-pub use par::{par_shade, par_shade_covered};
+pub use par::{par_shade, par_shade_covered, par_shade_gbuffer};
 
 use crate::batch::{self, Surfaces};
 use crate::cull::LightCull;

@@ -1,9 +1,12 @@
-//! [`par_shade`]: an image's rows of tiles across threads (feature `rayon`).
+//! [`par_shade`], [`par_shade_covered`], [`par_shade_gbuffer`]: an image's rows of tiles
+//! across threads (feature `rayon`).
 
+use super::gbuffer::{GBuffer, Pixels};
 use super::tile::{Buffers, Image, Out};
 use super::{TILE_HEIGHT, check};
 use crate::batch::Surfaces;
 use crate::cull::LightCull;
+use crate::encode::ToneMap;
 use crate::lanes::dispatch::Level;
 use crate::types::checks::expect_len;
 use crate::types::{Error, Material, Scene};
@@ -83,4 +86,50 @@ fn bands(
             let mut b = std::boxed::Box::new(Buffers::new());
             image.band(i * TILE_HEIGHT, rows, &mut Out::Linear([r, g, bl]), &mut b);
         });
+}
+
+/// [`shade_gbuffer`](super::shade_gbuffer) across threads (feature `rayon`): bands of
+/// [`TILE_HEIGHT`](super::TILE_HEIGHT) rows of the frame decoded, shaded and encoded in
+/// parallel on rayon's global pool, each with its own buffers. The same tiles, lights and
+/// passes as [`shade_gbuffer`](super::shade_gbuffer), so the same pixels, bit for bit.
+///
+/// # Errors
+/// As [`shade_gbuffer`](super::shade_gbuffer), before any thread starts.
+#[cfg_attr(docsrs, doc(cfg(feature = "rayon")))]
+pub fn par_shade_gbuffer(
+    scene: &Scene,
+    material: &Material,
+    gbuffer: &GBuffer,
+    tone: ToneMap,
+    out: Pixels,
+) -> Result<(), Error> {
+    use rayon::prelude::*;
+    let height = super::frame::check(scene, material, gbuffer, &out)?;
+    if height == 0 {
+        return Ok(());
+    }
+    let band_len = gbuffer.width * TILE_HEIGHT;
+    let cull = std::boxed::Box::new(LightCull::new(scene.lights));
+    let level = Level::detect_or_baseline();
+    let image = Image::gbuffer(level, scene, material, gbuffer, height, &cull);
+    let band = |i: usize, rows: usize, out: Pixels| {
+        let mut b = std::boxed::Box::new(Buffers::new());
+        image.band(i * TILE_HEIGHT, rows, &mut Out::Pixels(out, tone), &mut b);
+    };
+    let width = gbuffer.width;
+    match out {
+        Pixels::Rgba8 { pixels, alpha } => {
+            pixels
+                .par_chunks_mut(band_len)
+                .enumerate()
+                .for_each(|(i, p)| band(i, p.len() / width, Pixels::Rgba8 { pixels: p, alpha }));
+        }
+        Pixels::Xrgb8888(words) => {
+            words
+                .par_chunks_mut(band_len)
+                .enumerate()
+                .for_each(|(i, w)| band(i, w.len() / width, Pixels::Xrgb8888(w)));
+        }
+    }
+    Ok(())
 }
