@@ -1,7 +1,8 @@
 //! The safe core on a few deterministic inputs, small enough for Miri (`ci/miri.sh` runs this
 //! file and the library's unit tests under `cargo +nightly miri test`; plain `cargo test` runs
 //! it too): the reference against the `f64` model, `batch` at the baseline level against the
-//! reference, `tiles` against `batch` (one pass and several), `Shader` against `shade_point`,
+//! reference, `tiles` against `batch` (one pass and several), the one-pass frame against the
+//! three passes, `Shader` against `shade_point`,
 //! every decoder and encoder against the `f64` transcriptions, and the length checks' errors.
 //! Under Miri every slice access, pointer cast and uninitialized read of those paths is
 //! checked.
@@ -234,4 +235,74 @@ fn encoders_are_within_a_code_of_the_curve() {
     assert!(short.iter().all(|&b| b == 0), "nothing written");
     let empty = Surfaces::new([&[], &[], &[]], [&[], &[], &[]]);
     assert_eq!(empty.validate(0), Ok(0));
+}
+
+#[test]
+fn the_one_pass_frame_is_the_three_passes() {
+    use phong::decode::{Ndc, Rg};
+    use phong::tiles::{GBuffer, Normals, Pixels};
+    // A 7 × 5 frame (one tile, clipped) with two sky pixels, under Vulkan's reverse-Z
+    // projection; 3 lights, and 70 (two passes).
+    let (w, h) = (7, 5);
+    let n = w * h;
+    let proj = phong::glam::camera::rh::proj::vulkan::perspective_infinite_reverse(1.0, 1.4, 0.1);
+    let depth: Vec<f32> = (0..n)
+        .map(|i| {
+            if i % 17 == 3 {
+                0.0
+            } else {
+                0.02 + i as f32 * 0.001
+            }
+        })
+        .collect();
+    let texels: Vec<[u16; 2]> = (0..n).map(|i| [(i * 1999) as u16, 40_000]).collect();
+    let albedo: Vec<[u8; 4]> = (0..n).map(|i| [(i * 7) as u8, 128, 250, 255]).collect();
+    let ndc = Ndc::VULKAN.reversed();
+    let normals = Normals::Octahedral(Rg::Rg16Unorm(&texels));
+    let g = GBuffer::new(w, &depth, proj.inverse(), ndc, normals, &albedo);
+    let windowed = Attenuation::windowed(3.0).unwrap();
+    let lights: Vec<Light> = (0..70)
+        .map(|i| {
+            Light::point(
+                Vec3::new(i as f32 * 0.05 - 1.0, 0.0, -1.0),
+                Vec3::splat(0.02),
+                windowed,
+            )
+        })
+        .collect();
+    let m = workload::material(16.0);
+    let (mut p, mut nr, mut a) = (soa::zeros(n), soa::zeros(n), soa::zeros(n));
+    decode::view_positions_ndc(proj.inverse(), ndc, w, &depth, soa::slices_mut(&mut p)).unwrap();
+    decode::octahedral_rg(Rg::Rg16Unorm(&texels), soa::slices_mut(&mut nr)).unwrap();
+    decode::srgb_rgba8(&albedo, soa::slices_mut(&mut a)).unwrap();
+    let mut covered = vec![false; n];
+    decode::coverage(ndc, &depth, &mut covered).unwrap();
+    let surf = Surfaces::new(soa::slices(&p), soa::slices(&nr)).with_albedo(soa::slices(&a));
+    for k in [3, 70] {
+        let scene = workload::scene(&lights[..k]);
+        let mut lin = soa::zeros(n);
+        let out = soa::slices_mut(&mut lin);
+        tiles::shade_covered_with(Level::BASELINE, &scene, &m, &surf, w, &covered, out).unwrap();
+        let mut three = vec![[0u8; 4]; n];
+        encode::rgba8_at(
+            Level::BASELINE,
+            soa::slices(&lin),
+            255,
+            ToneMap::Reinhard,
+            &mut three,
+        )
+        .unwrap();
+        let mut one = vec![[1u8; 4]; n];
+        let px = Pixels::Rgba8 {
+            pixels: &mut one,
+            alpha: 255,
+        };
+        tiles::shade_gbuffer_with(Level::BASELINE, &scene, &m, &g, ToneMap::Reinhard, px).unwrap();
+        for i in 0..n {
+            let want = if covered[i] { three[i] } else { [1; 4] };
+            assert_eq!(one[i], want, "pixel {i}, {k} lights");
+        }
+        assert_eq!(covered.iter().filter(|&&c| !c).count(), 2);
+        assert!(one.iter().any(|p| p[..3] != [0; 3]), "a lit frame");
+    }
 }
