@@ -256,7 +256,17 @@ impl Case {
 }
 
 /// The skips give the bits of not skipping, and every kind of them fires.
+///
+/// Not under Miri: it compares the bits of two runs, and Miri makes float results
+/// non-deterministic on purpose (NaN payloads, a few ulps on operations IEEE does not require
+/// to be exact), so two runs of the same arithmetic may differ there; the test checks
+/// arithmetic, not memory safety, and `cargo test` runs it natively (and it took 4 of Miri's 5
+/// minutes).
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "bit comparison of two runs; Miri's floats are non-deterministic by design"
+)]
 fn skips_are_bit_exact() {
     FIRED.with(|c| c.set([0; 4]));
     let mut runner = TestRunner::new(Config {
