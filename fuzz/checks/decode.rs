@@ -325,8 +325,11 @@ fn view(r: &mut Reader, n: usize) {
                 continue;
             }
             for c in 0..3 {
+                // (Plus `2⁻¹⁴⁹`: the quotient itself may round in, or below, the subnormal
+                // range: `1.7e-55` is `0` in `f32`.)
                 let tol = (8.0 * U * mag[c] + 6e-45 + p[c].abs() * ew) / (w.abs() - ew)
-                    + 4.0 * U * p[c].abs();
+                    + 4.0 * U * p[c].abs()
+                    + f64::from(f32::from_bits(1));
                 let got = f64::from(out[c][k]);
                 // Beyond `f32`'s range the result may be `±∞`.
                 if p[c].abs() + tol >= f64::from(f32::MAX) && got.is_infinite() {
