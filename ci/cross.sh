@@ -62,7 +62,10 @@ if want aarch64; then
         && rust_target aarch64-unknown-linux-gnu; then
         export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
         export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu"
-        cargo test --target aarch64-unknown-linux-gnu "${tests[@]}" || failed+=(aarch64)
+        # Optimized a little (opt-level 1, debug assertions and overflow checks still on): the
+        # emulated debug build spent 4 of its 6 minutes running batch.rs and tiles.rs.
+        CARGO_PROFILE_DEV_OPT_LEVEL=1 \
+            cargo test --target aarch64-unknown-linux-gnu "${tests[@]}" || failed+=(aarch64)
         echo "(aarch64: $(($(date +%s) - t0)) s)"
     else
         echo "!! aarch64 SKIPPED: could not install qemu-user, gcc-aarch64-linux-gnu," \

@@ -224,7 +224,7 @@ impl<'a> Shader<'a> {
         let pre = &self.pre;
         let mut pending: Option<Highlight<f32>> = None;
         for plan in self.plans.iter().take(self.lights.len()) {
-            let next = add_light_deferred::<f32, K>(plan, at, None, sums);
+            let next = add_light_deferred::<f32, K, true>(plan, at, None, sums);
             if let Some(h) = pending {
                 add_highlight::<f32, K>(pre, at, h, sums);
             }

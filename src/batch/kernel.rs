@@ -276,25 +276,45 @@ fn eval<L: Lane, const K: u32, const FULL: bool>(
             light_kernel(pre, light, &p, vis, &mut sums);
         }
     } else {
-        // Software-pipelined: each light's geometry is issued before the previous light's
-        // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
-        let mut pending: Option<Highlight<L>> = None;
-        for (i, light) in plans.iter().enumerate() {
-            let vis = visibility::<L, FULL>(s, i, at);
-            if vis.is_none() && beyond_reach(light, K, &p) {
-                continue;
-            }
-            let next = add_light_deferred::<L, K>(light, &p, vis, &mut sums);
-            if let Some(h) = pending {
-                add_highlight::<L, K>(pre, &p, h, &mut sums);
-            }
-            pending = next;
-        }
-        if let Some(h) = pending {
-            add_highlight::<L, K>(pre, &p, h, &mut sums);
+        // The per-group skips, where the lanes may agree (`At::coherent`); the same bits
+        // either way.
+        if p.coherent() {
+            uniform_lights::<L, K, FULL, true>(pre, plans, s, at, &p, &mut sums);
+        } else {
+            uniform_lights::<L, K, FULL, false>(pre, plans, s, at, &p, &mut sums);
         }
     }
     finish(pre, &p, albedo::<L, FULL>(s, at), &sums)
+}
+
+/// Lane group `p` (at `at`) through `plans`, every light of kind `K`, into `sums`, with the
+/// per-group skips compiled in or out (`SKIP`, [`add_light_deferred`]).
+#[inline(always)]
+fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
+    pre: &Prepared,
+    plans: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    p: &At<L>,
+    sums: &mut Sums<L>,
+) {
+    // Software-pipelined: each light's geometry is issued before the previous light's
+    // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
+    let mut pending: Option<Highlight<L>> = None;
+    for (i, light) in plans.iter().enumerate() {
+        let vis = visibility::<L, FULL>(s, i, at);
+        if vis.is_none() && beyond_reach(light, K, p) {
+            continue;
+        }
+        let next = add_light_deferred::<L, K, SKIP>(light, p, vis, sums);
+        if let Some(h) = pending {
+            add_highlight::<L, K>(pre, p, h, sums);
+        }
+        pending = next;
+    }
+    if let Some(h) = pending {
+        add_highlight::<L, K>(pre, p, h, sums);
+    }
 }
 
 /// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),

@@ -283,3 +283,60 @@ fn skips_are_bit_exact() {
         assert!(fired[kind as usize] > 0, "{kind:?} never fired: {fired:?}");
     }
 }
+
+/// The uniform kernels test for skips only where a group's normals agree (`At::coherent`):
+/// lights behind a plane are skipped there, and not in groups whose lanes all face away from
+/// the lights but whose normals are more than 90° apart (the test is not made at all).
+#[test]
+fn the_uniform_kernels_test_skips_in_coherent_groups() {
+    let lights: Vec<Light> = (0..4)
+        .map(|i| {
+            Light::point(
+                Vec3::new(i as f32 - 1.5, 0.5, 8.0),
+                Vec3::ONE,
+                Attenuation::NONE,
+            )
+        })
+        .collect();
+    let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, -5.0)));
+    let material = Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, 32.0);
+    let count = 64;
+    let p: [Vec<f32>; 3] = [
+        (0..count).map(|i| (i % 8) as f32 * 0.1).collect(),
+        (0..count).map(|i| (i / 8) as f32 * 0.1).collect(),
+        std::vec![0.0; count],
+    ];
+    // Every normal faces away from every light (`N·d < 0`: the lights are far above, the
+    // normals point down); `spread`: alternately tilted left and right by almost 90°.
+    let fired_with = |spread: bool| {
+        let n: [Vec<f32>; 3] = [
+            (0..count)
+                .map(|i| match (spread, i % 2) {
+                    (false, _) => 0.0,
+                    (true, 0) => 0.995,
+                    (true, _) => -0.995,
+                })
+                .collect(),
+            std::vec![0.0; count],
+            std::vec![if spread { -0.0999 } else { -1.0 }; count],
+        ];
+        let s = Surfaces::new([&p[0], &p[1], &p[2]], [&n[0], &n[1], &n[2]]);
+        let mut out = [(); 3].map(|_| std::vec![0.0; count]);
+        let [r, g, b] = &mut out;
+        FIRED.with(|c| c.set([0; 4]));
+        batch::shade_lanes::<wide::f32x16>(&scene, &material, &s, [r, g, b]).unwrap();
+        FIRED.with(core::cell::Cell::get)[Skip::Light as usize]
+    };
+    assert_eq!(
+        fired_with(false),
+        4 * 4,
+        "coherent: every light of every group skipped"
+    );
+    // (`compact` builds run every scene through the general kernel, which tests every group.)
+    let expected = if crate::lanes::COMPACT { 4 * 4 } else { 0 };
+    assert_eq!(
+        fired_with(true),
+        expected,
+        "normals 168° apart: no skip tested"
+    );
+}

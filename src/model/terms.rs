@@ -45,6 +45,23 @@ pub(crate) struct At<T: Lane> {
 }
 
 impl<T: Lane> At<T> {
+    /// Whether the skips of [`add_light_deferred`] are worth their tests in this group: one
+    /// lane, or every lane's normal within 90° of the first lane's (`N·N₀ > 0`, as flipped by
+    /// two-sided lighting). A skip needs every lane to agree (all facing away from a light, all
+    /// below the flush), which a group of random normals almost never does (the 16 normals of
+    /// a random group pass this test with probability `2⁻¹⁵`), while a surface's neighboring
+    /// pixels nearly always pass it. Only a choice of code: skipping or not gives the same
+    /// bits. One test per group instead of a masked test and a branch per light and highlight
+    /// (5% of the random workload's time at 4 lights).
+    #[inline(always)]
+    pub(crate) fn coherent(&self) -> bool {
+        if T::LANES == 1 {
+            return true;
+        }
+        let n0 = Vec3x::splat(self.n.lane(0));
+        T::all(self.n.dot(n0).gt(T::splat(0.0)))
+    }
+
     /// The same lanes with per-point specular intensity and exponent (G-buffer data:
     /// [`crate::batch::Surfaces::specular_amount`], [`crate::batch::Surfaces::specular_power`]).
     #[inline(always)]
@@ -158,7 +175,9 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 /// [`add_light`]).
 ///
 /// `K` is `0` (test the light's key at run time) or [`flags::FIXED`] plus the light's key (tests
-/// resolved at compile time; the caller guarantees `light.key == K & !FIXED`).
+/// resolved at compile time; the caller guarantees `light.key == K & !FIXED`). `SKIP` compiles
+/// the skips below in (`true`) or out (`false`: the same bits, without their tests; for lane
+/// groups whose lanes are unlikely to agree, [`At::coherent`]).
 ///
 /// # What is skipped, bit-exactly
 /// Where every lane of the group needs none of it, this skips the rest of the light (every lane
@@ -195,7 +214,7 @@ pub(crate) fn begin<T: Lane>(pre: &Prepared, p: Vec3x<T>, n: Vec3x<T>) -> At<T> 
 ///   its `w`; visibility as above).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
-pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
+pub(crate) fn add_light_deferred<T: Lane, const K: u32, const SKIP: bool>(
     light: &LightPlan,
     at: &At<T>,
     vis: Option<T>,
@@ -233,7 +252,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         } else {
             zero.gt(zero)
         };
-        if !has(k, key::CONE) && T::all(if ambient { gone } else { T::or(gone, away) }) {
+        if SKIP && !has(k, key::CONE) && T::all(if ambient { gone } else { T::or(gone, away) }) {
             fired(Skip::Light);
             return None;
         }
@@ -261,7 +280,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
                 edge.gt(c)
             };
             gone = T::or(gone, T::and(tame, outside));
-            if T::all(if ambient { gone } else { T::or(gone, away) }) {
+            if SKIP && T::all(if ambient { gone } else { T::or(gone, away) }) {
                 fired(Skip::Light);
                 return None;
             }
@@ -284,7 +303,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
         let l = Vec3x::splat(light.at);
         let ndl = at.n.dot(l);
         let away = T::and(tame, zero.ge(ndl));
-        if !ambient && T::all(away) {
+        if SKIP && !ambient && T::all(away) {
             fired(Skip::Light);
             return None;
         }
@@ -301,7 +320,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     };
     if ambient {
         sums.ambient = Vec3x::splat(light.ambient).scale_add(w, sums.ambient);
-        if T::all(away) {
+        if SKIP && T::all(away) {
             fired(Skip::Lit);
             return None;
         }
@@ -315,7 +334,7 @@ pub(crate) fn add_light_deferred<T: Lane, const K: u32>(
     if !spec {
         return None;
     }
-    if T::FLUSHES && at.flush > 0.0 {
+    if SKIP && T::FLUSHES && at.flush > 0.0 {
         let below = T::splat(at.flush).gt(y);
         if T::all(match vis_ok {
             Some(ok) => T::and(below, ok),
@@ -401,7 +420,7 @@ pub(crate) fn add_light<T: Lane, const K: u32>(
     vis: Option<T>,
     sums: &mut Sums<T>,
 ) {
-    if let Some(h) = add_light_deferred::<T, K>(light, at, vis, sums) {
+    if let Some(h) = add_light_deferred::<T, K, true>(light, at, vis, sums) {
         add_highlight::<T, K>(pre, at, h, sums);
     }
 }
