@@ -85,6 +85,34 @@ proptest! {
         prop_assert!(!cull::sphere_intersects_box(center, radius, far, far + Vec3::ONE));
     }
 
+    /// A sphere through the box's point nearest its center (the radius is that exact distance,
+    /// rounded up to `f32`) touches the box, and is kept however the `f32` distance rounds:
+    /// that is the margin's job (without it, or with it the wrong way, the rounded `d²` lands
+    /// above the rounded `r²` about half the time).
+    #[test]
+    fn a_sphere_touching_the_box_is_kept(
+        c in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
+        lo in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
+        size in (0.0f32..2.0, 0.0f32..2.0, 0.0f32..2.0),
+    ) {
+        let center = Vec3::new(c.0, c.1, c.2);
+        let min = Vec3::new(lo.0, lo.1, lo.2);
+        let max = min + Vec3::new(size.0, size.1, size.2);
+        let nearest = center.clamp(min, max);
+        let exact = (0..3)
+            .map(|i| (f64::from(nearest[i]) - f64::from(center[i])).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let mut radius = exact as f32;
+        if f64::from(radius) < exact {
+            radius = radius.next_up();
+        }
+        prop_assert!(
+            cull::sphere_intersects_box(center, radius, min, max),
+            "{:?} r {} touches [{:?}, {:?}] at {:?} but was rejected", center, radius, min, max, nearest
+        );
+    }
+
     /// A sphere that holds a point of the frustum is never rejected by it.
     #[test]
     fn the_frustum_test_is_conservative(
