@@ -110,8 +110,14 @@ impl Frustum {
         self.planes.iter().all(|p| {
             let n = p.truncate();
             let d = n.dot(center) + p.w;
-            // Outside only if d < -radius |n| with a margin for rounding; NaN compares false.
-            let outside = d < -radius * n.length() * MARGIN - f32::MIN_POSITIVE;
+            // Outside only if d < -radius |n| with margins for rounding: `radius |n|` padded
+            // by `2⁻²⁰` of itself, and `d` (three products and three sums, each rounded) by
+            // `2⁻²⁰` of the magnitude of its terms, `|n|·|c| + |w|`, sixteen times the error
+            // bound of `d`: the test is conservative for a center far from the origin and a
+            // small radius too. NaN compares false.
+            let terms = n.abs().dot(center.abs()) + p.w.abs();
+            let slack = terms * (MARGIN - 1.0) + f32::MIN_POSITIVE;
+            let outside = d < -radius * n.length() * MARGIN - slack;
             !outside
         })
     }

@@ -113,6 +113,44 @@ proptest! {
         );
     }
 
+    /// A sphere touching a plane of the frustum from outside (its center off a point of the
+    /// frustum's face, the radius the exact distance to the plane rounded up) is kept, however
+    /// far from the origin; one a radius beyond a face, on the outer side of that face only,
+    /// is rejected, for each of the six faces.
+    #[test]
+    fn the_frustum_keeps_tangent_spheres_and_rejects_each_side(
+        ndc in (-1.0f32..=1.0, -1.0f32..=1.0),
+        face in 0usize..6,
+        radius in 0.001f32..2.0,
+        eye in (-20.0f32..20.0, -20.0f32..20.0, -20.0f32..20.0),
+    ) {
+        let proj = perspective(1.0, 16.0 / 9.0, 0.5, 18.0);
+        let view = Mat4::from_translation(-Vec3::new(eye.0, eye.1, eye.2));
+        let vp = proj * view;
+        let f = Frustum::from_matrix(vp);
+        // A point of the face (NDC coordinate `face / 2` at -1 or 1), in world space.
+        let mut q = [ndc.0, ndc.1, 0.0];
+        q.rotate_right(2 - face / 2);
+        q[face / 2] = if face % 2 == 0 { -1.0 } else { 1.0 };
+        let on = vp.inverse().project_point3(Vec3::from(q));
+        let plane = f.planes[face];
+        let n = plane.truncate();
+        let unit = -n.normalize();
+        // Outward from the face, then the exact distance of that center to the plane.
+        let center = on + unit * radius;
+        let dist = -(0..3).map(|i| f64::from(n[i]) * f64::from(center[i])).sum::<f64>()
+            - f64::from(plane.w);
+        let dist = dist / (0..3).map(|i| f64::from(n[i]).powi(2)).sum::<f64>().sqrt();
+        let mut r = dist.max(0.0) as f32;
+        if f64::from(r) < dist {
+            r = r.next_up();
+        }
+        prop_assert!(f.intersects_sphere(center, r), "{:?} r {} touches face {} but was rejected", center, r, face);
+        // Twice as far out, with half the reach: apart, on the outer side of this face only.
+        let out = on + unit * (4.0 * radius + 0.01);
+        prop_assert!(!f.intersects_sphere(out, radius), "{:?} r {} is beyond face {}", out, radius, face);
+    }
+
     /// A sphere that holds a point of the frustum is never rejected by it.
     #[test]
     fn the_frustum_test_is_conservative(
