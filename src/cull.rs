@@ -398,6 +398,56 @@ mod tests {
     use super::*;
     use crate::Attenuation;
 
+    /// `tile_box` is the exact box of a tile's points, at every length (full lane groups and
+    /// the tail), and `None` where one point is not finite or one normal is longer than
+    /// `√MAX_N2`, in a full group or in the tail.
+    #[test]
+    fn the_tile_box_is_the_points_box_or_none() {
+        fn cut(c: &[std::vec::Vec<f32>; 3]) -> [&[f32]; 3] {
+            [&c[0][..], &c[1][..], &c[2][..]]
+        }
+        let mut state = 0x5eed_0f_b0c5_u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
+        };
+        for n in [1usize, 3, 15, 16, 17, 40, 64] {
+            let p: [std::vec::Vec<f32>; 3] = [(); 3].map(|_| (0..n).map(|_| next()).collect());
+            // Unit normals, or as long as the domain allows.
+            let mut nrm: [std::vec::Vec<f32>; 3] = [(); 3].map(|_| std::vec::Vec::new());
+            for i in 0..n {
+                let v = Vec3::new(next(), next(), next()).normalize_or(Vec3::Z);
+                let v = if i % 5 == 0 { v * 1.004 } else { v };
+                for c in 0..3 {
+                    nrm[c].push(v[c]);
+                }
+            }
+            let at = |c: &[std::vec::Vec<f32>; 3], i: usize| Vec3::new(c[0][i], c[1][i], c[2][i]);
+            let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
+            for i in 0..n {
+                lo = lo.min(at(&p, i));
+                hi = hi.max(at(&p, i));
+            }
+            assert_eq!(tile_box(cut(&p), cut(&nrm), n), Some((lo, hi)), "n = {n}");
+            // One bad point, first (a full group where there is one) or last (the tail).
+            for (i, c) in [(0, 0), (n - 1, 2)] {
+                for bad in [f32::NAN, f32::INFINITY] {
+                    let mut q = p.clone();
+                    q[c][i] = bad;
+                    assert_eq!(tile_box(cut(&q), cut(&nrm), n), None, "n = {n}, point {i}");
+                }
+                let mut m = nrm.clone();
+                let v = at(&m, i) * 1.006;
+                for k in 0..3 {
+                    m[k][i] = v[k];
+                }
+                assert_eq!(tile_box(cut(&p), cut(&m), n), None, "n = {n}, normal {i}");
+            }
+        }
+    }
+
     /// Where the cone test culls, no point of the box is inside the cone (sampled: corners,
     /// center, random points), and it does cull boxes well away from the cone.
     #[test]
