@@ -406,7 +406,7 @@ mod tests {
         fn cut(c: &[std::vec::Vec<f32>; 3]) -> [&[f32]; 3] {
             [&c[0][..], &c[1][..], &c[2][..]]
         }
-        let mut state = 0x5eed_0f_b0c5_u64;
+        let mut state = 0x005e_ed0f_b0c5_u64;
         let mut next = move || {
             state ^= state << 13;
             state ^= state >> 7;
