@@ -292,7 +292,7 @@ fn the_uniform_kernels_test_skips_in_coherent_groups() {
     let lights: Vec<Light> = (0..4)
         .map(|i| {
             Light::point(
-                Vec3::new(i as f32 - 1.5, 0.5, 8.0),
+                Vec3::new(0.1 * i as f32, 0.0, 100.0),
                 Vec3::ONE,
                 Attenuation::NONE,
             )
@@ -307,7 +307,8 @@ fn the_uniform_kernels_test_skips_in_coherent_groups() {
         std::vec![0.0; count],
     ];
     // Every normal faces away from every light (`N·d < 0`: the lights are far above, the
-    // normals point down); `spread`: alternately tilted left and right by almost 90°.
+    // normals point down: `N·d <= 0.995 · 1 - 0.0999 · 100 < 0`); `spread`: alternately tilted
+    // left and right by almost 90°.
     let fired_with = |spread: bool| {
         let n: [Vec<f32>; 3] = [
             (0..count)
