@@ -398,6 +398,16 @@ mod tests {
     use super::*;
     use crate::Attenuation;
 
+    /// A deterministic generator of `[0, 1)` (xorshift64), for the tests below.
+    fn uniform(mut state: u64) -> impl FnMut() -> f32 {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32
+        }
+    }
+
     /// `tile_box` is the exact box of a tile's points, at every length (full lane groups and
     /// the tail), and `None` where one point is not finite or one normal is longer than
     /// `√MAX_N2`, in a full group or in the tail.
@@ -406,13 +416,8 @@ mod tests {
         fn cut(c: &[std::vec::Vec<f32>; 3]) -> [&[f32]; 3] {
             [&c[0][..], &c[1][..], &c[2][..]]
         }
-        let mut state = 0x005e_ed0f_b0c5_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
-        };
+        let mut u = uniform(0x005e_ed0f_b0c5_u64);
+        let mut next = move || u() * 8.0 - 4.0;
         for n in [1usize, 3, 15, 16, 17, 40, 64] {
             let p: [std::vec::Vec<f32>; 3] = [(); 3].map(|_| (0..n).map(|_| next()).collect());
             // Unit normals, or as long as the domain allows.
@@ -452,13 +457,7 @@ mod tests {
     /// center, random points), and it does cull boxes well away from the cone.
     #[test]
     fn the_cone_test_is_conservative() {
-        let mut state = 0x0bad_5eed_1234_5678u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 24) as f32
-        };
+        let mut next = uniform(0x0bad_5eed_1234_5678u64);
         let mut culled = 0;
         let boxes = if cfg!(miri) { 30 } else { 3000 };
         for _ in 0..boxes {
@@ -498,13 +497,8 @@ mod tests {
     /// that touch the spheres included.
     #[test]
     fn the_lane_test_is_the_scalar_test() {
-        let mut state = 0x1234_5678_9abc_def1u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
-        };
+        let mut u = uniform(0x1234_5678_9abc_def1u64);
+        let mut next = move || u() * 8.0 - 4.0;
         let mut lights = [Light::directional(Vec3::Z, Vec3::ONE); 40];
         for (i, l) in lights.iter_mut().enumerate().skip(3) {
             let c = Vec3::new(next(), next(), next());
@@ -540,13 +534,8 @@ mod tests {
     /// without a box, every light.
     #[test]
     fn the_survivors_are_the_lights_the_scalar_tests_keep() {
-        let mut state = 0x5eed_0fc0_1100_u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 24) as f32 * 8.0 - 4.0
-        };
+        let mut u = uniform(0x5eed_0fc0_1100_u64);
+        let mut next = move || u() * 8.0 - 4.0;
         let mut lights = [Light::directional(Vec3::Z, Vec3::ONE); CACHED + 77];
         for (i, l) in lights.iter_mut().enumerate() {
             let c = Vec3::new(next(), next(), next());
