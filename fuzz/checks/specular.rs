@@ -15,7 +15,9 @@
 //!   within `shade_point`'s bound of the model (`f32`) or that bound plus the lanes' and
 //!   their flush (SIMD, dispatched): as `tests/specular.rs`;
 //! - `tiles::shade` as one row is `batch::shade`'s result, bit for bit (a zero's sign aside),
-//!   where every tile takes one pass (at most 20 lights, or 8 with visibility).
+//!   where every tile takes one pass (at most 64 lights, or 8 with visibility), but where
+//!   `batch` gives NaN from a non-finite visibility of a light the tile culls (module docs of
+//!   `tiles`; corpus `culled-nan-visibility`).
 
 use std::vec::Vec;
 
@@ -112,8 +114,12 @@ pub fn check(data: &[u8]) {
     };
     // (One pass takes 8 lights with visibility, 64 without.)
     let one_pass = k <= if surf.visibility.is_some() { 8 } else { 64 };
-    for c in (0..3).filter(|_| one_pass) {
-        for i in 0..n {
+    for i in (0..n).filter(|_| one_pass) {
+        let want = [flat[0][i], flat[1][i], flat[2][i]];
+        if super::tiles::culled_visibility_may_differ(&case, i, want) {
+            continue;
+        }
+        for c in 0..3 {
             let (t, b) = (tiled[c][i], flat[c][i]);
             assert!(
                 same(t, b) || (t == 0.0 && b == 0.0),

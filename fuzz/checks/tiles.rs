@@ -53,6 +53,15 @@ fn width_of(r: &mut Reader, sel: u8, n: usize) -> usize {
     }
 }
 
+/// Whether point `i`'s one-pass tile may differ from `batch::shade`'s `flat` output: a culled
+/// light's visibility is not read (module docs of `tiles`), so where a non-finite one made
+/// `batch`'s output NaN, the tile may give a number.
+pub fn culled_visibility_may_differ(case: &BatchCase, i: usize, flat: [f32; 3]) -> bool {
+    let (.., vis) = case.point(i);
+    let bad_vis = vis.is_some_and(|v| v.iter().any(|x| !x.is_finite()));
+    bad_vis && flat.iter().any(|x| x.is_nan())
+}
+
 /// Decodes a case and checks the properties of the module docs.
 pub fn check(data: &[u8]) {
     let r = &mut Reader::new(data);
@@ -131,11 +140,7 @@ pub fn check(data: &[u8]) {
         let got = Vec3::new(tiled[0][i], tiled[1][i], tiled[2][i]);
         let want = Vec3::new(flat[0][i], flat[1][i], flat[2][i]);
         if passes == 1 {
-            // A culled light's visibility is not read (module docs of `tiles`): where a
-            // non-finite one made `batch`'s output NaN, the tile may give a number.
-            let (.., vis) = case.point(i);
-            let bad_vis = vis.is_some_and(|v| v.iter().any(|x| !x.is_finite()));
-            if bad_vis && (0..3).any(|c| want[c].is_nan()) {
+            if culled_visibility_may_differ(&case, i, [want.x, want.y, want.z]) {
                 continue;
             }
             assert!(
