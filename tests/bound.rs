@@ -181,3 +181,103 @@ fn the_shaders_scene_is_valid() {
     assert!(scene.validate().is_ok() && glsl::material().validate().is_ok());
     assert!(lights[2].spot.is_some() && lights[3].spot.is_none());
 }
+
+/// `2⁻¹⁹`, the documented move of the cosines and distances that `ErrorBound::spread` covers.
+const MOVE: f64 = 1.0 / 524_288.0;
+
+/// A unit vector of the `xz`-plane at `angle` radians from `+z` toward `+x`.
+fn in_xz(angle: f64) -> glam::DVec3 {
+    glam::DVec3::new(angle.sin(), 0.0, angle.cos())
+}
+
+/// The spread covers the distance and the cosine moved together, where only the far side
+/// moves the model: at the kink of a clamped attenuation (`min(1, 1 / (0.5 + 0.5 d))` at
+/// `d = 1`, lecture page 18), moving the distance in gives 1 (clamped), moving it out gives
+/// `1 / (1 + 2⁻²⁰)`. The model is written here in `f64` from the formula: `I_d · M_d · f_att ·
+/// max(N·L, 0)`, the light straight above the point.
+#[test]
+fn the_spread_covers_a_clamped_attenuation_moved_past_its_kink() {
+    let light = phong::Light::point(
+        Vec3::Z,
+        Vec3::ONE,
+        phong::Attenuation::new(0.5, 0.5, 0.0).unwrap(),
+    );
+    let lights = [light];
+    let scene = Scene::new(&lights, phong::Viewer::Infinite(Vec3::Z));
+    let m = phong::Material {
+        emissive: Vec3::ZERO,
+        ambient: Vec3::ZERO,
+        diffuse: Vec3::ONE,
+        specular: Vec3::ZERO,
+        shininess: 1.0,
+    };
+    let model = |d: f64, cos: f64| (1.0 / (0.5 + 0.5 * d)).min(1.0) * cos.max(0.0);
+    let exact = model(1.0, 1.0);
+    let far = exact - model(1.0 + MOVE, 1.0 - MOVE);
+    let b = phong::error_bound(
+        &scene,
+        &m,
+        Vec3::ZERO,
+        Vec3::Z,
+        Vec3::ONE,
+        &PointInputs::NONE,
+    );
+    let spread = f64::from(b.spread.x);
+    assert!(
+        spread >= far && far > 1.4 * MOVE,
+        "spread {spread:e} < the far side's move {far:e} (2⁻¹⁹ = {MOVE:e})"
+    );
+    approx::assert_relative_eq!(spread, far, max_relative = 1e-5);
+}
+
+/// The spread covers Phong's `R·V` moved as far as a normal and a light direction each turned
+/// by `2⁻¹⁹` move it: `R = 2 (N·L) N − L` turns by twice the normal's turn and by the light's,
+/// so `R·V = cos ψ` moves by up to `3 · 2⁻¹⁹ · sin ψ`. The model is written here in `f64`:
+/// `I_s · M_s · (R·V)ⁿ`, evaluated at the turned vectors (every sign), with no diffuse term.
+#[test]
+fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
+    let (light_angle, shininess) = (-0.5f64, 32.0f32);
+    for psi in [0.2f64, 0.35, 0.6] {
+        // V at `psi` from R, R the mirror of L about N = +z.
+        let (l, v) = (in_xz(light_angle), in_xz(-light_angle + psi));
+        let lights = [phong::Light::directional(l.as_vec3(), Vec3::ONE)];
+        let scene = Scene {
+            specular: phong::Specular::Phong,
+            ..Scene::new(&lights, phong::Viewer::Infinite(v.as_vec3()))
+        };
+        let m = phong::Material {
+            emissive: Vec3::ZERO,
+            ambient: Vec3::ZERO,
+            diffuse: Vec3::ZERO,
+            specular: Vec3::ONE,
+            shininess,
+        };
+        let (n32, l32, v32) = (Vec3::Z.as_dvec3(), l.as_vec3().as_dvec3(), v.as_vec3());
+        let v64 = v32.as_dvec3().normalize();
+        let model = |n: glam::DVec3, l: glam::DVec3| {
+            let r = 2.0 * n.dot(l) * n - l;
+            r.dot(v64).max(0.0).powf(f64::from(shininess))
+        };
+        let exact = model(n32, l32.normalize());
+        let turn = |u: glam::DVec3, by: f64| glam::DQuat::from_rotation_y(by) * u;
+        let mut moved = 0.0f64;
+        for (sn, sl) in [(1.0, -1.0), (-1.0, 1.0), (1.0, 1.0), (-1.0, -1.0)] {
+            let at = model(turn(n32, sn * MOVE), turn(l32.normalize(), sl * MOVE));
+            moved = moved.max((at - exact).abs());
+        }
+        let b = phong::error_bound(
+            &scene,
+            &m,
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::ONE,
+            &PointInputs::NONE,
+        );
+        let spread = f64::from(b.spread.x);
+        let first_order = 3.0 * MOVE * psi.sin() * f64::from(shininess) * exact / psi.cos();
+        assert!(
+            spread >= moved && moved > 0.9 * first_order,
+            "ψ = {psi}: spread {spread:e} < the turned model's move {moved:e} (first order {first_order:e})"
+        );
+    }
+}
