@@ -17,7 +17,11 @@
 //!   RGBA8 pixels (Reinhard), the G-buffer's own sky as background: `frame, one pass`
 //!   (`tiles::shade_gbuffer`, each tile decoded, shaded and encoded in cache) against `frame,
 //!   three passes` (`decode` into full-frame buffers, `tiles::shade_covered`, `encode::rgba8`:
-//!   the same pixels, `fixtures::gbuffer::ThreePass`).
+//!   the same pixels, `fixtures::gbuffer::ThreePass`), and `frame, scalar port`: the scalar
+//!   tiled port with its own decode and encode (`PortFrame`: f16 through `half`, sRGB through a
+//!   table in and `f32::powf` out), checked to give the one pass's pixels within a code;
+//! - the frame at 1920 × 1080 (`gbuffer::gbuffer_of`, the same camera), 1024 lights: the one
+//!   pass, the three passes, the scalar port's frame, and `par_shade_gbuffer` on 2 threads.
 //!
 //! `Throughput::Elements` counts **lane-lights of the brute force**, points × lights
 //! (921,600 × 1024 = 943,718,400 per frame at 1024 lights), for every variant, so criterion's
@@ -46,16 +50,30 @@ struct PortLight {
 /// meets it (Arvo's test), then Blinn-Phong with the windowed falloff
 /// `clamp(1 - (d/r)⁴, 0, 1)² / (d² + 1)` for each point and surviving light, `f32::powf`.
 fn scalar_tiled(d: &Decoded, lights: &[PortLight], m: &Material, out: &mut [Vec<f32>; 3]) {
+    scalar_tiled_covered(d, None, lights, m, out);
+}
+
+/// [`scalar_tiled`] over the pixels `covered` marks (every pixel for `None`; the box of a tile
+/// is of its covered pixels).
+fn scalar_tiled_covered(
+    d: &Decoded,
+    covered: Option<&[bool]>,
+    lights: &[PortLight],
+    m: &Material,
+    out: &mut [Vec<f32>; 3],
+) {
     let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
     let at = soa::at;
+    let (w, h) = (d.width, d.position[0].len() / d.width);
+    let on = |k: usize| covered.is_none_or(|c| c[k]);
     let mut list: Vec<PortLight> = Vec::with_capacity(lights.len());
-    for ty in (0..H).step_by(th) {
-        for tx in (0..W).step_by(tw) {
-            let (y1, x1) = ((ty + th).min(H), (tx + tw).min(W));
+    for ty in (0..h).step_by(th) {
+        for tx in (0..w).step_by(tw) {
+            let (y1, x1) = ((ty + th).min(h), (tx + tw).min(w));
             let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
             for y in ty..y1 {
-                for x in tx..x1 {
-                    let p = at(&d.position, y * W + x);
+                for x in (tx..x1).filter(|&x| on(y * w + x)) {
+                    let p = at(&d.position, y * w + x);
                     lo = lo.min(p);
                     hi = hi.max(p);
                 }
@@ -66,8 +84,8 @@ fn scalar_tiled(d: &Decoded, lights: &[PortLight], m: &Material, out: &mut [Vec<
                 e.length_squared() <= l.radius * l.radius
             }));
             for y in ty..y1 {
-                for x in tx..x1 {
-                    let k = y * W + x;
+                for x in (tx..x1).filter(|&x| on(y * w + x)) {
+                    let k = y * w + x;
                     let (p, n, albedo) = (at(&d.position, k), at(&d.normal, k), at(&d.albedo, k));
                     let v = (-p).normalize_or_zero();
                     let (mut diffuse, mut specular) = (Vec3::ZERO, Vec3::ZERO);
@@ -96,6 +114,97 @@ fn scalar_tiled(d: &Decoded, lights: &[PortLight], m: &Material, out: &mut [Vec<
                     out[2][k] = c.z;
                 }
             }
+        }
+    }
+}
+
+/// The scalar port's frame, from the encoded G-buffer to RGBA8 pixels as `tiles::shade_gbuffer`
+/// makes them, each pass written plainly: the decode (`half`'s f16, the octahedral normal, the
+/// sRGB albedo through a 256-entry table, the position as the inverse projection of the
+/// pixel's center and depth), [`scalar_tiled_covered`], and the encode (Reinhard, the sRGB
+/// curve with `f32::powf`, rounded to 8 bits); background pixels (depth 1) left untouched.
+struct PortFrame {
+    d: Decoded,
+    covered: Vec<bool>,
+    color: [Vec<f32>; 3],
+    srgb: [f32; 256],
+}
+
+impl PortFrame {
+    fn new(w: usize, h: usize) -> Self {
+        let srgb = core::array::from_fn(|i| {
+            let c = i as f32 / 255.0;
+            if c <= 0.04045 {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        });
+        PortFrame {
+            d: Decoded::of(w, h),
+            covered: vec![false; w * h],
+            color: soa::zeros(w * h),
+            srgb,
+        }
+    }
+
+    fn frame(
+        &mut self,
+        g: &gbuffer::GBuffer,
+        inverse_projection: glam::Mat4,
+        lights: &[PortLight],
+        m: &Material,
+        pixels: &mut [[u8; 4]],
+    ) {
+        let (w, h) = (g.width, g.depth.len() / g.width);
+        let d = &mut self.d;
+        for j in 0..h {
+            for i in 0..w {
+                let k = j * w + i;
+                let depth = g.depth[k];
+                self.covered[k] = depth < 1.0;
+                let ndc = glam::Vec4::new(
+                    (2 * i + 1) as f32 / w as f32 - 1.0,
+                    1.0 - (2 * j + 1) as f32 / h as f32,
+                    2.0 * depth - 1.0,
+                    1.0,
+                );
+                let q = inverse_projection * ndc;
+                let p = q.truncate() / q.w;
+                let f16 = |b: u16| half::f16::from_bits(b).to_f32();
+                let (u, v) = (f16(g.normal_u[k]), f16(g.normal_v[k]));
+                let z = 1.0 - u.abs() - v.abs();
+                let sign = |t: f32| if t >= 0.0 { 1.0 } else { -1.0 };
+                let (x, y) = if z < 0.0 {
+                    ((1.0 - v.abs()) * sign(u), (1.0 - u.abs()) * sign(v))
+                } else {
+                    (u, v)
+                };
+                let n = Vec3::new(x, y, z).normalize_or_zero();
+                let a = g.albedo[k];
+                for c in 0..3 {
+                    d.position[c][k] = p[c];
+                    d.normal[c][k] = n[c];
+                    d.albedo[c][k] = self.srgb[usize::from(a[c])];
+                }
+            }
+        }
+        scalar_tiled_covered(d, Some(&self.covered), lights, m, &mut self.color);
+        for (k, px) in pixels.iter_mut().enumerate() {
+            if !self.covered[k] {
+                continue;
+            }
+            for (c, code) in px.iter_mut().take(3).enumerate() {
+                let x = self.color[c][k].max(0.0);
+                let x = x / (1.0 + x);
+                let e = if x <= 0.003_130_8 {
+                    12.92 * x
+                } else {
+                    1.055 * x.powf(1.0 / 2.4) - 0.055
+                };
+                *code = (e.clamp(0.0, 1.0) * 255.0).round() as u8;
+            }
+            px[3] = 255;
         }
     }
 }
@@ -130,6 +239,8 @@ fn bench(c: &mut Criterion) {
     let encoded = gbuffer::encoded(&g, &texels);
     let mut three = ThreePass::new();
     let mut pixels = vec![[0u8; 4]; n];
+    let mut port_frame = PortFrame::new(W, H);
+    let mut port_pixels = vec![[0u8; 4]; n];
     for count in [64usize, 256, 1024] {
         let lights = &all[..count];
         let port = port_lights(lights);
@@ -213,6 +324,19 @@ fn bench(c: &mut Criterion) {
                 three.encode(ToneMap::Reinhard, &mut pixels).unwrap()
             })
         });
+        let inv = gbuffer::projection().inverse();
+        same_frame(
+            &scene,
+            &m,
+            &encoded,
+            &mut port_frame,
+            &g,
+            &port,
+            &mut port_pixels,
+        );
+        group.bench_function("frame, scalar port (its own decode and encode)", |b| {
+            b.iter(|| port_frame.frame(black_box(&g), inv, &port, &m, &mut port_pixels))
+        });
         #[cfg(feature = "rayon")]
         {
             let pool = rayon::ThreadPoolBuilder::new()
@@ -259,6 +383,107 @@ fn bench(c: &mut Criterion) {
         }
         group.finish();
     }
+
+    // Full HD: the same scene and camera at 1920 × 1080, every light.
+    let (w, h) = (1920, 1080);
+    let g = gbuffer::gbuffer_of(w, h);
+    let texels = gbuffer::normal_texels(&g);
+    let encoded = gbuffer::encoded(&g, &texels);
+    let scene = gbuffer::scene(&all);
+    let port = port_lights(&all);
+    let mut pixels = vec![[0u8; 4]; w * h];
+    let mut port_pixels = vec![[0u8; 4]; w * h];
+    let mut three = ThreePass::of(w, h);
+    let mut port_frame = PortFrame::new(w, h);
+    same_frame(
+        &scene,
+        &m,
+        &encoded,
+        &mut port_frame,
+        &g,
+        &port,
+        &mut port_pixels,
+    );
+    let inv = gbuffer::projection_of(w, h).inverse();
+    let mut group = c.benchmark_group(format!("tiles/{w}x{h}/lights={}", all.len()));
+    group.throughput(Throughput::Elements((w * h * all.len()) as u64));
+    group.sample_size(10);
+    group.bench_function("frame, one pass (tiles::shade_gbuffer)", |b| {
+        b.iter(|| {
+            let out = Pixels::Rgba8 {
+                pixels: &mut pixels,
+                alpha: 255,
+            };
+            tiles::shade_gbuffer(&scene, &m, black_box(&encoded), ToneMap::Reinhard, out).unwrap()
+        })
+    });
+    group.bench_function("frame, three passes (decode, shade_covered, encode)", |b| {
+        b.iter(|| {
+            three.decode(black_box(&encoded)).unwrap();
+            three.shade(&scene, &m).unwrap();
+            three.encode(ToneMap::Reinhard, &mut pixels).unwrap()
+        })
+    });
+    group.bench_function("frame, scalar port (its own decode and encode)", |b| {
+        b.iter(|| port_frame.frame(black_box(&g), inv, &port, &m, &mut port_pixels))
+    });
+    #[cfg(feature = "rayon")]
+    {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .expect("a pool");
+        group.bench_function(
+            "frame, one pass, tiles::par_shade_gbuffer, 2 threads",
+            |b| {
+                b.iter(|| {
+                    pool.install(|| {
+                        let out = Pixels::Rgba8 {
+                            pixels: &mut pixels,
+                            alpha: 255,
+                        };
+                        let g = black_box(&encoded);
+                        tiles::par_shade_gbuffer(&scene, &m, g, ToneMap::Reinhard, out).unwrap()
+                    })
+                })
+            },
+        );
+    }
+    group.finish();
+}
+
+/// The scalar port's frame is the crate's (`tiles::shade_gbuffer`), within a code of 8 bits
+/// per channel (the port's `f32::powf` and its own decode round differently), with the same
+/// background: so the port is timed doing the same work.
+fn same_frame(
+    scene: &phong::Scene,
+    m: &Material,
+    encoded: &tiles::GBuffer,
+    port_frame: &mut PortFrame,
+    g: &gbuffer::GBuffer,
+    port: &[PortLight],
+    port_pixels: &mut [[u8; 4]],
+) {
+    let mut pixels = vec![[7u8; 4]; port_pixels.len()];
+    port_pixels.fill([7; 4]);
+    let out = Pixels::Rgba8 {
+        pixels: &mut pixels,
+        alpha: 255,
+    };
+    tiles::shade_gbuffer(scene, m, encoded, ToneMap::Reinhard, out).unwrap();
+    let h = g.depth.len() / g.width;
+    let inv = gbuffer::projection_of(g.width, h).inverse();
+    port_frame.frame(g, inv, port, m, port_pixels);
+    let worst = pixels
+        .iter()
+        .zip(port_pixels.iter())
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)))
+        .max()
+        .unwrap_or(0);
+    assert!(
+        worst <= 1,
+        "the scalar port's frame differs from shade_gbuffer's by {worst} codes"
+    );
 }
 
 criterion_group!(benches, bench);

@@ -1,7 +1,8 @@
 //! The kernel loops: lane groups loaded from the [`Surfaces`], run through the lights with the
 //! model's terms, and handed to a [`Sink`]. [`run`] prepares the scene and picks the kernel: one
 //! fully specialized for a scene of one kind of light ([`AllLights`] with `K = FIXED | key`),
-//! the general one ([`AllLights`] with `K = 0`), or, past [`CHUNK`] lights, [`Blocked`].
+//! the general one ([`AllLights`] with `K = 0`), or, past [`CHUNK`] lights, [`Blocked`] (whose
+//! chunks of one kind of light take the fully specialized loop too: [`chunk_uniform`]).
 //!
 //! Each kernel is a [`Body`]: [`Exec::run`] compiles it for the instruction set it runs at
 //! ([`crate::lanes`]), so nothing here may use a closure that touches lanes (see `lanes::run`).
@@ -337,12 +338,7 @@ pub(crate) fn run<E: Exec, S: Sink>(
         let count = prepare(&pre, scene.lights, &mut plans);
         let plans = plans.get(..count).unwrap_or(&[]);
         use crate::model::bits::{flags::*, key::*};
-        // One kind of light, no visibility, one exponent: a kernel with every test resolved.
-        let uniform = plans
-            .first()
-            .map(|p| p.key)
-            .filter(|&k0| plans.iter().all(|p| p.key == k0))
-            .filter(|_| s.visibility.is_none() && !pre.back_exponent);
+        let uniform = uniform_key(&pre, plans, s);
         let pre = &pre;
         macro_rules! uniform {
             ($($k:expr),*) => {
@@ -363,7 +359,17 @@ pub(crate) fn run<E: Exec, S: Sink>(
     });
 }
 
-/// Any number of lights, each tested at run time (the general kernel): blocks of [`BLOCK`]
+/// The key of `plans` where a kernel can have every test resolved: one kind of light, no
+/// visibility, one exponent for both faces.
+fn uniform_key(pre: &Prepared, plans: &[LightPlan], s: &Surfaces) -> Option<u32> {
+    plans
+        .first()
+        .map(|p| p.key)
+        .filter(|&k0| plans.iter().all(|p| p.key == k0))
+        .filter(|_| s.visibility.is_none() && !pre.back_exponent)
+}
+
+/// Any number of lights (the general kernel): blocks of [`BLOCK`]
 /// lane groups, through the lights a chunk of [`CHUNK`] at a time.
 struct Blocked<'a, 'o, S> {
     scene: &'a Scene<'a>,
@@ -412,9 +418,30 @@ fn blocked_body<L: Lane, S: Sink>(
             } else {
                 prepare(pre, chunk, &mut plans)
             };
+            let chunk = plans.get(..k).unwrap_or(&[]);
+            // A chunk of one kind of light (a tile's survivors, usually) goes through the
+            // uniform kernel, as `run` sends a scene of one kind: every test resolved, the
+            // highlights pipelined, the skips where a group's normals agree. The same bits as
+            // the general loop (each light's terms, in order).
+            if !COMPACT {
+                use crate::model::bits::{flags::*, key::*};
+                let uniform = uniform_key(pre, chunk, s);
+                macro_rules! uniform {
+                    ($($key:expr),*) => {
+                        match uniform {
+                            $( Some(x) if x == $key => {
+                                chunk_uniform::<L, { FIXED | $key }>(pre, chunk, s, at, block);
+                                continue;
+                            } )*
+                            _ => {}
+                        }
+                    };
+                }
+                specialized!(uniform);
+            }
             for (g, (p, sums)) in block.iter_mut().enumerate() {
                 let o = at + g * L::LANES;
-                for (i, light) in plans.iter().take(k).enumerate() {
+                for (i, light) in chunk.iter().enumerate() {
                     let vis = visibility::<L, false>(s, c * CHUNK + i, o);
                     if vis.is_none() && beyond_reach(light, light.key, p) {
                         continue;
@@ -429,6 +456,26 @@ fn blocked_body<L: Lane, S: Sink>(
             sink.put::<L, false>(o, primary, secondary);
         }
         at += groups * L::LANES;
+    }
+}
+
+/// The lane groups of `block` (the first at `at`) through `chunk`, lights of one kind `K`
+/// and no visibility ([`uniform_key`]), with the skips where a group's normals agree.
+#[inline(always)]
+fn chunk_uniform<L: Lane, const K: u32>(
+    pre: &Prepared,
+    chunk: &[LightPlan],
+    s: &Surfaces,
+    at: usize,
+    block: &mut [(At<L>, Sums<L>)],
+) {
+    for (g, (p, sums)) in block.iter_mut().enumerate() {
+        let o = at + g * L::LANES;
+        if p.coherent() {
+            uniform_lights::<L, K, false, true>(pre, chunk, s, o, p, sums);
+        } else {
+            uniform_lights::<L, K, false, false>(pre, chunk, s, o, p, sums);
+        }
     }
 }
 

@@ -286,10 +286,19 @@ fn skips_are_bit_exact() {
 
 /// The uniform kernels test for skips only where a group's normals agree (`At::coherent`):
 /// lights behind a plane are skipped there, and not in groups whose lanes all face away from
-/// the lights but whose normals are more than 90° apart (the test is not made at all).
+/// the lights but whose normals are more than 90° apart (the test is not made at all). With 4
+/// lights (`AllLights`) and with 20 (`Blocked`, whose chunks of one kind of light take the
+/// uniform kernel too: a tile's survivors).
 #[test]
 fn the_uniform_kernels_test_skips_in_coherent_groups() {
-    let lights: Vec<Light> = (0..4)
+    for k in [4u64, 20] {
+        uniform_skips_with(k);
+    }
+}
+
+/// [`the_uniform_kernels_test_skips_in_coherent_groups`] with `k` lights.
+fn uniform_skips_with(k: u64) {
+    let lights: Vec<Light> = (0..k)
         .map(|i| {
             Light::point(
                 Vec3::new(0.1 * i as f32, 0.0, 100.0),
@@ -330,14 +339,14 @@ fn the_uniform_kernels_test_skips_in_coherent_groups() {
     };
     assert_eq!(
         fired_with(false),
-        4 * 4,
-        "coherent: every light of every group skipped"
+        4 * k,
+        "{k} lights, coherent: every light of every group skipped"
     );
     // (`compact` builds run every scene through the general kernel, which tests every group.)
-    let expected = if crate::lanes::COMPACT { 4 * 4 } else { 0 };
+    let expected = if crate::lanes::COMPACT { 4 * k } else { 0 };
     assert_eq!(
         fired_with(true),
         expected,
-        "normals 168° apart: no skip tested"
+        "{k} lights, normals 168° apart: no skip tested"
     );
 }
