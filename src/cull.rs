@@ -27,7 +27,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::lanes::{Fast, Lane, Sealed, Vec3x};
+use crate::lanes::{Body, Exec, Fast, Lane, Sealed, Vec3x};
 use crate::types::geometry::normalize_robust;
 use crate::types::{Light, Source};
 
@@ -304,17 +304,81 @@ impl<'a> LightCull<'a> {
     /// The indices of the lights that may reach the box `bounds` (every light for `None`), in
     /// scene order: the lights whose reach sphere meets the box ([`sphere_intersects_box`]'s
     /// answer) and, for a spot light, whose cone may meet it. Every other light's terms are
-    /// exactly zero at every point of the box whose normal is at most `√1.01` long.
-    pub(crate) fn survivors(&self, bounds: Option<(Vec3, Vec3)>) -> Survivors<'_, 'a> {
-        let splat = |(lo, hi)| (Vec3x::splat(lo), Vec3x::splat(hi));
+    /// exactly zero at every point of the box whose normal is at most `√1.01` long. The cached
+    /// spheres are tested at once on `exec`'s lanes (the same answers on every lane type:
+    /// the same IEEE operations), into a bitset.
+    pub(crate) fn survivors<E: Exec>(
+        &self,
+        exec: E,
+        bounds: Option<(Vec3, Vec3)>,
+    ) -> Survivors<'_, 'a> {
+        let cached = self.spheres.len.min(self.lights.len());
+        let mut bits = [0u32; WORDS];
+        match bounds {
+            Some((lo, hi)) => exec.run(MeetAll {
+                spheres: &self.spheres,
+                cached,
+                lo,
+                hi,
+                bits: &mut bits,
+            }),
+            None => {
+                for (w, word) in bits.iter_mut().enumerate() {
+                    let real = cached.saturating_sub(w * 32).min(32);
+                    *word = low_bits(real);
+                }
+            }
+        }
         Survivors {
             cull: self,
             bounds,
-            lanes: bounds.map(splat),
-            cached: self.spheres.len.min(self.lights.len()),
+            bits,
+            cached,
             next: 0,
             base: 0,
             pending: 0,
+        }
+    }
+}
+
+/// The words of the bitset of the cached lights' survivors.
+const WORDS: usize = CACHED / 32;
+
+/// The lowest `real` bits set (`real <= 32`).
+#[inline(always)]
+fn low_bits(real: usize) -> u32 {
+    if real >= 32 {
+        u32::MAX
+    } else {
+        (1u32 << real) - 1
+    }
+}
+
+/// Every cached sphere against the box `[lo, hi]`, a lane group at a time, into `bits` (light
+/// `i` at bit `i % 32` of word `i / 32`; the lanes past `cached` clear). A [`Body`], so the
+/// test runs on the level's lanes (16 at a time with AVX-512).
+struct MeetAll<'s> {
+    spheres: &'s Spheres,
+    cached: usize,
+    lo: Vec3,
+    hi: Vec3,
+    bits: &'s mut [u32; WORDS],
+}
+
+impl Body for MeetAll<'_> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        let (lo, hi) = (Vec3x::<L>::splat(self.lo), Vec3x::<L>::splat(self.hi));
+        // Every lane count divides 32, so a group's bits stay in one word.
+        const { assert!(32 % L::LANES == 0) };
+        let mut at = 0;
+        while at < self.cached {
+            let real = (self.cached - at).min(L::LANES);
+            let m = L::mask_bits(self.spheres.meets_box::<L>(at, lo, hi)) & low_bits(real);
+            if let Some(word) = self.bits.get_mut(at / 32) {
+                *word |= m << (at % 32);
+            }
+            at += L::LANES;
         }
     }
 }
@@ -323,15 +387,15 @@ impl<'a> LightCull<'a> {
 pub(crate) struct Survivors<'c, 'a> {
     cull: &'c LightCull<'a>,
     bounds: Option<(Vec3, Vec3)>,
-    /// `bounds` in every lane.
-    lanes: Option<(Vec3x<Fast>, Vec3x<Fast>)>,
+    /// Which cached lights meet the box (bit `i % 32` of word `i / 32`).
+    bits: [u32; WORDS],
     /// The lights of the cache (`min(CACHED, lights)`).
     cached: usize,
     /// The next light not yet tested (a lane group start while in the cache).
     next: usize,
-    /// The first light of the group whose survivors `pending` holds.
+    /// The first light of the word whose survivors `pending` holds.
     base: usize,
-    /// The lanes of the group at `base` that met the box, not yet handed out.
+    /// The lights of the word at `base` that met the box, not yet handed out.
     pending: u32,
 }
 
@@ -343,22 +407,6 @@ impl Survivors<'_, '_> {
             (Some((lo, hi)), Some(light)) => cone_meets(light, lo, hi),
             _ => true,
         }
-    }
-
-    /// The survivors of the cached group at `at` (its lanes below `cached`), as bits.
-    #[inline]
-    fn group(&self, at: usize) -> u32 {
-        let lanes = <Fast as Lane>::LANES;
-        let real = self.cached.saturating_sub(at).min(lanes);
-        let all = if real >= 32 {
-            u32::MAX
-        } else {
-            (1u32 << real) - 1
-        };
-        let Some((lo, hi)) = self.lanes else {
-            return all;
-        };
-        Fast::mask_bits(self.cull.spheres.meets_box::<Fast>(at, lo, hi)) & all
     }
 }
 
@@ -376,10 +424,10 @@ impl Iterator for Survivors<'_, '_> {
                     return Some(i);
                 }
             } else if self.next < self.cached {
-                // The cached spheres, a lane group at a time.
+                // The cached spheres' bits, a word at a time.
                 self.base = self.next;
-                self.pending = self.group(self.next);
-                self.next = (self.next + <Fast as Lane>::LANES).min(self.cached);
+                self.pending = self.bits.get(self.next / 32).copied().unwrap_or(0);
+                self.next = (self.next + 32).min(self.cached);
             } else {
                 // The lights past the cache, one by one.
                 let i = self.next;
@@ -551,19 +599,46 @@ mod tests {
             }
         }
         let cull = LightCull::new(&lights);
-        let all: std::vec::Vec<usize> = cull.survivors(None).collect();
-        assert_eq!(all, (0..lights.len()).collect::<std::vec::Vec<_>>());
+        // Every level this CPU has (the lanes of the bitset's test: 4, 8 and 16 wide).
+        let top = crate::dispatch::Level::detect_or_baseline();
+        let isas = [
+            crate::dispatch::Isa::Baseline,
+            crate::dispatch::Isa::Avx2Fma,
+            crate::dispatch::Isa::Avx512,
+        ];
         let mut kept = 0;
         let boxes = if cfg!(miri) { 3 } else { 200 };
-        for _ in 0..boxes {
-            let lo = Vec3::new(next(), next(), next());
-            let hi = lo + Vec3::new(next(), next(), next()).abs() * 0.3;
-            let got: std::vec::Vec<usize> = cull.survivors(Some((lo, hi))).collect();
-            let want: std::vec::Vec<usize> = (0..lights.len())
-                .filter(|&i| keep(&lights[i], Some((lo, hi))) && cone_meets(&lights[i], lo, hi))
+        for level in isas.map(|isa| top.at_most(isa)) {
+            let all: std::vec::Vec<usize> = cull.survivors(level, None).collect();
+            assert_eq!(all, (0..lights.len()).collect::<std::vec::Vec<_>>());
+            // A scene of 37 lights, not whole words or groups: the lanes past it (zero
+            // spheres, which a box about the origin would meet) are not survivors.
+            let few = &lights[..37];
+            let (lo, hi) = (Vec3::splat(-0.5), Vec3::splat(0.5));
+            let got: std::vec::Vec<usize> = LightCull::new(few)
+                .survivors(level, Some((lo, hi)))
                 .collect();
-            assert_eq!(got, want, "box {lo} {hi}");
-            kept += got.len();
+            let want: std::vec::Vec<usize> = (0..few.len())
+                .filter(|&i| keep(&few[i], Some((lo, hi))) && cone_meets(&few[i], lo, hi))
+                .collect();
+            assert_eq!(got, want, "{level:?}: 37 lights");
+            let none: std::vec::Vec<usize> = LightCull::new(few).survivors(level, None).collect();
+            assert_eq!(none, (0..37).collect::<std::vec::Vec<_>>());
+            kept = 0;
+            let mut next = {
+                let mut u = uniform(0xb0c5_5eed_u64);
+                move || u() * 8.0 - 4.0
+            };
+            for _ in 0..boxes {
+                let lo = Vec3::new(next(), next(), next());
+                let hi = lo + Vec3::new(next(), next(), next()).abs() * 0.3;
+                let got: std::vec::Vec<usize> = cull.survivors(level, Some((lo, hi))).collect();
+                let want: std::vec::Vec<usize> = (0..lights.len())
+                    .filter(|&i| keep(&lights[i], Some((lo, hi))) && cone_meets(&lights[i], lo, hi))
+                    .collect();
+                assert_eq!(got, want, "{level:?}: box {lo} {hi}");
+                kept += got.len();
+            }
         }
         // The boxes neither keep every light nor none.
         assert!(kept > boxes && kept < boxes * lights.len() / 2, "{kept}");

@@ -278,7 +278,7 @@ impl<'a> Image<'a> {
         // The survivors, in scene order, a pass whenever the list is full.
         let mut k = 0;
         let mut first = true;
-        for i in self.cull.survivors(bounds) {
+        for i in self.cull.survivors(self.level, bounds) {
             if let (Some(l), Some(x), Some(light)) = (
                 b.lights.get_mut(k),
                 b.index.get_mut(k),
