@@ -136,11 +136,20 @@ proptest! {
         let n2 = nm.transform(n);
         let t2 = m * t;
         assert_relative_eq!(n2.length(), 1.0, max_relative = 4e-7);
-        assert_relative_eq!(t2.dot(n2), 0.0, epsilon = 1e-5 * t2.length());
         // Against M^-T in f64.
         let md = m.as_dmat3();
         let exact = (md.inverse().transpose() * n.as_dvec3()).normalize();
         prop_assert!((n2.as_dvec3() - exact).length() < 1e-5);
+        // (M t)·n' in f64 for these f32 inputs: `t` rounded to f32 is perpendicular to `n`
+        // only to about 2^-24 / |t - n (t·n)|, which M^-T can scale up (a CI run found
+        // (M t)·n' = 3.8e-6 with |M t| = 0.21, the exact value for its inputs 3.1e-6). The
+        // tolerance: n' off by at most 1e-5 (above) times |M t|, and M t's own rounding
+        // (a few ulps of ‖M‖_F |t|).
+        let want = (md * t.as_dvec3()).dot(exact);
+        let frob = (m.x_axis.length_squared() + m.y_axis.length_squared()
+            + m.z_axis.length_squared()).sqrt();
+        let tol = 1e-5 * f64::from(t2.length()) + 8.0 * f64::from(f32::EPSILON * frob);
+        assert_relative_eq!(f64::from(t2.dot(n2)), want, epsilon = tol);
     }
 
     /// Rotations are their own inverse transpose: the normal matrix is the rotation.
