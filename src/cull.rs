@@ -235,15 +235,21 @@ impl Spheres {
     /// [`Spheres::meets`] with the box already in every lane.
     #[inline(always)]
     fn meets_box<L: Lane>(&self, at: usize, lo: Vec3x<L>, hi: Vec3x<L>) -> L::Mask {
-        let z = L::splat(0.0);
-        let axis = |c: L, lo: L, hi: L| (lo - c).max(z) + (c - hi).max(z);
         // `at` is a group start below `CACHED` (a multiple of every lane count): full loads.
-        let dx = axis(L::load_full(&self.x, at), lo.x, hi.x);
-        let dy = axis(L::load_full(&self.y, at), lo.y, hi.y);
-        let dz = axis(L::load_full(&self.z, at), lo.z, hi.z);
+        let dx = axis_gap(L::load_full(&self.x, at), lo.x, hi.x);
+        let dy = axis_gap(L::load_full(&self.y, at), lo.y, hi.y);
+        let dz = axis_gap(L::load_full(&self.z, at), lo.z, hi.z);
         let d2 = dx * dx + dy * dy + dz * dz;
         L::not(d2.gt(L::load_full(&self.limit, at)))
     }
+}
+
+/// `max(lo - c, 0) + max(c - hi, 0)`: how far `c` is outside `[lo, hi]` on one axis. A
+/// function, not a closure: it runs inside the dispatched kernels (`lanes::run`).
+#[inline(always)]
+fn axis_gap<L: Lane>(c: L, lo: L, hi: L) -> L {
+    let z = L::splat(0.0);
+    (lo - c).max(z) + (c - hi).max(z)
 }
 
 /// Whether a point light's spot cone may reach the box `[lo, hi]` (`true` for a light without
