@@ -16,7 +16,8 @@
 # shade_split_with, tiles::shade_with, transform_normals_with, the encoders' `_at` forms), so
 # every kind of body is compiled into it, including those no bench builds. A call through a
 # register counts too, unless the register was loaded from the GOT entry of `memcpy`,
-# `memset` or `memmove` in the same kernel.
+# `memset` or `memmove` in the same kernel (or of an allowed helper); so does a call through a
+# GOT slot itself (`call *0x...(%rip)`), named by the slot's relocation.
 #
 #   bash ci/inlined.sh
 set -euo pipefail
@@ -85,6 +86,10 @@ for bench in shade tiles encode dispatch; do
             if (target ~ /^\*%/) {
                 reg = substr(target, 2); sub(/[ \t].*/, "", reg)
                 target = "*" reg " -> <" (reg in loaded ? loaded[reg] : "an unknown register") ">"
+            } else if (target ~ /^\*0x[0-9a-f]+\(%rip\)[ \t]+#/) {
+                # A call through the GOT slot itself (`call *0x...(%rip)  # ADDR`).
+                a = target; sub(/.*#[ \t]*/, "", a); sub(/[ \t].*/, "", a)
+                target = "*" a " -> <" resolve(a) ">"
             }
             print k " -> " target
         }
