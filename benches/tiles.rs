@@ -29,7 +29,8 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use phong::batch;
 use phong::encode::ToneMap;
@@ -237,10 +238,7 @@ fn bench(c: &mut Criterion) {
     let mut check = soa::zeros(n);
     let texels = gbuffer::normal_texels(&g);
     let encoded = gbuffer::encoded(&g, &texels);
-    let mut three = ThreePass::new();
-    let mut pixels = vec![[0u8; 4]; n];
-    let mut port_frame = PortFrame::new(W, H);
-    let mut port_pixels = vec![[0u8; 4]; n];
+    let mut bufs = FrameBufs::new(W, H);
     for count in [64usize, 256, 1024] {
         let lights = &all[..count];
         let port = port_lights(lights);
@@ -307,57 +305,10 @@ fn bench(c: &mut Criterion) {
                 .unwrap()
             })
         });
-        group.bench_function("frame, one pass (tiles::shade_gbuffer)", |b| {
-            b.iter(|| {
-                let out = Pixels::Rgba8 {
-                    pixels: &mut pixels,
-                    alpha: 255,
-                };
-                tiles::shade_gbuffer(&scene, &m, black_box(&encoded), ToneMap::Reinhard, out)
-                    .unwrap()
-            })
-        });
-        group.bench_function("frame, three passes (decode, shade_covered, encode)", |b| {
-            b.iter(|| {
-                three.decode(black_box(&encoded)).unwrap();
-                three.shade(&scene, &m).unwrap();
-                three.encode(ToneMap::Reinhard, &mut pixels).unwrap()
-            })
-        });
-        let inv = gbuffer::projection().inverse();
-        same_frame(
-            &scene,
-            &m,
-            &encoded,
-            &mut port_frame,
-            &g,
-            &port,
-            &mut port_pixels,
-        );
-        group.bench_function("frame, scalar port (its own decode and encode)", |b| {
-            b.iter(|| port_frame.frame(black_box(&g), inv, &port, &m, &mut port_pixels))
-        });
+        frame_rows(&mut group, &scene, &m, &g, &encoded, &port, &mut bufs);
         #[cfg(feature = "rayon")]
         {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(2)
-                .build()
-                .expect("a pool");
-            group.bench_function(
-                "frame, one pass, tiles::par_shade_gbuffer, 2 threads",
-                |b| {
-                    b.iter(|| {
-                        pool.install(|| {
-                            let out = Pixels::Rgba8 {
-                                pixels: &mut pixels,
-                                alpha: 255,
-                            };
-                            let g = black_box(&encoded);
-                            tiles::par_shade_gbuffer(&scene, &m, g, ToneMap::Reinhard, out).unwrap()
-                        })
-                    })
-                },
-            );
+            let pool = pool();
             group.bench_function("tiles::par_shade, 2 threads", |b| {
                 b.iter(|| {
                     pool.install(|| {
@@ -391,65 +342,94 @@ fn bench(c: &mut Criterion) {
     let encoded = gbuffer::encoded(&g, &texels);
     let scene = gbuffer::scene(&all);
     let port = port_lights(&all);
-    let mut pixels = vec![[0u8; 4]; w * h];
-    let mut port_pixels = vec![[0u8; 4]; w * h];
-    let mut three = ThreePass::of(w, h);
-    let mut port_frame = PortFrame::new(w, h);
-    same_frame(
-        &scene,
-        &m,
-        &encoded,
-        &mut port_frame,
-        &g,
-        &port,
-        &mut port_pixels,
-    );
-    let inv = gbuffer::projection_of(w, h).inverse();
+    let mut bufs = FrameBufs::new(w, h);
     let mut group = c.benchmark_group(format!("tiles/{w}x{h}/lights={}", all.len()));
     group.throughput(Throughput::Elements((w * h * all.len()) as u64));
     group.sample_size(10);
+    frame_rows(&mut group, &scene, &m, &g, &encoded, &port, &mut bufs);
+    group.finish();
+}
+
+/// A pool of 2 threads.
+#[cfg(feature = "rayon")]
+fn pool() -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .expect("a pool")
+}
+
+/// The buffers of one frame size: the three passes', the port's, their pixels.
+struct FrameBufs {
+    three: ThreePass,
+    port_frame: PortFrame,
+    pixels: Vec<[u8; 4]>,
+    port_pixels: Vec<[u8; 4]>,
+}
+
+impl FrameBufs {
+    fn new(w: usize, h: usize) -> Self {
+        FrameBufs {
+            three: ThreePass::of(w, h),
+            port_frame: PortFrame::new(w, h),
+            pixels: vec![[0u8; 4]; w * h],
+            port_pixels: vec![[0u8; 4]; w * h],
+        }
+    }
+}
+
+/// The whole-frame rows of `group`, from the encoded G-buffer `g` to RGBA8: the one pass, the
+/// three passes, the scalar port's frame (checked first against the one pass: [`same_frame`])
+/// and, with `rayon`, the one pass on 2 threads.
+fn frame_rows(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    scene: &phong::Scene,
+    m: &Material,
+    g: &gbuffer::GBuffer,
+    encoded: &tiles::GBuffer,
+    port: &[PortLight],
+    bufs: &mut FrameBufs,
+) {
+    let FrameBufs {
+        three,
+        port_frame,
+        pixels,
+        port_pixels,
+    } = bufs;
     group.bench_function("frame, one pass (tiles::shade_gbuffer)", |b| {
         b.iter(|| {
-            let out = Pixels::Rgba8 {
-                pixels: &mut pixels,
-                alpha: 255,
-            };
-            tiles::shade_gbuffer(&scene, &m, black_box(&encoded), ToneMap::Reinhard, out).unwrap()
+            let out = Pixels::Rgba8 { pixels, alpha: 255 };
+            tiles::shade_gbuffer(scene, m, black_box(encoded), ToneMap::Reinhard, out).unwrap()
         })
     });
     group.bench_function("frame, three passes (decode, shade_covered, encode)", |b| {
         b.iter(|| {
-            three.decode(black_box(&encoded)).unwrap();
-            three.shade(&scene, &m).unwrap();
-            three.encode(ToneMap::Reinhard, &mut pixels).unwrap()
+            three.decode(black_box(encoded)).unwrap();
+            three.shade(scene, m).unwrap();
+            three.encode(ToneMap::Reinhard, pixels).unwrap()
         })
     });
+    same_frame(scene, m, encoded, port_frame, g, port, port_pixels);
+    let inv = gbuffer::projection_of(g.width, g.depth.len() / g.width).inverse();
     group.bench_function("frame, scalar port (its own decode and encode)", |b| {
-        b.iter(|| port_frame.frame(black_box(&g), inv, &port, &m, &mut port_pixels))
+        b.iter(|| port_frame.frame(black_box(g), inv, port, m, port_pixels))
     });
     #[cfg(feature = "rayon")]
     {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .expect("a pool");
+        let pool = pool();
         group.bench_function(
             "frame, one pass, tiles::par_shade_gbuffer, 2 threads",
             |b| {
                 b.iter(|| {
                     pool.install(|| {
-                        let out = Pixels::Rgba8 {
-                            pixels: &mut pixels,
-                            alpha: 255,
-                        };
-                        let g = black_box(&encoded);
-                        tiles::par_shade_gbuffer(&scene, &m, g, ToneMap::Reinhard, out).unwrap()
+                        let out = Pixels::Rgba8 { pixels, alpha: 255 };
+                        let g = black_box(encoded);
+                        tiles::par_shade_gbuffer(scene, m, g, ToneMap::Reinhard, out).unwrap()
                     })
                 })
             },
         );
     }
-    group.finish();
 }
 
 /// The scalar port's frame is the crate's (`tiles::shade_gbuffer`), within a code of 8 bits

@@ -185,6 +185,23 @@ fn the_shaders_scene_is_valid() {
 /// `2⁻¹⁹`, the documented move of the cosines and distances that `ErrorBound::spread` covers.
 const MOVE: f64 = 1.0 / 524_288.0;
 
+/// A material with only lit terms: no emission, no ambient reflection.
+fn lit_only(diffuse: Vec3, specular: Vec3, shininess: f32) -> phong::Material {
+    phong::Material {
+        emissive: Vec3::ZERO,
+        ambient: Vec3::ZERO,
+        diffuse,
+        specular,
+        shininess,
+    }
+}
+
+/// `error_bound`'s spread (red channel) at the origin, normal `+z`, white albedo.
+fn spread_at_origin(scene: &Scene, m: &phong::Material) -> f64 {
+    let b = phong::error_bound(scene, m, Vec3::ZERO, Vec3::Z, Vec3::ONE, &PointInputs::NONE);
+    f64::from(b.spread.x)
+}
+
 /// A unit vector of the `xz`-plane at `angle` radians from `+z` toward `+x`.
 fn in_xz(angle: f64) -> glam::DVec3 {
     glam::DVec3::new(angle.sin(), 0.0, angle.cos())
@@ -204,25 +221,11 @@ fn the_spread_covers_a_clamped_attenuation_moved_past_its_kink() {
     );
     let lights = [light];
     let scene = Scene::new(&lights, phong::Viewer::Infinite(Vec3::Z));
-    let m = phong::Material {
-        emissive: Vec3::ZERO,
-        ambient: Vec3::ZERO,
-        diffuse: Vec3::ONE,
-        specular: Vec3::ZERO,
-        shininess: 1.0,
-    };
+    let m = lit_only(Vec3::ONE, Vec3::ZERO, 1.0);
     let model = |d: f64, cos: f64| (1.0 / (0.5 + 0.5 * d)).min(1.0) * cos.max(0.0);
     let exact = model(1.0, 1.0);
     let far = exact - model(1.0 + MOVE, 1.0 - MOVE);
-    let b = phong::error_bound(
-        &scene,
-        &m,
-        Vec3::ZERO,
-        Vec3::Z,
-        Vec3::ONE,
-        &PointInputs::NONE,
-    );
-    let spread = f64::from(b.spread.x);
+    let spread = spread_at_origin(&scene, &m);
     assert!(
         spread >= far && far > 1.4 * MOVE,
         "spread {spread:e} < the far side's move {far:e} (2⁻¹⁹ = {MOVE:e})"
@@ -245,13 +248,7 @@ fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
             specular: phong::Specular::Phong,
             ..Scene::new(&lights, phong::Viewer::Infinite(v.as_vec3()))
         };
-        let m = phong::Material {
-            emissive: Vec3::ZERO,
-            ambient: Vec3::ZERO,
-            diffuse: Vec3::ZERO,
-            specular: Vec3::ONE,
-            shininess,
-        };
+        let m = lit_only(Vec3::ZERO, Vec3::ONE, shininess);
         let (n32, l32, v32) = (Vec3::Z.as_dvec3(), l.as_vec3().as_dvec3(), v.as_vec3());
         let v64 = v32.as_dvec3().normalize();
         let model = |n: glam::DVec3, l: glam::DVec3| {
@@ -265,15 +262,7 @@ fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
             let at = model(turn(n32, sn * MOVE), turn(l32.normalize(), sl * MOVE));
             moved = moved.max((at - exact).abs());
         }
-        let b = phong::error_bound(
-            &scene,
-            &m,
-            Vec3::ZERO,
-            Vec3::Z,
-            Vec3::ONE,
-            &PointInputs::NONE,
-        );
-        let spread = f64::from(b.spread.x);
+        let spread = spread_at_origin(&scene, &m);
         let first_order = 3.0 * MOVE * psi.sin() * f64::from(shininess) * exact / psi.cos();
         assert!(
             spread >= moved && moved > 0.9 * first_order,
