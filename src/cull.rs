@@ -397,7 +397,7 @@ pub(crate) struct Survivors<'c, 'a> {
     bits: [u32; WORDS],
     /// The lights of the cache (`min(CACHED, lights)`).
     cached: usize,
-    /// The next light not yet tested (a lane group start while in the cache).
+    /// The next light not yet handed out (a word start, a multiple of 32, while in the cache).
     next: usize,
     /// The first light of the word whose survivors `pending` holds.
     base: usize,
