@@ -50,6 +50,27 @@ fn invertible() -> impl Strategy<Value = Mat3> {
         })
 }
 
+/// `normalize(M⁻ᵀ n)` in `f64` for the `f32` matrix and normal the crate was given.
+fn exact_normal(m: Mat3, n: Vec3) -> glam::DVec3 {
+    (m.as_dmat3().inverse().transpose() * n.as_dvec3()).normalize()
+}
+
+/// An upper bound on `|NormalMatrix::from_mat3(m).transform(n) - exact_normal(m, n)|`, from the
+/// steps the crate takes: the cofactors `C` are exact in `f64` and rounded once to `f32`
+/// (`ε/2` relative each); `C n` sums three products per component without fusing (each
+/// component within `2ε Σⱼ |Cᵢⱼ nⱼ|`); normalizing adds a few `ε`. Relative to `|C n|`, which
+/// cancellation can make much smaller than `|C| |n|` (the matrix's conditioning), that is at most
+/// `3ε ‖|C| |n|‖ / ‖C n‖ + 4ε`; the tests allow twice that, so a fixed tolerance does not fail
+/// on the rare ill-conditioned draw (a CI run found 2.1e-6 between two normals a fixed 2e-6
+/// had to cover).
+fn transform_bound(m: Mat3, n: Vec3) -> f64 {
+    let c = m.as_dmat3().inverse().transpose() * m.as_dmat3().determinant();
+    let nd = n.as_dvec3();
+    let abs = glam::DMat3::from_cols(c.x_axis.abs(), c.y_axis.abs(), c.z_axis.abs());
+    let eps = f64::from(f32::EPSILON);
+    2.0 * (3.0 * eps * (abs * nd.abs()).length() / (c * nd).length() + 4.0 * eps)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -138,17 +159,18 @@ proptest! {
         assert_relative_eq!(n2.length(), 1.0, max_relative = 4e-7);
         // Against M^-T in f64.
         let md = m.as_dmat3();
-        let exact = (md.inverse().transpose() * n.as_dvec3()).normalize();
-        prop_assert!((n2.as_dvec3() - exact).length() < 1e-5);
+        let exact = exact_normal(m, n);
+        let bound = transform_bound(m, n);
+        prop_assert!((n2.as_dvec3() - exact).length() <= bound);
         // (M t)·n' in f64 for these f32 inputs: `t` rounded to f32 is perpendicular to `n`
         // only to about 2^-24 / |t - n (t·n)|, which M^-T can scale up (a CI run found
         // (M t)·n' = 3.8e-6 with |M t| = 0.21, the exact value for its inputs 3.1e-6). The
-        // tolerance: n' off by at most 1e-5 (above) times |M t|, and M t's own rounding
+        // tolerance: n' off by at most `bound` (above) times |M t|, and M t's own rounding
         // (a few ulps of ‖M‖_F |t|).
         let want = (md * t.as_dvec3()).dot(exact);
         let frob = (m.x_axis.length_squared() + m.y_axis.length_squared()
             + m.z_axis.length_squared()).sqrt();
-        let tol = 1e-5 * f64::from(t2.length()) + 8.0 * f64::from(f32::EPSILON * frob);
+        let tol = bound * f64::from(t2.length()) + 8.0 * f64::from(f32::EPSILON * frob);
         assert_relative_eq!(f64::from(t2.dot(n2)), want, epsilon = tol);
     }
 
@@ -161,14 +183,24 @@ proptest! {
     }
 
     /// Uniform scale changes lengths, not normals; the point reflection `-s M` turns them around
-    /// with the geometry (`M⁻ᵀ` does, so `sign(det) cof` must too).
+    /// with the geometry (`M⁻ᵀ` does, so `sign(det) cof` must too). A power-of-two scale is exact
+    /// in `f32` and the stored matrix is rescaled by a power of two, so the normals are the same
+    /// bits; any other scale rounds `s M`'s entries, so each result is checked against its own
+    /// matrix's exact normal (the rounded inputs' normals differ by up to the conditioning
+    /// times `ε`, which a fixed tolerance between the two results cannot cover).
     #[test]
-    fn normal_matrix_ignores_uniform_scale(m in invertible(), s in prop_oneof![1e-6f32..1e-3, 0.1f32..10.0, 1e3f32..1e6], n in unit_vector()) {
+    fn normal_matrix_ignores_uniform_scale(m in invertible(), k in -40i32..40, s in prop_oneof![1e-6f32..1e-3, 0.1f32..10.0, 1e3f32..1e6], n in unit_vector()) {
         let a = NormalMatrix::from_mat3(m).unwrap().transform(n);
-        let b = NormalMatrix::from_mat3(m * s).unwrap().transform(n);
-        assert_relative_eq!(a, b, epsilon = 2e-6);
-        let neg = NormalMatrix::from_mat3(m * -s).unwrap().transform(n);
-        assert_relative_eq!(-a, neg, epsilon = 2e-6);
+        let p = 2f32.powi(k);
+        prop_assert_eq!(NormalMatrix::from_mat3(m * p).unwrap().transform(n), a);
+        prop_assert_eq!(NormalMatrix::from_mat3(m * -p).unwrap().transform(n), -a);
+        prop_assert!((a.as_dvec3() - exact_normal(m, n)).length() <= transform_bound(m, n));
+        for ms in [m * s, m * -s] {
+            let b = NormalMatrix::from_mat3(ms).unwrap().transform(n);
+            prop_assert!((b.as_dvec3() - exact_normal(ms, n)).length() <= transform_bound(ms, n));
+            // And the sign follows the geometry: -s M turns the normal around.
+            prop_assert!(b.dot(a) * ms.determinant().signum() * m.determinant().signum() > 0.9);
+        }
     }
 }
 
