@@ -231,7 +231,7 @@ pub fn rgba8_at(
     tone: ToneMap,
     out: &mut [[u8; 4]],
 ) -> Result<(), Error> {
-    pixels_at(level, rgb, tone, out, |[r, g, b]| [r, g, b, alpha])
+    pixels_at(level, rgb, tone, out, |c| pack_rgba(c, alpha))
 }
 
 /// Encodes three linear channels as `0RGB` words, `code(r) << 16 | code(g) << 8 | code(b)`
@@ -257,10 +257,28 @@ pub fn xrgb8888_at(
     pixels_at(level, rgb, tone, out, pack_xrgb)
 }
 
-/// The `0RGB` word of three codes, `r << 16 | g << 8 | b`.
+/// The `0RGB` word of three codes (each below 256), `r << 16 | g << 8 | b`.
 #[inline(always)]
-pub(crate) fn pack_xrgb([r, g, b]: [u8; 3]) -> u32 {
-    u32::from(r) << 16 | u32::from(g) << 8 | u32::from(b)
+pub(crate) fn pack_xrgb([r, g, b]: [u32; 3]) -> u32 {
+    r << 16 | g << 8 | b
+}
+
+/// The RGBA8 pixel of three codes (each below 256) and `alpha`.
+#[inline(always)]
+pub(crate) fn pack_rgba([r, g, b]: [u32; 3], alpha: u8) -> [u8; 4] {
+    [r as u8, g as u8, b as u8, alpha]
+}
+
+/// Codes widened to `u32`, so that packing them is shifts and ors on whole words: packed from
+/// bytes, a `-C target-cpu=native` build on a Zen 3 (`znver3`, whose SSE4a LLVM then uses)
+/// shuffled them with `insertq`, and ran `xrgb8888` 2.8 times slower than the default build.
+#[inline(always)]
+fn widen(c: [u8; STEP]) -> [u32; STEP] {
+    let mut w = [0u32; STEP];
+    for (w, c) in w.iter_mut().zip(c) {
+        *w = u32::from(c);
+    }
+    w
 }
 
 /// The pixel encoders: the lengths checked, then [`Pixels`] at `level`.
@@ -269,7 +287,7 @@ fn pixels_at<T: Copy + Default>(
     rgb: [&[f32]; 3],
     tone: ToneMap,
     out: &mut [T],
-    pack: impl Fn([u8; 3]) -> T,
+    pack: impl Fn([u32; 3]) -> T,
 ) -> Result<(), Error> {
     let n = channels(rgb, out.len())?;
     pixels_checked(level, rgb, n, tone, out, pack);
@@ -285,7 +303,7 @@ pub(crate) fn pixels_checked<T: Copy + Default>(
     n: usize,
     tone: ToneMap,
     out: &mut [T],
-    pack: impl Fn([u8; 3]) -> T,
+    pack: impl Fn([u32; 3]) -> T,
 ) {
     level.run(Pixels {
         rgb,
@@ -306,7 +324,7 @@ struct Pixels<'a, T, P> {
     pack: P,
 }
 
-impl<T: Copy + Default, P: Fn([u8; 3]) -> T> Body for Pixels<'_, T, P> {
+impl<T: Copy + Default, P: Fn([u32; 3]) -> T> Body for Pixels<'_, T, P> {
     #[inline(always)]
     fn run<L: Lane>(self) {
         let mut at = 0;
@@ -315,9 +333,9 @@ impl<T: Copy + Default, P: Fn([u8; 3]) -> T> Body for Pixels<'_, T, P> {
             // instruction set of the kernel it is in.
             let [r, g, b] = self.rgb;
             let (r, g, b) = (
-                codes::<L>(r, at, self.tone),
-                codes::<L>(g, at, self.tone),
-                codes::<L>(b, at, self.tone),
+                widen(codes::<L>(r, at, self.tone)),
+                widen(codes::<L>(g, at, self.tone)),
+                widen(codes::<L>(b, at, self.tone)),
             );
             let mut px = [T::default(); STEP];
             for (((p, r), g), b) in px.iter_mut().zip(r).zip(g).zip(b) {

@@ -255,7 +255,7 @@ impl<'a> Image<'a> {
             Pixels::Rgba8 { pixels, alpha } => {
                 let alpha = *alpha;
                 let codes = b.rgba.get_mut(..n).unwrap_or(&mut []);
-                let pack = |[r, g, b]: [u8; 3]| [r, g, b, alpha];
+                let pack = |c| encode::pack_rgba(c, alpha);
                 encode::pixels_checked(self.level, rgb, n, tone, codes, pack);
                 pick.scatter(pixels, codes, y0);
             }
