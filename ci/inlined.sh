@@ -17,7 +17,8 @@
 # every kind of body is compiled into it, including those no bench builds. A call through a
 # register counts too, unless the register was loaded from the GOT entry of `memcpy`,
 # `memset` or `memmove` in the same kernel (or of an allowed helper); so does a call through a
-# GOT slot itself (`call *0x...(%rip)`), named by the slot's relocation.
+# GOT slot itself (`call *0x...(%rip)`), named by the slot's relocation. And no kernel holds
+# SSE4a's `insertq`/`extrq` (below).
 #
 #   bash ci/inlined.sh
 set -euo pipefail
@@ -106,6 +107,18 @@ for bench in shade tiles encode dispatch; do
         status=1
     else
         echo "ok: $bench: $n kernels, no call leaves a dispatched kernel"
+    fi
+    # SSE4a's `insertq`/`extrq`, which LLVM picks where the build's target CPU has them
+    # (`-C target-cpu=native` on AMD) and Zen runs slowly: packing byte codes with them made a
+    # native build's `encode::xrgb8888` 2.8x slower than the default build's. None in a kernel.
+    sse4a=$(objdump -d --no-show-raw-insn -C "$bin" | awk '
+        /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = 1; next }
+        /^[0-9a-f]+ </ { k = 0 }
+        k && /\t(insertq|extrq)[ \t]/ { c++ }
+        END { print c + 0 }')
+    if [ "$sse4a" -gt 0 ]; then
+        echo "FAIL: $bench: $sse4a SSE4a insertq/extrq in the dispatched kernels (slow on Zen)" >&2
+        status=1
     fi
 done
 exit $status
