@@ -21,6 +21,7 @@
 # SSE4a's `insertq`/`extrq` (below).
 #
 #   bash ci/inlined.sh
+#   BINARIES=dispatch DEPS=target/native/release/deps bash ci/inlined.sh   # one binary
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -43,7 +44,7 @@ ALLOWED=(
 )
 
 status=0
-for bench in shade tiles encode dispatch; do
+for bench in ${BINARIES:-shade tiles encode dispatch}; do
     bin=$(ls -t "${DEPS:-target/release/deps}"/"$bench"-* 2>/dev/null | grep -v '\.d$' | head -1 || true)
     if [ -z "$bin" ]; then
         echo "FAIL: no optimized binary for $bench (run cargo bench --no-run and cargo test --release --test dispatch first)" >&2
