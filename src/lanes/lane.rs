@@ -151,7 +151,8 @@ pub(crate) mod sealed {
         }
 
         /// `self^n` lane-wise with an exponent per lane (a per-point specular power), for
-        /// `self >= 0` and `n` in `[0, MAX_EXPONENT]`: `crate::pow::pow_lanes` (the polynomial
+        /// `self >= 0` and `n` in `[0, MAX_EXPONENT]` (`0` or at least `2⁻¹²⁷`: the caller takes
+        /// an exponent below `2⁻¹²⁶` as 0 before halving it): `crate::pow::pow_lanes` (the polynomial
         /// on every lane) for the SIMD types, `libm::powf` for `f32` (the scalar reference's
         /// `pow`).
         fn pow_lanes(self, n: Self) -> Self;

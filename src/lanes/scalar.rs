@@ -62,8 +62,7 @@ impl sealed::Sealed for f32 {
     }
     #[inline(always)]
     fn pow_lanes(self, n: Self) -> Self {
-        // As `Exponent::new`: an exponent below 2⁻¹²⁶ is 0.
-        let n = if n.abs() < f32::MIN_POSITIVE { 0.0 } else { n };
+        // The caller took an exponent below 2⁻¹²⁶ as 0 before halving it (`At::with_specular`).
         libm::powf(self, n)
     }
 }
