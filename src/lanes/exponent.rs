@@ -7,8 +7,8 @@
 /// "specular power" scales go higher).
 ///
 /// Integers up to 128 take the squaring path; everything above takes the polynomial, whose
-/// relative error `(8 + 4·|n·log2 x|)` ulp depends on `y = n·log2 x`, not on `n`: within
-/// `2⁻¹⁶` for `|y| <= 62`, below `2⁻⁷⁷` absolute up to the flush at `|y| = 64`, so the batch
+/// relative error `(8 + 5·|n·log2 x|)` ulp depends on `y = n·log2 x`, not on `n`: within
+/// `2⁻¹⁶` for `|y| <= 49`, below `2⁻⁶⁴` absolute up to the flush at `|y| = 64`, so the batch
 /// bound holds at any exponent up to this cap (`tests/pow.rs`, `tests/batch.rs` check it up to here).
 pub const MAX_EXPONENT: f32 = 4096.0;
 

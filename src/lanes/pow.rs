@@ -11,15 +11,17 @@
 //!   and evaluates `log2(1 + t) = t·P(t)`, `P` of degree 7; `2^y` splits `y = k + f` (`k` by the
 //!   `1.5·2^23` rounding trick, `|f| <= ½`) and evaluates `2^f = Q(f)`, `Q` of degree 5, then scales
 //!   by `2^k` in the exponent bits. `P` and `Q` are minimax in relative error, fitted by
-//!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. With `y = n·log2 x`, the error of
-//!   `log2` is multiplied by `|y|` and `2^y`'s slope `ln 2`, so the relative error of `x^n` is at
-//!   most `(8 + 4·|y|)` ulp (`2⁻²⁴`): measured up to `5.2` ulp for `|y| < 1` and `220` ulp for
-//!   `|y| < 64` (400,000 random cases), checked by `tests/pow.rs` up to [`MAX_EXPONENT`]. It
-//!   depends on `y`, not on `n`: for `x <= 1` the result is `2^-|y|`, so the **absolute** error,
-//!   `2^-|y|·(8 + 4·|y|)` ulp of 1, is at most 8 ulp (`4.8e-7`) for any exponent, and the
-//!   relative one stays within `2⁻¹⁶` for `|y| <= 62`; from there to the flush at `|y| = 64`
-//!   the result is below `2⁻⁶²`, so its error is below `2⁻⁷⁷` absolute. That is what lets shininess go
-//!   past 128 (up to [`MAX_EXPONENT`]).
+//!   `tools/fit_pow.py`: 5.2 ulp for `log2`, 3.6 ulp for `2^f`. With `y = n·log2 x`, the relative
+//!   error of `log2 x` (the polynomial's 5.2 ulp, the rounding of `e + t·P(t)` and that of the
+//!   product `n·log2 x`: 7.2 ulp) is multiplied by `|y|` and `2^y`'s slope `ln 2` (`4.99·|y|`), so
+//!   the relative error of `x^n` is at most `(8 + 5·|y|)` ulp (`2⁻²⁴`): measured up to `5.2` ulp
+//!   for `|y| < 1` and 223 ulp at `y = -51` (`x = 0.7070497` just below the split at `√½`, where
+//!   `log2`'s error is largest; `tests/pow.rs`, which found it against the `4·|y|` stated before),
+//!   checked by `tests/pow.rs` up to [`MAX_EXPONENT`]. It depends on `y`, not on `n`: for `x <= 1`
+//!   the result is `2^-|y|`, so the **absolute** error, `2^-|y|·(8 + 5·|y|)` ulp of 1, is at most 8
+//!   ulp (`4.8e-7`) for any exponent (`5 < 8 ln 2`), and the relative one stays within `2⁻¹⁶` for
+//!   `|y| <= 49`; from there to the flush at `|y| = 64` the result is below `2⁻⁴⁹`, so its error
+//!   is below `2⁻⁶⁴` absolute. That is what lets shininess go past 128 (up to [`MAX_EXPONENT`]).
 //!
 //! Both paths give `0^n = 0` for `n > 0` and `x^0 = 1` (also for `x = 0`, as IEEE `pow`) and `+∞`
 //! where the result overflows; subnormal `x` is handled. Negative, infinite and NaN `x` are outside
@@ -242,12 +244,14 @@ fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
 /// `x^n` for `x >= 0` with an exponent `n` per lane, `0 <= n <= MAX_EXPONENT` (a per-point
 /// specular power: [`crate::batch::Surfaces::specular_power`]; the SIMD lanes' general `pow`).
 /// Every lane takes the polynomial path, `2^(n·log2 x)`, within its bound (module docs):
-/// relative `(8 + 4·|n·log2 x|)` ulp, at most 8 ulp of 1 absolute for `x <= 1`. No
+/// relative `(8 + 5·|n·log2 x|)` ulp, at most 8 ulp of 1 absolute for `x <= 1`. No
 /// subnormal is ever an operand or a result: `x < 2⁻¹²⁶` is taken as 0 by a compare and a
 /// select (for `n >= 1` its power is below `2⁻⁶³` anyway; for smaller `n`, such a base is a
 /// cosine within rounding of 0, where `x^n` is ill-conditioned), the exponent split is bit
 /// arithmetic, and results below `2⁻⁶⁴` are 0, as in [`pow`]. `0^n = 0` for `n > 0`, and
-/// `x^n = 1` where `n < 2⁻¹²⁶` (`0^0 = 1`), as [`Exponent::new`] has it.
+/// `x^0 = 1` (also `0^0`). The caller takes an exponent below `2⁻¹²⁶` as 0 before it halves
+/// it, as [`Exponent::new`] does, so a positive `n` here is at least `2⁻¹²⁷`; one below
+/// `2⁻¹²⁶` is raised to `2⁻¹²⁶` (the same `1` for every normal `x`, and no subnormal operand).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 pub(crate) fn pow_lanes<T: Lane>(x: T, n: T) -> T {
@@ -256,10 +260,10 @@ pub(crate) fn pow_lanes<T: Lane>(x: T, n: T) -> T {
     let tiny = T::splat(f32::MIN_POSITIVE);
     let x = T::select(tiny.gt(x), zero, x);
     let (t, e) = x.split_exponent_normal();
-    let r = exp2_log2_lanes(t, e, n);
+    let r = exp2_log2_lanes(t, e, n.max(tiny));
     let r = T::select(x.eq(zero), zero, r);
-    // n below 2⁻¹²⁶ (or 0): x^0 = 1, also at x = 0.
-    T::select(tiny.gt(n), one, r)
+    // x^0 = 1, also at x = 0.
+    T::select(n.eq(zero), one, r)
 }
 
 /// `x^n` by the polynomial path for normal `x > 0` only (no split of subnormals, no zero test):
