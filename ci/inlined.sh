@@ -62,7 +62,9 @@ for bench in ${BINARIES:-shade tiles encode dispatch}; do
                                $2 ~ /RELATIVE/ { t = $3; sub(/.*\+0x/, "", t); print "got", $1, "@" t }'
       nm -C "$bin" | awk '$2 ~ /^[tTwW]$/ { a = $1; $1 = ""; $2 = ""; sub(/^  /, ""); print "sym", a, $0 }'
     } >"$got"
-    report=$(objdump -d --no-show-raw-insn -C "$bin" | awk -v counts="$kernels" -v table="$got" '
+    dis=$(mktemp)
+    objdump -d --no-show-raw-insn -C "$bin" >"$dis"
+    report=$(awk -v counts="$kernels" -v table="$got" '
         function hex(h) { sub(/^0+/, "", h); return h == "" ? "0" : h }
         BEGIN {
             while ((getline line < table) > 0) {
@@ -96,7 +98,7 @@ for bench in ${BINARIES:-shade tiles encode dispatch}; do
             print k " -> " target
         }
         END { print n > counts }
-    ' | grep -v -e '<\(mem\(cpy\|set\|move\)\)[@>]' | grep -v -F -f <(printf '%s\n' "${ALLOWED[@]}") || true)
+    ' "$dis" | grep -v -e '<\(mem\(cpy\|set\|move\)\)[@>]' | grep -v -F -f <(printf '%s\n' "${ALLOWED[@]}") || true)
     rm -f "$got"
     n=$(cat "$kernels"); rm -f "$kernels"
     if [ "${n:-0}" -eq 0 ]; then
@@ -112,11 +114,12 @@ for bench in ${BINARIES:-shade tiles encode dispatch}; do
     # SSE4a's `insertq`/`extrq`, which LLVM picks where the build's target CPU has them
     # (`-C target-cpu=native` on AMD) and Zen runs slowly: packing byte codes with them made a
     # native build's `encode::xrgb8888` 2.8x slower than the default build's. None in a kernel.
-    sse4a=$(objdump -d --no-show-raw-insn -C "$bin" | awk '
+    sse4a=$(awk '
         /^[0-9a-f]+ <.*phong::lanes::run::(avx512|avx2)_body/ { k = 1; next }
         /^[0-9a-f]+ </ { k = 0 }
         k && /\t(insertq|extrq)[ \t]/ { c++ }
-        END { print c + 0 }')
+        END { print c + 0 }' "$dis")
+    rm -f "$dis"
     if [ "$sse4a" -gt 0 ]; then
         echo "FAIL: $bench: $sse4a SSE4a insertq/extrq in the dispatched kernels (slow on Zen)" >&2
         status=1

@@ -32,17 +32,17 @@ mkdir -p target
 for o in ${NOPANIC_LEVELS:-2 3 s z}; do
     for l in true false; do
         log="target/nopanic-o$o-lto$l.log"
-        if build "$o" "$l" > "$log" 2>&1; then
-            cat "$log"
+        built=0
+        build "$o" "$l" > "$log" 2>&1 || built=$?
+        cat "$log"
+        if [ "$built" = 0 ]; then
             echo "ok: no panic path (opt-level $o, lto $l)"
         elif ! grep -q "undefined symbol: phong_nopanic_a_panic_is_reachable" "$log"; then
             # Not the check's own failure (a compile error, a killed build): say so, not "a
             # panic is reachable".
-            cat "$log"
             failed=1
             echo "!! FAILED: the build at opt-level $o, lto $l failed for another reason (above)"
         else
-            cat "$log"
             failed=1
             echo "!! FAILED: a panic is reachable from phong's public API at opt-level $o, lto $l"
             echo "!! (undefined symbol phong_nopanic_a_panic_is_reachable above). To find it, link"

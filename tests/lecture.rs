@@ -222,7 +222,7 @@ fn normal_matrix_handles_mirrors_affine_and_mat4() {
     assert_eq!(from_affine, from_mat3);
     assert_eq!(from_mat4, from_mat3);
     let n = Vec3::new(0.3, -0.4, 0.5).normalize();
-    let exact = (Mat3::from(a.matrix3).as_dmat3().inverse().transpose() * n.as_dvec3()).normalize();
+    let exact = exact_normal(Mat3::from(a.matrix3), n);
     assert!((from_affine.transform(n).as_dvec3() - exact).length() < 1e-6);
     assert_eq!(from_affine.transform(Vec3::ZERO), Vec3::ZERO);
 }

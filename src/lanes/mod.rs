@@ -65,6 +65,7 @@ pub use width::Widest;
 
 pub(crate) use exponent::Exponent;
 pub(crate) use lane::sealed::Sealed;
+pub(crate) use pow::zero_if_tiny;
 pub(crate) use run::{Body, Exec, On};
 pub(crate) use vec3::Vec3x;
 pub(crate) use width::{COMPACT, Fast};

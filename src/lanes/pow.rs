@@ -241,6 +241,14 @@ fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
     T::select(T::splat(-64.0).gt(y), T::splat(0.0), r)
 }
 
+/// `n`, or `0` where `|n| < 2⁻¹²⁶`, on every lane: [`Exponent::new`]'s rule for the material's
+/// exponent, for a per-point one (`At::with_specular`), decided on `n` before anything halves it.
+/// (`Exponent::new` keeps its scalar form: `exponent` sits below the lane types.)
+#[inline(always)]
+pub(crate) fn zero_if_tiny<T: Lane>(n: T) -> T {
+    T::select(T::splat(f32::MIN_POSITIVE).gt(n.abs()), T::splat(0.0), n)
+}
+
 /// `x^n` for `x >= 0` with an exponent `n` per lane, `0 <= n <= MAX_EXPONENT` (a per-point
 /// specular power: [`crate::batch::Surfaces::specular_power`]; the SIMD lanes' general `pow`).
 /// Every lane takes the polynomial path, `2^(n·log2 x)`, within its bound (module docs):

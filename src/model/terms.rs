@@ -13,7 +13,7 @@ use glam::Vec3;
 use super::bits::{flags, has, key};
 use super::cone::cone_factor;
 use super::prepare::{Eye, LightPlan, Prepared, Skip, fired};
-use crate::lanes::{Lane, Vec3x};
+use crate::lanes::{Lane, Vec3x, zero_if_tiny};
 use crate::types::{ColorMaterial, attenuation};
 
 /// A lane group of surface points, ready for the lights.
@@ -70,13 +70,12 @@ impl<T: Lane> At<T> {
         self.amount = amount;
         // A `match`, not `Option::map` with a closure: a closure is compiled without the
         // dispatched kernel's instruction set (`lanes::run`).
-        // An exponent below 2⁻¹²⁶ counts as 0 (`x^0 = 1`, also at `x = 0`), decided on `n`
-        // before it is halved, as `Exponent::new` decides the material's: deciding it on `n/2`
-        // took `n = 2⁻¹²⁶` (half 2⁻¹²⁷) as 0, so `0^n` gave 1 where the model has 0 (the
-        // `specular` fuzz target's `per-point-power-min-positive`).
+        // A tiny exponent counts as 0 on `n`, before it is halved, as for the material's:
+        // decided on `n/2`, `n = 2⁻¹²⁶` counted as 0 and `0^n` gave 1 where the model has 0
+        // (the `specular` fuzz target's `per-point-power-min-positive`).
         self.power = match power {
             Some(n) => {
-                let n = T::select(T::splat(f32::MIN_POSITIVE).gt(n.abs()), T::splat(0.0), n);
+                let n = zero_if_tiny(n);
                 Some((n, n * T::splat(0.5)))
             }
             None => None,
