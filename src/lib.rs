@@ -178,7 +178,7 @@
 //! | a normal that is not of unit length | [`batch::Surfaces::check_unit_normals`] (on request: the kernels use normals as given) | [`Error::NotUnitNormal`] naming the point |
 //! | `width == 0` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`] (and `par_shade_gbuffer`), [`decode::view_positions`] | [`Error::ZeroWidth`]; nothing written |
 //! | a length that is not a multiple of `width` | [`tiles::shade`], `tiles::par_shade`, [`tiles::shade_gbuffer`] (and `par_shade_gbuffer`), [`decode::view_positions`] | [`Error::NotRectangular`]; nothing written |
-//! | a G-buffer's `depth`, `normals`, `albedo`, `specular_amount`, `specular_power` of different lengths, or output pixels of another length | [`tiles::shade_gbuffer`] | [`Error::LengthMismatch`] naming the slice the others outvote (then `out`); nothing written |
+//! | a G-buffer's `depth`, `normals`, `albedo`, `specular_amount`, `specular_power`, `occlusion` of different lengths, or output pixels of another length | [`tiles::shade_gbuffer`] | [`Error::LengthMismatch`] naming the slice the others outvote (then `out`); nothing written |
 //! | a G-buffer pixel with no surface (depth at the far plane, [`decode::Ndc::far_depth`], or beyond it, or NaN) | [`tiles::shade_gbuffer`] | not shaded: its output pixel is left untouched |
 //! | a non-finite position or normal (or a normal longer than `√1.01`) in a tile | `tiles::*` | that tile keeps every light: each point gets what [`batch::shade`] gives it (a non-finite visibility of a light that cannot reach the tile is not read) |
 //! | a `specular_amount` or `specular_power` slice of another length | `batch::*`, `tiles::*` | [`Error::LengthMismatch`] naming it; nothing written |

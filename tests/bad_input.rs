@@ -804,7 +804,8 @@ fn a_bad_gbuffer_is_an_error_and_no_pixel_is_written() {
     let mut bad_light = light();
     bad_light.diffuse.x = f32::NAN;
     let bad_lights = [bad_light];
-    let cases: [(GBuffer, &[Light], usize, Error); 10] = [
+    let over = [1.0f32, 1.0, 1.0, 1.0, 1.5, 1.0];
+    let cases: [(GBuffer, &[Light], usize, Error); 12] = [
         (
             GBuffer { width: 0, ..good },
             &bad_lights,
@@ -832,6 +833,18 @@ fn a_bad_gbuffer_is_an_error_and_no_pixel_is_written() {
             &lights,
             6,
             range("specular_power", 3, 5000.0, 4096.0),
+        ),
+        (
+            good.with_occlusion(&five),
+            &lights,
+            6,
+            length("occlusion", 5),
+        ),
+        (
+            good.with_occlusion(&over),
+            &lights,
+            6,
+            range("occlusion", 4, 1.5, 1.0),
         ),
         (GBuffer { width: 0, ..good }, &lights, 6, Error::ZeroWidth),
         (

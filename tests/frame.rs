@@ -97,6 +97,7 @@ struct Frame {
     normals: Texels,
     albedo: Vec<[u8; 4]>,
     specular: Option<(Vec<f32>, Vec<f32>)>,
+    occlusion: Option<Vec<f32>>,
 }
 
 impl Frame {
@@ -115,8 +116,12 @@ impl Frame {
             normals,
             &self.albedo,
         );
-        match &self.specular {
+        let g = match &self.specular {
             Some((a, p)) => g.with_specular(a, p),
+            None => g,
+        };
+        match &self.occlusion {
+            Some(o) => g.with_occlusion(o),
             None => g,
         }
     }
@@ -134,9 +139,10 @@ fn frame(w: usize, h: usize) -> impl Strategy<Value = Frame> {
         texels(n),
         vec(any::<[u8; 4]>(), n),
         proptest::option::of((vec(0.0f32..2.0, n), vec(0.0f32..200.0, n))),
+        proptest::option::of(vec(0.0f32..=1.0, n)),
     )
         .prop_map(
-            move |((inv, ndc), d, sphere_map, normals, albedo, specular)| {
+            move |((inv, ndc), d, sphere_map, normals, albedo, specular, occlusion)| {
                 let depth = d
                     .into_iter()
                     .map(|(k, d, out)| match k {
@@ -155,6 +161,7 @@ fn frame(w: usize, h: usize) -> impl Strategy<Value = Frame> {
                     normals,
                     albedo,
                     specular,
+                    occlusion,
                 }
             },
         )
@@ -263,6 +270,9 @@ fn shade(s: &SceneSpec, f: &Frame, o: Output, level: Level, way: Way, fill: u32)
         let mut surf = phong::batch::Surfaces::new(r(&p), r(&nr)).with_albedo(r(&a));
         if let Some((amount, power)) = &f.specular {
             surf = surf.with_specular(amount, power);
+        }
+        if let Some(o) = &f.occlusion {
+            surf = surf.with_occlusion(o);
         }
         let mut lin = [zeros(), zeros(), zeros()];
         tiles::shade_covered_with(
@@ -405,6 +415,7 @@ fn multi_pass_tiles_and_a_background_tile() {
             .map(|i| [(i * 3) as u8, 200, (i * 5) as u8, 0])
             .collect(),
         specular: None,
+        occlusion: Some((0..n).map(|i| (i % 5) as f32 / 4.0).collect()),
     };
     for o in [
         Output {

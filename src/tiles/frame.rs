@@ -20,7 +20,7 @@ use crate::types::{Error, Material, Scene};
 /// p = view_position(inverse_projection, ndc(i, j, depth))     decode::view_positions_ndc
 /// N = octahedral(normal texel)  (or sphere_map)                decode::octahedral_rg
 /// C_d = srgb⁻¹(albedo texel)                                   decode::srgb_rgba8
-/// c = tiles::shade_covered(p, N, C_d, specular amount and power)   linear RGB
+/// c = tiles::shade_covered(p, N, C_d, specular amount and power, occlusion)   linear RGB
 /// out = [code(tone(c.r)), code(tone(c.g)), code(tone(c.b)), alpha]  encode::rgba8 (or 0RGB)
 /// ```
 ///
@@ -60,9 +60,9 @@ use crate::types::{Error, Material, Scene};
 /// # Errors
 /// Before anything is written, in this order: the scene's and the material's errors (as
 /// [`crate::batch::shade`]); [`Error::LengthMismatch`] naming the first of `depth`,
-/// `normals`, `albedo`, `specular_amount`, `specular_power` whose length differs from the
-/// others', then `out`; [`Error::PointOutOfRange`] for a specular amount or power out of its
-/// range (as [`Surfaces::validate`]); [`Error::ZeroWidth`] for `width == 0` and
+/// `normals`, `albedo`, `specular_amount`, `specular_power`, `occlusion` whose length differs
+/// from the others', then `out`; [`Error::PointOutOfRange`] for a specular amount or power or
+/// an occlusion out of its range (as [`Surfaces::validate`]); [`Error::ZeroWidth`] for `width == 0` and
 /// [`Error::NotRectangular`] for a length that is not a multiple of `width`.
 pub fn shade_gbuffer(
     scene: &Scene,
@@ -113,8 +113,9 @@ pub(super) fn check(
         Some(("albedo", g.albedo.len())),
         g.specular_amount.map(|a| ("specular_amount", a.len())),
         g.specular_power.map(|p| ("specular_power", p.len())),
+        g.occlusion.map(|o| ("occlusion", o.len())),
     ];
-    let mut all = [("", 0usize); 5];
+    let mut all = [("", 0usize); 6];
     let mut k = 0;
     for (slot, s) in all.iter_mut().zip(slices.into_iter().flatten()) {
         *slot = s;
@@ -124,12 +125,13 @@ pub(super) fn check(
     expect_len(n, "out", out.len())?;
     // The per-point values, as `batch` checks them (the lengths agree).
     let d = g.depth;
-    let specular = Surfaces {
+    let per_point = Surfaces {
         specular_amount: g.specular_amount,
         specular_power: g.specular_power,
+        occlusion: g.occlusion,
         ..Surfaces::new([d, d, d], [d, d, d])
     };
-    specular.validate(0)?;
+    per_point.validate(0)?;
     let height = n.checked_div(g.width).ok_or(Error::ZeroWidth)?;
     if height.saturating_mul(g.width) != n {
         return Err(Error::NotRectangular {

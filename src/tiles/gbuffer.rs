@@ -47,8 +47,9 @@ impl Normals<'_> {
 /// | `normals` | [`decode::octahedral_rg`] or [`decode::sphere_map_rg`] | [`crate::batch::Surfaces::normal`] |
 /// | `albedo` (`RGBA8_SRGB`; alpha ignored) | [`decode::srgb_rgba8`] | [`crate::batch::Surfaces::albedo`] |
 /// | `specular_amount`, `specular_power` | as they are | [`crate::batch::Surfaces::specular_amount`], [`crate::batch::Surfaces::specular_power`] |
+/// | `occlusion` (an ambient occlusion target, `[0, 1]`) | as it is | [`crate::batch::Surfaces::occlusion`] |
 ///
-/// Build it with [`GBuffer::new`] and [`GBuffer::with_specular`] (or `..GBuffer::new(..)`: a
+/// Build it with [`GBuffer::new`], [`GBuffer::with_specular`] and [`GBuffer::with_occlusion`] (or `..GBuffer::new(..)`: a
 /// struct literal that names every field breaks when a field is added).
 #[derive(Clone, Copy, Debug)]
 pub struct GBuffer<'a> {
@@ -70,11 +71,14 @@ pub struct GBuffer<'a> {
     /// Per-pixel specular exponent ([`crate::batch::Surfaces::specular_power`]); `None` is the
     /// material's.
     pub specular_power: Option<&'a [f32]>,
+    /// Per-pixel ambient occlusion ([`crate::batch::Surfaces::occlusion`]: it multiplies every
+    /// ambient term, `k_a · occlusion`); `None` is 1.
+    pub occlusion: Option<&'a [f32]>,
 }
 
 impl<'a> GBuffer<'a> {
     /// A G-buffer of `width`-pixel rows: depths (under `inverse_projection` and `ndc`), normals
-    /// and sRGB albedo, with no per-pixel specular data.
+    /// and sRGB albedo, with no per-pixel specular data or occlusion.
     #[must_use]
     pub fn new(
         width: usize,
@@ -93,6 +97,7 @@ impl<'a> GBuffer<'a> {
             albedo,
             specular_amount: None,
             specular_power: None,
+            occlusion: None,
         }
     }
 
@@ -103,6 +108,17 @@ impl<'a> GBuffer<'a> {
         GBuffer {
             specular_amount: Some(amount),
             specular_power: Some(power),
+            ..self
+        }
+    }
+
+    /// The same G-buffer with per-pixel ambient occlusion `occlusion` (as
+    /// [`crate::batch::Surfaces::with_occlusion`]: each in `[0, 1]`, multiplying every ambient
+    /// term of its pixel).
+    #[must_use]
+    pub fn with_occlusion(self, occlusion: &'a [f32]) -> Self {
+        GBuffer {
+            occlusion: Some(occlusion),
             ..self
         }
     }

@@ -170,7 +170,7 @@ impl<'a> Image<'a> {
                 albedo: true,
                 amount: g.specular_amount.is_some(),
                 power: g.specular_power.is_some(),
-                occlusion: false,
+                occlusion: g.occlusion.is_some(),
                 visibility: None,
             },
         }
@@ -413,7 +413,7 @@ fn gather_points(s: &Surfaces, pick: Pick, b: &mut Buffers) {
 
 /// The tile's pixels of the G-buffer `g` (`height` rows), decoded into `b` (positions,
 /// normals, albedo: every pixel of the tile, row after row, then the picked ones moved to the
-/// front), and the picked pixels' specular data.
+/// front), and the picked pixels' specular data and occlusion.
 fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
     let t = pick.t;
     for r in 0..t.h {
@@ -446,6 +446,9 @@ fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
     }
     if let Some(p) = g.specular_power {
         pick.gather(power, p);
+    }
+    if let Some(o) = g.occlusion {
+        pick.gather(&mut b.occlusion, o);
     }
 }
 

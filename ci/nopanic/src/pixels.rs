@@ -191,7 +191,7 @@ pub fn frame() {
             let inv = black_box(Mat4::IDENTITY);
             let g = GBuffer::new(black_box(9), depth, inv, ndc, normals, albedo);
             let g = if black_box(k) == 1 {
-                g.with_specular(spec, spec)
+                g.with_specular(spec, spec).with_occlusion(spec)
             } else {
                 g
             };
