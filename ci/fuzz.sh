@@ -23,8 +23,10 @@ if ! cargo +nightly --version >/dev/null 2>&1; then
     exit 0
 fi
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
-    echo "cargo-fuzz is not installed: cargo install --locked cargo-fuzz"
-    if ! cargo install --locked cargo-fuzz; then
+    # A debug build of the tool (it only drives cargo and libFuzzer): half the install time of
+    # an optimized one on a 2-core machine.
+    echo "cargo-fuzz is not installed: cargo install --locked --debug cargo-fuzz"
+    if ! cargo install --locked --debug cargo-fuzz; then
         echo "!! fuzzing SKIPPED: cargo-fuzz could not be installed"
         exit 0
     fi
