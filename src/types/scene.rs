@@ -103,7 +103,10 @@ pub struct Scene<'a> {
     pub color_material: ColorMaterial,
     /// OpenGL's clamp of the lit color (`GL_CLAMP_VERTEX_COLOR`, always on in GL 2.1's fixed
     /// function): the primary and secondary colors each clamped to `[0, 1]`, and their sum
-    /// clamped again (GL's color sum). `false` (the default): linear and unclamped. A NaN stays
+    /// clamped again (GL's color sum, `GL_SEPARATE_SPECULAR_COLOR`). Where every term is
+    /// non-negative this equals `GL_SINGLE_COLOR`'s one clamp of `primary + secondary` (GL's
+    /// default); they differ only with negative light or material colors, whose parts GL sums
+    /// before it clamps. `false` (the default): linear and unclamped. A NaN stays
     /// NaN (`min(1, max(0, c))` with the lanes' `max` and `min`, which pass a NaN operand on the
     /// right through).
     pub clamp_color: bool,
