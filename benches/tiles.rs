@@ -13,6 +13,7 @@
 //! - `tiles::shade_covered` with every pixel covered (the mask's own cost: none, against
 //!   `tiles::shade`), and with the top 40% of the rows background (sky), which should take
 //!   about 60% of the frame's time: a background tile is skipped before anything is gathered;
+//!   its control, `tiles::shade` of the covered rows alone (an image of the bottom 60%);
 //! - the whole frame from the encoded G-buffer (f16 octahedral normals, sRGB albedo, depth) to
 //!   RGBA8 pixels (Reinhard), the G-buffer's own sky as background: `frame, one pass`
 //!   (`tiles::shade_gbuffer`, each tile decoded, shaded and encoded in cache) against `frame,
@@ -303,6 +304,22 @@ fn bench(c: &mut Criterion) {
                     soa::slices_mut(&mut out),
                 )
                 .unwrap()
+            })
+        });
+        // The control: the covered rows alone, an image of the bottom 60% of the rows (288 is a
+        // multiple of TILE_HEIGHT, so the same tiles). The 40% background row takes this long
+        // if a background tile costs nothing.
+        fn from(c: [&[f32]; 3], at: usize) -> [&[f32]; 3] {
+            c.map(|s| s.get(at..).unwrap_or(&[]))
+        }
+        let at = sky_rows * W;
+        let albedo = surfaces.albedo.expect("the G-buffer's albedo");
+        let lower = batch::Surfaces::new(from(surfaces.position, at), from(surfaces.normal, at))
+            .with_albedo(from(albedo, at));
+        group.bench_function("tiles::shade, the covered 60% of the rows alone", |b| {
+            b.iter(|| {
+                let o = soa::slices_mut(&mut out).map(|c| &mut c[at..]);
+                tiles::shade(&scene, &m, black_box(&lower), W, o).unwrap()
             })
         });
         frame_rows(&mut group, &scene, &m, &g, &encoded, &port, &mut bufs);
