@@ -1,5 +1,5 @@
 //! The `f64` reference model of `phong`, the one its tests (`tests/common`), its accuracy
-//! report (`examples/accuracy.rs`) and its fuzz checks (`fuzz/checks/`) compare against, as
+//! report (`examples/accuracy/`) and its fuzz checks (`fuzz/checks/`) compare against, as
 //! `libm-test` is `libm`'s: the shading equation transcribed plainly from its sources,
 //! independent of the crate's code, evaluated in `f64` from the same `f32` inputs.
 //!
