@@ -203,11 +203,7 @@ pub fn shade_with(
     width: usize,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let height = check(scene, material, surfaces, width, &out)?;
-    let cull = LightCull::new(scene.lights);
-    let image = Image::new(level, scene, material, surfaces, width, &cull);
-    image.band(0, height, &mut Out::Linear(out), &mut Buffers::new());
-    Ok(())
+    points(level, scene, material, surfaces, width, None, out)
 }
 
 /// [`shade`] of the points where `coverage` is `true` (a pixel with a surface; `false`: the
@@ -242,21 +238,35 @@ pub fn shade_covered_with(
     coverage: &[bool],
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let height = check(scene, material, surfaces, width, &out)?;
-    expect_len(surfaces.len(), "coverage", coverage.len())?;
+    points(level, scene, material, surfaces, width, Some(coverage), out)
+}
+
+/// [`shade_with`] (`coverage`: `None`) and [`shade_covered_with`]: the checks, then the image
+/// in one band.
+fn points(
+    level: Level,
+    scene: &Scene,
+    material: &Material,
+    surfaces: &Surfaces,
+    width: usize,
+    coverage: Option<&[bool]>,
+    out: [&mut [f32]; 3],
+) -> Result<(), Error> {
+    let height = check(scene, material, surfaces, width, coverage, &out)?;
     let cull = LightCull::new(scene.lights);
-    let image = Image::new(level, scene, material, surfaces, width, &cull);
-    let image = image.with_coverage(Some(coverage));
+    let image = Image::new(level, scene, material, surfaces, width, &cull).with_coverage(coverage);
     image.band(0, height, &mut Out::Linear(out), &mut Buffers::new());
     Ok(())
 }
 
-/// The checks of [`shade`] and `par_shade`: returns the height.
+/// The checks of [`shade`] and `par_shade` (`coverage`: `None`), and of [`shade_covered`] and
+/// `par_shade_covered`, in their order: returns the height.
 fn check(
     scene: &Scene,
     material: &Material,
     surfaces: &Surfaces,
     width: usize,
+    coverage: Option<&[bool]>,
     out: &[&mut [f32]; 3],
 ) -> Result<usize, Error> {
     let n = batch::check(scene, material, surfaces)?;
@@ -264,6 +274,9 @@ fn check(
     let height = n.checked_div(width).ok_or(Error::ZeroWidth)?;
     if height.saturating_mul(width) != n {
         return Err(Error::NotRectangular { len: n, width });
+    }
+    if let Some(coverage) = coverage {
+        expect_len(surfaces.len(), "coverage", coverage.len())?;
     }
     Ok(height)
 }

@@ -8,7 +8,6 @@ use crate::batch::Surfaces;
 use crate::cull::LightCull;
 use crate::encode::ToneMap;
 use crate::lanes::dispatch::Level;
-use crate::types::checks::expect_len;
 use crate::types::{Error, Material, Scene};
 
 /// [`shade`](super::shade) across threads (feature `rayon`): bands of [`TILE_HEIGHT`](super::TILE_HEIGHT) rows (one row of tiles) shaded in
@@ -25,9 +24,7 @@ pub fn par_shade(
     width: usize,
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let height = check(scene, material, surfaces, width, &out)?;
-    bands(scene, material, surfaces, width, height, None, out);
-    Ok(())
+    bands(scene, material, surfaces, width, None, out)
 }
 
 /// [`shade_covered`](super::shade_covered) across threads (feature `rayon`), as
@@ -44,33 +41,23 @@ pub fn par_shade_covered(
     coverage: &[bool],
     out: [&mut [f32]; 3],
 ) -> Result<(), Error> {
-    let height = check(scene, material, surfaces, width, &out)?;
-    expect_len(surfaces.len(), "coverage", coverage.len())?;
-    bands(
-        scene,
-        material,
-        surfaces,
-        width,
-        height,
-        Some(coverage),
-        out,
-    );
-    Ok(())
+    bands(scene, material, surfaces, width, Some(coverage), out)
 }
 
-/// The bands of `height / TILE_HEIGHT` rows across threads (the inputs checked).
+/// [`par_shade`] (`coverage`: `None`) and [`par_shade_covered`]: the checks, then the bands of
+/// [`TILE_HEIGHT`](super::TILE_HEIGHT) rows across threads.
 fn bands(
     scene: &Scene,
     material: &Material,
     surfaces: &Surfaces,
     width: usize,
-    height: usize,
     coverage: Option<&[bool]>,
     out: [&mut [f32]; 3],
-) {
+) -> Result<(), Error> {
     use rayon::prelude::*;
+    let height = check(scene, material, surfaces, width, coverage, &out)?;
     if height == 0 {
-        return;
+        return Ok(());
     }
     let band_len = width * TILE_HEIGHT;
     let cull = std::boxed::Box::new(LightCull::new(scene.lights));
@@ -86,6 +73,7 @@ fn bands(
             let mut b = std::boxed::Box::new(Buffers::new());
             image.band(i * TILE_HEIGHT, rows, &mut Out::Linear([r, g, bl]), &mut b);
         });
+    Ok(())
 }
 
 /// [`shade_gbuffer`](super::shade_gbuffer) across threads (feature `rayon`): bands of
