@@ -2,8 +2,8 @@
 //! across threads (feature `rayon`).
 
 use super::gbuffer::{GBuffer, Pixels};
+use super::size::{TILE_HEIGHT, check};
 use super::tile::{Buffers, Image, Out};
-use super::{TILE_HEIGHT, check};
 use crate::batch::Surfaces;
 use crate::cull::LightCull;
 use crate::encode::ToneMap;

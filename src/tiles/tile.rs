@@ -6,7 +6,7 @@
 use glam::Vec3;
 
 use super::gbuffer::{GBuffer, Pixels, Row};
-use super::{MAX_TILE_LIGHTS, TILE_HEIGHT, TILE_WIDTH, VIS_LIGHTS};
+use super::size::{MAX_TILE_LIGHTS, TILE_HEIGHT, TILE_WIDTH, VIS_LIGHTS};
 use crate::batch::{self, Surfaces};
 use crate::cull::{self, LightCull};
 use crate::encode::{self, ToneMap};
