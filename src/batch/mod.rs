@@ -168,9 +168,10 @@ pub(crate) fn shade_checked(
     );
 }
 
-/// [`shade_checked`] into `primary` and `secondary` ([`shade_split`]'s outputs).
-pub(crate) fn shade_checked_split(
-    level: Level,
+/// [`shade_checked`] into `primary` and `secondary` ([`shade_split`]'s outputs), on `exec`
+/// (the tiles' level, or [`split_on`]'s after its checks).
+pub(crate) fn shade_checked_split<E: Exec>(
+    exec: E,
     scene: &Scene,
     material: &Material,
     surfaces: &Surfaces,
@@ -179,7 +180,7 @@ pub(crate) fn shade_checked_split(
     secondary: [&mut [f32]; 3],
 ) {
     run(
-        level,
+        exec,
         scene,
         material,
         surfaces,
@@ -289,13 +290,6 @@ fn split_on<E: Exec>(
     check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
     let names = ["secondary[0]", "secondary[1]", "secondary[2]"];
     check_out(&secondary, names, n)?;
-    run(
-        exec,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Split(primary, secondary),
-    );
+    shade_checked_split(exec, scene, material, surfaces, n, primary, secondary);
     Ok(())
 }
