@@ -40,17 +40,10 @@ fn evaluations(pos: &[Vec<f32>; 3], covered: &[bool], lights: &[Light]) -> (u64,
         for tx in (0..W).step_by(tw) {
             let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
             let mut count = 0u64;
-            for y in ty..(ty + th).min(H) {
-                for x in tx..(tx + tw).min(W) {
-                    let k = y * W + x;
-                    if !covered[k] {
-                        continue;
-                    }
-                    let p = soa::at(pos, k);
-                    lo = lo.min(p);
-                    hi = hi.max(p);
-                    count += 1;
-                }
+            for p in covered_points(pos, covered, tx, ty) {
+                lo = lo.min(p);
+                hi = hi.max(p);
+                count += 1;
             }
             if count == 0 {
                 continue;
@@ -66,25 +59,33 @@ fn evaluations(pos: &[Vec<f32>; 3], covered: &[bool], lights: &[Light]) -> (u64,
                 })
                 .collect();
             total += count * kept.len() as u64;
-            for y in ty..(ty + th).min(H) {
-                for x in tx..(tx + tw).min(W) {
-                    let k = y * W + x;
-                    if !covered[k] {
-                        continue;
-                    }
-                    let p = soa::at(pos, k);
-                    reached += kept
-                        .iter()
-                        .filter(|r| match **r {
-                            Reach::Sphere { center, radius } => center.distance(p) < radius,
-                            Reach::Everywhere => true,
-                        })
-                        .count() as u64;
-                }
+            for p in covered_points(pos, covered, tx, ty) {
+                reached += kept
+                    .iter()
+                    .filter(|r| match **r {
+                        Reach::Sphere { center, radius } => center.distance(p) < radius,
+                        Reach::Everywhere => true,
+                    })
+                    .count() as u64;
             }
         }
     }
     (total, reached)
+}
+
+/// The positions of the covered points of the tile whose corner is `(tx, ty)`, row by row (as
+/// `tiles` gathers them).
+fn covered_points<'a>(
+    pos: &'a [Vec<f32>; 3],
+    covered: &'a [bool],
+    tx: usize,
+    ty: usize,
+) -> impl Iterator<Item = Vec3> + 'a {
+    let (tw, th) = (tiles::TILE_WIDTH, tiles::TILE_HEIGHT);
+    (ty..(ty + th).min(H))
+        .flat_map(move |y| (tx..(tx + tw).min(W)).map(move |x| y * W + x))
+        .filter(|&k| covered[k])
+        .map(|k| soa::at(pos, k))
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
