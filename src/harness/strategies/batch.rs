@@ -8,8 +8,9 @@ use core::ops::RangeInclusive;
 use glam::Vec3;
 use proptest::prelude::*;
 
-use super::{Floats, surface_point};
+use super::values::surface_point;
 use crate::batch::Surfaces;
+use crate::types::debug::F;
 
 /// An owned structure-of-arrays batch: what [`Surfaces`] borrows. Its `Debug` is the Rust that
 /// builds it (one line, also under `{:#?}`).
@@ -59,6 +60,22 @@ impl core::fmt::Debug for SurfaceBatch {
             None => f.write_str("None")?,
         }
         f.write_str(" }")
+    }
+}
+
+/// `f32`s as the Rust of a `vec![..]`.
+struct Floats<'a>(&'a [f32]);
+
+impl core::fmt::Debug for Floats<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str("vec![")?;
+        for (i, x) in self.0.iter().enumerate() {
+            if i > 0 {
+                f.write_str(", ")?;
+            }
+            write!(f, "{}", F(*x))?;
+        }
+        f.write_str("]")
     }
 }
 

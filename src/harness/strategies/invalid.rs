@@ -3,7 +3,7 @@
 use glam::Vec3;
 use proptest::prelude::*;
 
-use super::SceneSpec;
+use super::scene::SceneSpec;
 use crate::lanes::exponent::MAX_EXPONENT;
 use crate::types::{Light, Material, Source, Spot, SpotEdge, Viewer};
 
@@ -16,7 +16,7 @@ fn bad_float() -> impl Strategy<Value = f32> {
 /// is non-finite, negative or above 4096.
 pub fn material() -> impl Strategy<Value = Material> {
     (
-        super::material(),
+        super::material::material(),
         0usize..5,
         bad_float(),
         prop_oneof![bad_float(), -1000.0f32..-1e-6, 4096.001f32..1e9],
@@ -43,7 +43,7 @@ const SOME_SPOT: Spot = Spot {
 /// Lights with exactly one bad field: a non-finite position or color, a zero or non-finite
 /// direction, a spot with a bad cutoff or exponent, an empty smooth edge.
 pub fn light() -> impl Strategy<Value = Light> {
-    (super::light(), 0usize..8, bad_float()).prop_map(|(mut l, field, bad)| {
+    (super::light::light(), 0usize..8, bad_float()).prop_map(|(mut l, field, bad)| {
         match field {
             0 => l.source = Source::Point(Vec3::new(0.0, bad, 0.0)),
             1 => l.source = Source::Directional(Vec3::ZERO),
@@ -94,7 +94,7 @@ pub fn attenuation_coefficients() -> impl Strategy<Value = (f32, f32, f32)> {
 /// a bad viewer, or a bad back material.
 pub fn scene() -> impl Strategy<Value = SceneSpec> {
     (
-        super::scene(1..=8),
+        super::scene::scene(1..=8),
         0usize..4,
         light(),
         bad_float(),
