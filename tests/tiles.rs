@@ -568,3 +568,45 @@ fn bad_input_is_an_error_and_nothing_is_written() {
         "24 points do not make whole rows of width 5 (24 is not a multiple of 5)"
     );
 }
+
+/// A spot of cutoff 1 (a cone of zero angle) whose axis passes through the points, and
+/// narrow cones with the points on their rim: where `batch::shade` lights a point, so does
+/// the tile (the fuzzer's `specular/spot-cutoff-1-culled`: the cull measured the distance
+/// from the axis as `sqrt(|v|² - a²)`, which cancels, and culled a light the kernels keep).
+#[test]
+fn narrow_spots_are_never_culled_where_batch_lights_them() {
+    let m = Material::from_coefficients(Vec3::ONE, 0.0, 0.8, 0.0, 16.0);
+    let mut lit = 0;
+    for k in 0..40u32 {
+        let t = k as f32;
+        let apex = Vec3::new(14.75 + t, 14.75 - 0.3 * t, 14.75 + 0.7 * t);
+        let axis = -apex;
+        for cutoff in [1.0, 0.999_999_9, 0.999_999, 0.999_99, 0.9999] {
+            let spot = phong::Spot {
+                direction: axis,
+                cos_cutoff: cutoff,
+                exponent: 0.0,
+            };
+            let light = Light::point(apex, Vec3::ONE, Attenuation::new(1.0, 0.22, 0.2).unwrap())
+                .with_spot(spot);
+            let lights = [light];
+            let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+            // Points at the origin (on the axis) and around it, a rim's width apart.
+            let n = 8;
+            let r = apex.length() * (1.0 - cutoff * cutoff).max(0.0).sqrt();
+            let x: Vec<f32> = (0..n).map(|i| r * (i as f32 / 4.0 - 0.75)).collect();
+            let (zero, one) = (vec![0.0; n], vec![1.0; n]);
+            let surf = Surfaces::new([&x, &zero, &zero], [&zero, &zero, &one]);
+            let mut tt = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            let mut bb = tt.clone();
+            tiles::shade(&scene, &m, &surf, n, tt.each_mut().map(|c| &mut c[..])).unwrap();
+            batch::shade(&scene, &m, &surf, bb.each_mut().map(|c| &mut c[..])).unwrap();
+            assert_eq!(tt, bb, "apex {apex}, cutoff {cutoff}");
+            lit += bb[0].iter().filter(|&&v| v > 0.0).count();
+        }
+    }
+    assert!(
+        lit > 0,
+        "no point was lit: the test would not see a culled light"
+    );
+}

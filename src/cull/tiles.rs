@@ -140,11 +140,13 @@ fn axis_gap<L: Lane>(c: L, lo: L, hi: L) -> L {
 /// Whether a point light's spot cone may reach the box `[lo, hi]` (`true` for a light without
 /// a cone). Outside the cone (`-L·S < cos_cutoff`, hard or smooth edge) the spot factor, and
 /// with it every term of the light, is exactly zero. The test bounds the box by its sphere
-/// (center `m`, radius `ρ`) and, with `V = m - apex`, `a = V·S`, `q = √(|V|² - a²)`, takes
-/// `cos θ · q - sin θ · a` (`|V| sin(φ - θ)`, `φ` the angle of `V` to the axis): at most the
-/// distance from `m` to the cone, so the box is outside where it exceeds `ρ`. Culled only past
-/// a margin of `2⁻¹⁷ (|V| + ρ)`, some 30 times the rounding of the kernel's cosine and of this
-/// test; NaN anywhere keeps the light.
+/// (center `m`, radius `ρ`) and, with `V = m - apex`, `a = V·S`, `q = |V - a S|` (the distance
+/// from the axis), takes `cos θ · q - sin θ · a` (`|V| sin(φ - θ)`, `φ` the angle of `V` to the
+/// axis): at most the distance from `m` to the cone, so the box is outside where it exceeds
+/// `ρ`. Culled only past a margin of `(2⁻¹⁷ + 2⁻¹⁰)(|V| + ρ)`: the rounding of this test, and
+/// the kernels' own edge, which their cosine's few ulps move by about `kε / sin θ` radians, up
+/// to `√(2kε)` for a cutoff near 1 (a cone of zero angle, `cos θ = 1`, lights the points its
+/// cosine rounds to 1 at). NaN anywhere keeps the light.
 fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let (Source::Point(apex), Some(spot)) = (light.source, light.spot) else {
         return true;
@@ -158,9 +160,14 @@ fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let rho = (hi - lo).length() * 0.5;
     let v = m - apex;
     let a = v.dot(axis);
-    let q = libm::sqrtf((v.length_squared() - a * a).max(0.0));
+    // The distance from the axis as the length of the perpendicular part: `sqrt(|v|² - a²)`
+    // cancels, and its error (up to about `2√ε·|v|`) was far above the margin.
+    let q = (v - axis * a).length();
     let outside = cos * q - sin * a;
-    let margin = rho + (v.length() + rho) * (1.0 / 131_072.0);
+    // The rounding of these few operations (2⁻¹⁷ of the distance), and the kernels' own
+    // decision at the cone's edge: their cosine is a few ulps off, which moves the edge by
+    // about `kε / sin θ` radians, up to `√(2kε)` for a cutoff near 1 (2⁻¹⁰ covers k ≤ 8).
+    let margin = rho + (v.length() + rho) * (1.0 / 131_072.0 + 1.0 / 1024.0);
     // Outside only where the comparison holds: NaN compares false, and is kept.
     let apart = outside > margin;
     !apart
