@@ -160,13 +160,9 @@ fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let rho = (hi - lo).length() * 0.5;
     let v = m - apex;
     let a = v.dot(axis);
-    // The distance from the axis as the length of the perpendicular part: `sqrt(|v|² - a²)`
-    // cancels, and its error (up to about `2√ε·|v|`) was far above the margin.
+    // The perpendicular part's length, not `sqrt(|v|² - a²)`, which cancels (`2√ε·|v|` off).
     let q = (v - axis * a).length();
     let outside = cos * q - sin * a;
-    // The rounding of these few operations (2⁻¹⁷ of the distance), and the kernels' own
-    // decision at the cone's edge: their cosine is a few ulps off, which moves the edge by
-    // about `kε / sin θ` radians, up to `√(2kε)` for a cutoff near 1 (2⁻¹⁰ covers k ≤ 8).
     let margin = rho + (v.length() + rho) * (1.0 / 131_072.0 + 1.0 / 1024.0);
     // Outside only where the comparison holds: NaN compares false, and is kept.
     let apart = outside > margin;

@@ -62,8 +62,8 @@ use crate::types::{Error, Material, Scene};
 /// [`crate::batch::shade`]); [`Error::LengthMismatch`] naming the first of `depth`,
 /// `normals`, `albedo`, `specular_amount`, `specular_power`, `occlusion` whose length differs
 /// from the others', then `out`; [`Error::PointOutOfRange`] for a specular amount or power or
-/// an occlusion out of its range (as [`Surfaces::validate`]); [`Error::ZeroWidth`] for `width == 0` and
-/// [`Error::NotRectangular`] for a length that is not a multiple of `width`.
+/// an occlusion out of its range (as [`Surfaces::validate`]); [`Error::ZeroWidth`] for
+/// `width == 0` and [`Error::NotRectangular`] for a length that is not a multiple of `width`.
 pub fn shade_gbuffer(
     scene: &Scene,
     material: &Material,

@@ -399,15 +399,17 @@ fn gather_points(s: &Surfaces, pick: Pick, b: &mut Buffers) {
             pick.gather(d, src);
         }
     }
+    gather_per_point([s.specular_amount, s.specular_power, s.occlusion], pick, b);
+}
+
+/// The picked points' optional per-point inputs (specular amount and power, occlusion: those
+/// given) into `b`, for points and G-buffers alike.
+fn gather_per_point(inputs: [Option<&[f32]>; 3], pick: Pick, b: &mut Buffers) {
     let [amount, power] = &mut b.specular;
-    if let Some(a) = s.specular_amount {
-        pick.gather(amount, a);
-    }
-    if let Some(p) = s.specular_power {
-        pick.gather(power, p);
-    }
-    if let Some(o) = s.occlusion {
-        pick.gather(&mut b.occlusion, o);
+    for (dst, src) in [amount, power, &mut b.occlusion].into_iter().zip(inputs) {
+        if let Some(src) = src {
+            pick.gather(dst, src);
+        }
     }
 }
 
@@ -440,16 +442,7 @@ fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
             compact(c, slots, t.w);
         }
     }
-    let [amount, power] = &mut b.specular;
-    if let Some(a) = g.specular_amount {
-        pick.gather(amount, a);
-    }
-    if let Some(p) = g.specular_power {
-        pick.gather(power, p);
-    }
-    if let Some(o) = g.occlusion {
-        pick.gather(&mut b.occlusion, o);
-    }
+    gather_per_point([g.specular_amount, g.specular_power, g.occlusion], pick, b);
 }
 
 /// Moves the values of a tile `w` wide (row after row in `c`) at `slots` (places in the tile,
