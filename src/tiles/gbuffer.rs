@@ -49,8 +49,9 @@ impl Normals<'_> {
 /// | `specular_amount`, `specular_power` | as they are | [`crate::batch::Surfaces::specular_amount`], [`crate::batch::Surfaces::specular_power`] |
 /// | `occlusion` (an ambient occlusion target, `[0, 1]`) | as it is | [`crate::batch::Surfaces::occlusion`] |
 ///
-/// Build it with [`GBuffer::new`], [`GBuffer::with_specular`] and [`GBuffer::with_occlusion`] (or `..GBuffer::new(..)`: a
-/// struct literal that names every field breaks when a field is added).
+/// Build it with [`GBuffer::new`], [`GBuffer::with_specular`] and [`GBuffer::with_occlusion`]
+/// (or `..GBuffer::new(..)`: a struct literal that names every field breaks when a field is
+/// added).
 #[derive(Clone, Copy, Debug)]
 pub struct GBuffer<'a> {
     /// The image's width, pixels.
