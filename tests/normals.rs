@@ -38,7 +38,7 @@ fn bound(f: Format) -> [f64; 3] {
         Format::Rg8Unorm | Format::Rg8Snorm => [1.0, 0.95, 13.0],
         Format::Rg16Unorm => [0.004, 0.004, 0.8],
         Format::Rg16Float => [0.065, 0.05, 3.1],
-        Format::Rg32Float => [0.00003, 0.00004, 0.05],
+        Format::Rg32Float => [0.00003, 0.00004, 0.08],
     }
 }
 
@@ -211,6 +211,31 @@ proptest! {
         prop_assert_eq!(&lanes::<f32x4>(&n), &want);
         prop_assert_eq!(&lanes::<f32x8>(&n), &want);
         prop_assert_eq!(&lanes::<f32x16>(&n), &want);
+    }
+}
+
+/// Around `-z`, where the sphere map is singular and its worst cases are (the rounding of
+/// `|t|` just below 1, worst where `|x| = |y|`), every format within its stated bound: a
+/// deterministic sweep of the angle from `-z` (1e-9 to 0.3 rad, log-spaced) and the azimuth.
+#[test]
+fn sphere_map_round_trips_near_minus_z_are_within_the_stated_angles() {
+    let mut n = Vec::new();
+    for i in 0..400 {
+        let t = 10f64.powf(-9.0 + 8.5 * f64::from(i) / 399.0);
+        for j in 0..50 {
+            // The diagonals (j = 0, 1) and the azimuth between.
+            let a = std::f64::consts::FRAC_PI_4 * f64::from(j % 2 * 2 + 1)
+                + if j < 2 { 0.0 } else { 0.1237 * f64::from(j) };
+            let v = DVec3::new(t.sin() * a.cos(), t.sin() * a.sin(), -t.cos());
+            n.push(v.as_vec3().normalize());
+        }
+    }
+    for f in FORMATS {
+        let (_, out) = round_trip(f, true, &n);
+        let worst = (0..n.len())
+            .map(|i| angle(n[i].as_dvec3(), out[i].as_dvec3()))
+            .fold(0.0, f64::max);
+        assert!(worst <= bound(f)[2], "{f:?}: {worst}° > {}°", bound(f)[2]);
     }
 }
 

@@ -252,13 +252,17 @@ pub fn octahedral_rg(normals: [&[f32]; 3], out: RgMut) -> Result<(), Error> {
 /// | format | `RG8_UNORM` | `RG8_SNORM` | `RG16_UNORM` | `RG16F` | `RG32F` |
 /// | --- | ---: | ---: | ---: | ---: | ---: |
 /// | sphere map, `N.z >= 0` (facing the viewer, in view space) | 0.95° | 0.95° | 0.004° | 0.05° | 0.00004° |
-/// | sphere map, any unit normal | 13° | 13° | 0.8° | 3.1° | 0.05° |
+/// | sphere map, any unit normal | 13° | 13° | 0.8° | 3.1° | 0.08° |
 ///
-/// Near `-z` the map is singular (the whole rim of the disc decodes to `-z`): a code's
-/// rounding `δ` there moves a normal by up to `√(16 δ)` radians, which the second row bounds
-/// (measured worst over 4 million normals: 11.7°, 11.6°, 0.66°, 2.7°, 0.007°; in the upper
-/// half 0.89°, 0.89°, 0.0034°, 0.044°, 0.000027°). Octahedral normals have no such place. A
-/// zero, NaN or infinite normal is written as the code of `+z`, as [`octahedral_rg`] writes it.
+/// Near `-z` the map is singular (the whole rim of the disc decodes to `-z`): there the angle
+/// from `-z` is `√(8 (1 - |t|))`, so an error `δ` in `|t|` moves a normal by up to `√(8 δ)`
+/// radians. A code's rounding (half a step `h` per component) moves `|t|` by up to `√2 h`, a
+/// normal by up to `√(11.4 h)`, which the second row bounds; in `RG32F` the encoder's own
+/// rounding and the decoder's (together up to 3 ulps of `|t|` below 1) are the larger part.
+/// Measured worst over 4 million normals, half of them within 0.3 rad of `-z`: 11.6°, 11.7°, 0.753°,
+/// 3.0°, 0.069°; in the upper half 0.89°, 0.89°, 0.0034°, 0.044°, 0.000028°. Octahedral
+/// normals have no such place. A zero, NaN or infinite normal is written as the code of `+z`,
+/// as [`octahedral_rg`] writes it.
 ///
 /// # Errors
 /// As [`octahedral_rg`].
