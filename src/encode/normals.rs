@@ -257,12 +257,12 @@ pub fn octahedral_rg(normals: [&[f32]; 3], out: RgMut) -> Result<(), Error> {
 /// Near `-z` the map is singular (the whole rim of the disc decodes to `-z`): there the angle
 /// from `-z` is `√(8 (1 - |t|))`, so an error `δ` in `|t|` moves a normal by up to `√(8 δ)`
 /// radians. A code's rounding (half a step `h` per component) moves `|t|` by up to `√2 h`, a
-/// normal by up to `√(11.4 h)`, which the second row bounds; in `RG32F` the encoder's own
-/// rounding and the decoder's (together up to 3 ulps of `|t|` below 1) are the larger part.
-/// Measured worst over 4 million normals, half of them within 0.3 rad of `-z`: 11.6°, 11.7°, 0.753°,
-/// 3.0°, 0.069°; in the upper half 0.89°, 0.89°, 0.0034°, 0.044°, 0.000028°. Octahedral
-/// normals have no such place. A zero, NaN or infinite normal is written as the code of `+z`,
-/// as [`octahedral_rg`] writes it.
+/// normal by up to `√(8√2 h)` (12.1°, 12.1°, 0.753°, 3.01°, 0.033°), which the second row
+/// bounds; in `RG32F` the encoder's and the decoder's own rounding (together up to 3 ulps of
+/// `|t|` below 1) are the larger part. Measured worst over 4 million normals, half of them
+/// within 0.3 rad of `-z`: 11.6°, 11.7°, 0.753°, 3.0°, 0.069°; in the upper half 0.89°, 0.89°,
+/// 0.0034°, 0.044°, 0.000028°. Octahedral normals have no such place. A zero, NaN or infinite
+/// normal is written as the code of `+z`, as [`octahedral_rg`] writes it.
 ///
 /// # Errors
 /// As [`octahedral_rg`].
