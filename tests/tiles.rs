@@ -589,18 +589,28 @@ fn narrow_spots_are_never_culled_where_batch_lights_them() {
             };
             let light = Light::point(apex, Vec3::ONE, Attenuation::new(1.0, 0.22, 0.2).unwrap())
                 .with_spot(spot);
-            let lights = [light];
-            let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+            let s = SceneSpec {
+                lights: vec![light],
+                ambient: Vec3::ZERO,
+                viewer: Viewer::Infinite(Vec3::Z),
+                specular: phong::Specular::BlinnPhong,
+                two_sided: false,
+                back: None,
+                material: m,
+            };
             // Points at the origin (on the axis) and around it, a rim's width apart.
             let n = 8;
             let r = apex.length() * (1.0 - cutoff * cutoff).max(0.0).sqrt();
             let x: Vec<f32> = (0..n).map(|i| r * (i as f32 / 4.0 - 0.75)).collect();
             let (zero, one) = (vec![0.0; n], vec![1.0; n]);
-            let surf = Surfaces::new([&x, &zero, &zero], [&zero, &zero, &one]);
-            let mut tt = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-            let mut bb = tt.clone();
-            tiles::shade(&scene, &m, &surf, n, tt.each_mut().map(|c| &mut c[..])).unwrap();
-            batch::shade(&scene, &m, &surf, bb.each_mut().map(|c| &mut c[..])).unwrap();
+            let img = Image {
+                width: n,
+                position: [x, zero.clone(), zero.clone()],
+                normal: [zero.clone(), zero, one],
+                albedo: None,
+                visibility: None,
+            };
+            let (tt, bb) = shade_both(&s, &img, tiles::shade);
             assert_eq!(tt, bb, "apex {apex}, cutoff {cutoff}");
             lit += bb[0].iter().filter(|&&v| v > 0.0).count();
         }
