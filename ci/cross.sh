@@ -28,6 +28,10 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 want() { [[ " ${targets[*]} " == *" $1 "* ]]; }
 export CARGO_PROFILE_DEV_DEBUG=false
+# Its own target directories (target/cross, target/cross-simd128, ci/m4f/target): `.ci/run`
+# runs this script beside other builds, and cargo locks a target directory while it builds in
+# it (the host's build scripts of a cross build live there too).
+cross_dir=target/cross
 # The test files that run everywhere: the crate's unit tests and every suite but stack.rs (it
 # spawns threads, which wasm32-wasip1 has not), par.rs (needs the rayon feature: threads) and
 # strategies.rs (its should_panic tests need unwinding; wasm32-wasip1 aborts).
@@ -65,7 +69,8 @@ if want aarch64; then
         # Optimized a little (opt-level 1, debug assertions and overflow checks still on): the
         # emulated debug build spent 4 of its 6 minutes running batch.rs and tiles.rs.
         CARGO_PROFILE_DEV_OPT_LEVEL=1 \
-            cargo test --target aarch64-unknown-linux-gnu "${tests[@]}" || failed+=(aarch64)
+            cargo test --target aarch64-unknown-linux-gnu --target-dir "$cross_dir" "${tests[@]}" \
+            || failed+=(aarch64)
         echo "(aarch64: $(($(date +%s) - t0)) s)"
     else
         echo "!! aarch64 SKIPPED: could not install qemu-user, gcc-aarch64-linux-gnu," \
@@ -119,7 +124,8 @@ EOF
             else
                 echo "-- simd128 off"
                 CARGO_TARGET_WASM32_WASIP1_RUSTFLAGS="$wasm_flags" \
-                    cargo test --target wasm32-wasip1 "${tests[@]}" -- --nocapture || failed+=(wasm32)
+                    cargo test --target wasm32-wasip1 --target-dir "$cross_dir" "${tests[@]}" \
+                    -- --nocapture || failed+=(wasm32)
             fi
             echo "(wasm32, simd128 $simd: $(($(date +%s) - t0)) s)"
         done
