@@ -6,8 +6,9 @@
 - every line of the table must be printed, with the same bits (a NaN matches any NaN: IEEE
   leaves the sign and payload of a NaN result to the hardware, and x86 and ARM differ);
 - `tbatch K` (batch::transform_normals) must equal the table's `transform K` bits exactly;
-- `batch K` (batch::shade) must equal the table's `shade K` bits, or where its lanes evaluate
-  `pow` with the polynomial, lie within 2^-16 of the value: no looser than the documented
+- `batch K` (batch::shade) must equal the table's `shade K` bits, or, since its lanes
+  (`lanes::Single` on a target without SIMD) evaluate `pow` as the SIMD lanes do (squaring or
+  the polynomial, not `libm::powf`), lie within 2^-16 of the value: no looser than the documented
   2^-16 * S, since the cases' colors are non-negative, so that the value is at most S
   (tests/determinism.rs checks that on the host).
 

@@ -150,7 +150,7 @@ if want m4f; then
             # The cost per light, as the footprint has its budget (ci/nopanic.sh): executed
             # instructions per lane-light on the reference workload, every shininess printed.
             # Targets of issue 22: batch::shade 300, shade_point 500 (BENCHMARKS.md).
-            if ! awk -v batch="${M4F_BUDGET_BATCH:-350}" -v point="${M4F_BUDGET_POINT:-500}" '
+            if ! awk -v batch="${M4F_BUDGET_BATCH:-300}" -v point="${M4F_BUDGET_POINT:-500}" '
                 /^# \| (batch::shade|shade_point) \|/ {
                     split($0, f, "|"); name = f[2]; gsub(/ /, "", name); v = f[5] + 0
                     limit = (name == "shade_point") ? point : batch

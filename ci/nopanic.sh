@@ -92,12 +92,14 @@ for prog in size-point size-api; do
         fi
         row="$row | $t"
         if [ "$o" = z ]; then
-            # Budgets moved twice since 8 KiB and 32 KiB, each for what the bytes buy (BENCHMARKS.md):
-            # issue 20's color material modes and GL's clamp of the lit color are in every
-            # `shade_point` (+288 B), issue 22's per-group skips, `vsqrt.f32` and exponent
-            # floors without `powf` (+408 B) cut the Cortex-M4F's instructions per lane-light
-            # from 828 to 464. Together at opt-level "z": 8,798 and 34,338 B.
-            case $prog in size-point) limit=8960 ;; *) limit=34816 ;; esac
+            # Budgets moved three times since 8 KiB and 32 KiB, each for what the bytes buy
+            # (BENCHMARKS.md): issue 20's color material modes and GL's clamp of the lit color
+            # are in every `shade_point` (+288 B), issue 22's per-group skips, `vsqrt.f32` and
+            # exponent floors without `powf` (+408 B) cut the Cortex-M4F's instructions per
+            # lane-light from 828 to 464. Together at opt-level "z": 8,798 and 34,338 B. Then
+            # `batch::shade` on `lanes::Single` (the SIMD lanes' `pow`, not `libm::powf`: 330 to
+            # 257 instructions per lane-light at n = 32) took the whole API to 35,818 B.
+            case $prog in size-point) limit=8960 ;; *) limit=36864 ;; esac
             case $t in
                 ''|*[!0-9]*) ;;
                 *) if [ "$t" -gt "$limit" ]; then over=1; echo "!! $prog at opt-level z: $t B > $limit B"; fi ;;
@@ -110,7 +112,7 @@ for prog in size-point size-api; do
     esac
     echo "| $what$row |"
 done
-echo "(budgets at opt-level \"z\": shade_point alone 8.75 KiB = 8960 B, the whole API 34 KiB = 34816 B)"
+echo "(budgets at opt-level \"z\": shade_point alone 8.75 KiB = 8960 B, the whole API 36 KiB = 36864 B)"
 if [ "$over" = 1 ]; then
     echo "!! FAILED: a footprint is over its budget"
     exit 1

@@ -105,10 +105,10 @@ fn code_of(v: f32) -> u8 {
 }
 
 /// `c^(1/2.4)` for `c` in `[0.0031308, 1]`: `libm::powf` for `f32` (the scalar reference), the
-/// polynomial of [`crate::pow`] on SIMD lanes.
+/// polynomial of [`crate::pow`] on SIMD lanes and [`crate::lanes::Single`].
 #[inline(always)]
 fn root_2_4<L: Lane>(c: L) -> L {
-    if <L as Lane>::LANES == 1 {
+    if <L as crate::lanes::Sealed>::REFERENCE {
         c.pow(&Exponent::new(1.0 / 2.4))
     } else {
         crate::lanes::pow::pow_normal(c, 1.0 / 2.4)

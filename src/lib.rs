@@ -98,7 +98,8 @@
 //!   anywhere in the valid domain (15 times inside the `1e-4 · max(1, |c|)` that OpenGL parity
 //!   asks). That polynomial may use FMA, so for a fractional exponent the SIMD results may differ
 //!   between targets and builds in the last bits, within the same bound. `f32` lanes are
-//!   bit-identical to [`shade_point`], everywhere.
+//!   bit-identical to [`shade_point`], everywhere; [`lanes::Single`] (one lane, the SIMD
+//!   lanes' `pow` and flush) gives each lane of `f32x4`'s results.
 //! - **No subnormals on the SIMD lanes**, so no slow path on Intel cores (which take a ~100-cycle
 //!   microcode assist per subnormal result) at any shininess or spot exponent; the caller's
 //!   FTZ/DAZ state is never touched. [`pow`] flushes results below `2⁻⁶⁴` to 0 (a flushed
@@ -118,10 +119,13 @@
 //!
 //! [`batch::shade`] picks [`lanes::Widest`] for the build: `f32x16` on x86 (measured fastest
 //! with AVX-512, AVX2 and SSE2 alike: see `BENCHMARKS.md`), `f32x4` on aarch64 (NEON) and on
-//! wasm32 with `simd128`, and `f32` on targets without SIMD (a Cortex-M4F, RISC-V, wasm32
-//! without `simd128`), where `wide`'s vectors would be scalar copies of every operation: more
-//! code, no speed. There `batch::shade` also keeps only its general kernel (as with the feature
-//! `compact`), and its results are bit-identical to [`shade_point`].
+//! wasm32 with `simd128`, and one lane, [`lanes::Single`], on targets without SIMD (a
+//! Cortex-M4F, RISC-V, wasm32 without `simd128`), where `wide`'s vectors would be scalar copies
+//! of every operation: more code, no speed. There `batch::shade` also keeps only its general
+//! kernel (as with the feature `compact`). `Single` is `f32` with the SIMD lanes' `pow` (an
+//! integer shininess by squaring, not by `libm::powf`: a third fewer instructions per light on
+//! a Cortex-M4F) and flush, so its results are the SIMD lanes' (within the bound above of
+//! [`shade_point`]); `batch::shade_lanes::<f32>` keeps the reference's bits.
 //!
 //! On x86_64 with `std` (a default feature), [`batch::shade`] also chooses the instruction set
 //! at run time ([`dispatch`]): once per process it asks the CPU, and runs the kernels compiled
@@ -130,7 +134,8 @@
 //! (or [`tiles::shade_with`], `encode::*_at`, `batch::transform_normals_with`).
 //! The levels agree bit for bit except in the non-integer `pow`, within its bound.
 //! [`batch::shade_lanes`] takes the lane type explicitly (compiled for the build's features):
-//! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `f32x4` for
+//! `f32` for the smallest code (and results bit-identical to [`shade_point`]), `Single` for
+//! one lane with the SIMD lanes' `pow` (the fast path where there is no SIMD), `f32x4` for
 //! 128-bit SIMD (SSE, NEON, WASM `simd128`), `f32x8` for AVX2, `f32x16` for AVX-512. Every lane
 //! type gives results within the bound above; the choice is speed and code size only.
 //!

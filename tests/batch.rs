@@ -91,7 +91,7 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
         );
         // The SIMD kernels' subnormal flush: 2⁻³² C on top of the bounds (0 for f32 lanes).
         let flush = common::flush_magnitude(&scene, &s.material, albedo).map(|c| {
-            if L::LANES == 1 {
+            if common::is_reference_lanes::<L>() {
                 0.0
             } else {
                 c * common::tolerance::FLUSH
@@ -118,7 +118,7 @@ fn check_against_scalar<L: Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Result<(), 
         for k in 0..3 {
             for c in 0..3 {
                 let (g, w) = (got[k][c], want[k][c]);
-                if L::LANES == 1 {
+                if common::is_reference_lanes::<L>() {
                     prop_assert_eq!(
                         g.to_bits(),
                         w.to_bits(),
@@ -199,6 +199,7 @@ macro_rules! per_lane {
 }
 
 per_lane!(lanes_f32, f32);
+per_lane!(lanes_single, phong::lanes::Single);
 per_lane!(lanes_f32x4, f32x4);
 per_lane!(lanes_f32x8, f32x8);
 per_lane!(lanes_f32x16, f32x16);

@@ -176,6 +176,34 @@ proptest! {
     }
 }
 
+/// `batch::shade_lanes::<L>`'s output bits.
+fn lane_bits<L: phong::Lane>(s: &SceneSpec, b: &SurfaceBatch) -> Vec<u32> {
+    let n = b.len();
+    let vis = b.visibility_slices();
+    let surf = b.surfaces(vis.as_deref());
+    let mut out = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+    let o = out.each_mut().map(|c| &mut c[..]);
+    batch::shade_lanes::<L>(&s.scene(), &s.material, &surf, o).expect("valid input");
+    out.iter().flatten().map(|x| x.to_bits()).collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// `Single` (the lanes of `batch::shade` on targets without SIMD) computes what each lane
+    /// of `f32x4` computes, bit for bit: with integer exponents on every target, and with any
+    /// exponent where `wide`'s `mul_add` does not fuse (x86 without FMA, the default build).
+    #[test]
+    fn single_lanes_are_the_simd_lanes((s, b) in with_surfaces(scene(0..=20), 0..=67), integer in any::<bool>()) {
+        let fused = cfg!(any(target_feature = "fma", target_arch = "aarch64"));
+        let s = if integer || fused { integer_exponents(s) } else { s };
+        prop_assert_eq!(
+            lane_bits::<phong::lanes::Single>(&s, &b),
+            lane_bits::<phong::wide::f32x4>(&s, &b)
+        );
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(150))]
 

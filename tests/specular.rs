@@ -69,7 +69,7 @@ fn check<L: Lane>(
         for c in 0..3 {
             let got = out[c][i];
             let mag = r.magnitude[c];
-            let lanes = if L::LANES == 1 && !tiled {
+            let lanes = if common::is_reference_lanes::<L>() && !tiled {
                 0.0
             } else {
                 common::tolerance::LANES_IN_U
@@ -118,6 +118,11 @@ macro_rules! per_lane {
 }
 
 per_lane!(f32_lanes_match_the_reference, f32, false);
+per_lane!(
+    single_lanes_match_the_reference,
+    phong::lanes::Single,
+    false
+);
 per_lane!(f32x4_lanes_match_the_reference, f32x4, false);
 per_lane!(f32x8_lanes_match_the_reference, f32x8, false);
 per_lane!(f32x16_lanes_match_the_reference, f32x16, false);

@@ -344,6 +344,7 @@ impl BatchCase {
                 }),
             ),
             self.lanes::<f32>(&scene, &surf, total, split),
+            self.lanes::<phong::lanes::Single>(&scene, &surf, total, split),
             self.lanes::<f32x4>(&scene, &surf, total, split),
             self.lanes::<f32x8>(&scene, &surf, total, split),
             self.lanes::<f32x16>(&scene, &surf, total, split),

@@ -84,6 +84,13 @@ pub mod tolerance {
     pub const FLUSH: f64 = 1.0 / 4_294_967_296.0;
 }
 
+/// Whether `L` is phong's scalar reference lane type, `f32`: the lanes that are bit-identical
+/// to `shade_point` (`phong::lanes::Single`, also one lane, computes as the SIMD lanes do and
+/// is held to their bound).
+pub fn is_reference_lanes<L: 'static>() -> bool {
+    core::any::TypeId::of::<L>() == core::any::TypeId::of::<f32>()
+}
+
 /// `C` of the SIMD lanes' flush bound (`phong`'s crate docs, accuracy section), per channel, from
 /// above: the sum over lights of the largest attenuation factor (`1` for the clamped kinds,
 /// windowed and none; `1/c1` unclamped; never below 1) times the light's terms with every

@@ -81,9 +81,13 @@ pub(crate) mod sealed {
             !Self::any(Self::not(m))
         }
 
-        /// Whether `pow_sq` flushes small bases to 0 (the SIMD lanes; not `f32`, whose
-        /// `libm::powf` flushes nothing), so that the kernels test for it at all.
+        /// Whether `pow_sq` flushes small bases to 0 (the SIMD lanes and [`crate::lanes::Single`];
+        /// not `f32`, whose `libm::powf` flushes nothing), so that the kernels test for it at all.
         const FLUSHES: bool = true;
+
+        /// Whether this is the scalar reference's lane type, `f32` (`libm::powf`, no flush),
+        /// where code that has a scalar form of its own (`crate::encode`'s `c^(1/2.4)`) takes it.
+        const REFERENCE: bool = false;
 
         /// The squared base below which [`super::Lane::pow_sq`] with the exponent `n` is
         /// exactly `+0` (`0`: no such base). The SIMD lanes' squaring path flushes bases below
@@ -161,8 +165,9 @@ pub(crate) mod sealed {
 
 /// A lane type: `f32` (one lane) or a `wide` SIMD vector of `f32` lanes.
 ///
-/// The few operations the illumination model needs. Implemented for `f32`, [`wide::f32x4`],
-/// [`wide::f32x8`] and [`wide::f32x16`]; sealed, so the crate can add operations without breaking
+/// The few operations the illumination model needs. Implemented for `f32` (the scalar
+/// reference), [`crate::lanes::Single`] (one lane computed as the SIMD lanes compute),
+/// [`wide::f32x4`], [`wide::f32x8`] and [`wide::f32x16`]; sealed, so the crate can add operations without breaking
 /// anyone. See the module docs for why every lane type computes bit-identical geometry.
 pub trait Lane:
     sealed::Sealed

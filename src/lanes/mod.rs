@@ -1,6 +1,8 @@
-//! The lane types: `f32` and `wide`'s `f32x4`, `f32x8`, `f32x16`, behind one trait.
+//! The lane types: `f32`, [`Single`] and `wide`'s `f32x4`, `f32x8`, `f32x16`, behind one trait.
 //!
-//! The lane backends live here, one file each: `f32` (`scalar.rs`), `wide` (`wide.rs`: the only
+//! The lane backends live here, one file each: `f32` (`scalar.rs`), [`Single`] (`single.rs`:
+//! one lane computed as the SIMD lanes compute, `batch::shade`'s lanes where there is no SIMD),
+//! `wide` (`wide.rs`: the only
 //! file that implements the trait on `wide`'s vector types; `width.rs` names the widest of them
 //! for the build, and tests compare with them) and, on x86_64, the intrinsics lanes of the run-time
 //! dispatch (`x86.rs`), with the dispatch level ([`dispatch`]) and what runs a kernel at a level
@@ -35,7 +37,9 @@
 //!
 //! Only `pow` differs between lane types: `f32` uses `libm::powf` (also with the `std` feature),
 //! so the scalar reference ([`crate::shade_point`]) gives the same bits for the same inputs
-//! everywhere; the SIMD types use [`crate::pow`]'s polynomial, whose error bound is stated there.
+//! everywhere; the SIMD types and [`Single`] use [`crate::pow`] (squaring for an integer
+//! exponent, the polynomial otherwise), whose error bound is stated there, and flush what would
+//! go subnormal.
 //! The polynomial's Horner steps are the one place that may fuse (`wide`'s `mul_add`, fused where
 //! the target has FMA), so for a non-integer exponent a SIMD lane's `pow`, and with it the
 //! specular and spot terms, may differ in the last bits between targets and builds, always within
@@ -54,6 +58,7 @@ pub mod pow;
 pub(crate) mod run;
 mod scalar;
 pub(crate) mod simd;
+mod single;
 pub(crate) mod vec3;
 mod wide;
 mod width;
@@ -61,6 +66,7 @@ mod width;
 pub(crate) mod x86;
 
 pub use lane::Lane;
+pub use single::Single;
 pub use width::Widest;
 
 pub(crate) use exponent::Exponent;

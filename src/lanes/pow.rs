@@ -223,10 +223,29 @@ fn exp2_log2<T: Lane>(t: T, e: T, n: f32) -> T {
     exp2_log2_lanes(t, e, T::splat(n))
 }
 
-/// [`exp2_log2`] with an exponent per lane.
+/// [`exp2_log2`] with an exponent per lane. Inlined into the SIMD kernels; for one lane
+/// ([`crate::lanes::Single`], on a microcontroller) one copy out of line, which `pow`, `pow_sq`
+/// and `pow_lanes` share (code size; the same operations, so the same bits).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn exp2_log2_lanes<T: Lane>(t: T, e: T, n: T) -> T {
+    if T::LANES == 1 {
+        exp2_log2_out_of_line(t, e, n)
+    } else {
+        exp2_log2_body(t, e, n)
+    }
+}
+
+/// [`exp2_log2_body`], not inlined.
+#[inline(never)]
+fn exp2_log2_out_of_line<T: Lane>(t: T, e: T, n: T) -> T {
+    exp2_log2_body(t, e, n)
+}
+
+/// [`exp2_log2_lanes`]'s arithmetic.
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn exp2_log2_body<T: Lane>(t: T, e: T, n: T) -> T {
     // `e + t·P(t)`: the last Horner step of `log2`, so it may fuse too.
     let log2x = t.poly_mul_add(horner(t, &LOG2_P), e);
     // Clamp into [-65, 128] with the operand order that keeps NaN: from -65 on the product

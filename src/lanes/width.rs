@@ -38,9 +38,13 @@ pub type Widest = wide::f32x16;
 ))]
 pub type Widest = wide::f32x4;
 
-/// The lane width [`crate::batch::shade`] uses in this build: `f32` on targets without a SIMD
-/// unit (`wide` would spell every vector operation as scalar copies, for more code and no
-/// speed). Then `batch::shade` is bit-identical to [`crate::shade_point`].
+/// The lane type [`crate::batch::shade`] uses in this build: one lane, [`super::Single`], on
+/// targets without a SIMD unit (`wide` would spell every vector operation as scalar copies, for
+/// more code and no speed). `Single` is `f32` with the SIMD lanes' `pow` (squaring for integer
+/// exponents, instead of the reference's `libm::powf`) and flush, so `batch::shade` there gives
+/// the SIMD lanes' results (the same bits as each lane of `f32x4`, with integer exponents),
+/// within [`crate::pow`]'s bound of [`crate::shade_point`]; `batch::shade_lanes::<f32>` is
+/// the reference, bit for bit.
 #[cfg(not(any(
     all(
         any(target_arch = "x86", target_arch = "x86_64"),
@@ -49,7 +53,7 @@ pub type Widest = wide::f32x4;
     all(target_arch = "aarch64", target_feature = "neon"),
     all(target_arch = "wasm32", target_feature = "simd128"),
 )))]
-pub type Widest = f32;
+pub type Widest = super::Single;
 
 /// The kernel lane type of [`crate::batch::shade`].
 pub(crate) type Fast = Widest;

@@ -7,8 +7,9 @@
 //!    inputs), in the format of `tests/data/determinism.txt`;
 //! 2. the `batch` lines (`batch::shade` over the same scenes and points) and `tbatch` lines
 //!    (`batch::transform_normals`); `ci/check_bits.py` compares all of it with the host's table;
-//! 3. `#` lines: instructions per point and per lane-light for `batch::shade`,
-//!    `batch::shade_lanes::<f32>` and `shade_point` on the reference workload
+//! 3. `#` lines: instructions per point and per lane-light for `batch::shade` (on
+//!    `lanes::Single`, the SIMD lanes' `pow`), `batch::shade_lanes::<f32>` (the reference's
+//!    `libm::powf`) and `shade_point` on the reference workload
 //!    (`shared/bench/workload.md`, 64 points), at shininess 32 (squaring) and 32.5 (polynomial
 //!    `pow` for SIMD lanes, `libm::powf` for `f32`).
 //!
