@@ -68,9 +68,15 @@ if want aarch64; then
         export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64 -L /usr/aarch64-linux-gnu"
         # Optimized a little (opt-level 1, debug assertions and overflow checks still on): the
         # emulated debug build spent 4 of its 6 minutes running batch.rs and tiles.rs.
+        # Without tests/batch.rs, the costliest suite to build (every kernel for five lane
+        # types): here specular.rs holds every lane type to the bound against the f64 model,
+        # gl.rs and determinism.rs the dispatched lanes, and the unit tests each lane type's
+        # operations; batch.rs itself runs on the host and on wasm32 with and without simd128.
+        aarch64_tests=()
+        for t in "${tests[@]}"; do [ "$t" = batch ] && unset 'aarch64_tests[-1]' || aarch64_tests+=("$t"); done
         CARGO_PROFILE_DEV_OPT_LEVEL=1 \
-            cargo test --target aarch64-unknown-linux-gnu --target-dir "$cross_dir" "${tests[@]}" \
-            || failed+=(aarch64)
+            cargo test --target aarch64-unknown-linux-gnu --target-dir "$cross_dir" \
+            "${aarch64_tests[@]}" || failed+=(aarch64)
         echo "(aarch64: $(($(date +%s) - t0)) s)"
     else
         echo "!! aarch64 SKIPPED: could not install qemu-user, gcc-aarch64-linux-gnu," \
