@@ -42,7 +42,9 @@
 //! docs, accuracy section) adds at most `2⁻³² · C`, `C` the terms' magnitudes with every cosine
 //! and `pow` at 1 (and the weight at least 1); `tests/batch.rs` enforces it for every lane
 //! type over random scenes and batch lengths 0-67, and `ACCURACY.md` has the measured figures.
-//! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`.
+//! `f32` lanes ([`shade_lanes::<f32>`](shade_lanes)) are bit-identical to `shade_point`;
+//! [`crate::lanes::Single`] (the lanes of `shade` on targets without SIMD) computes what each
+//! lane of `f32x4` computes.
 //!
 //! # Outputs
 //! Every entry point writes into `[&mut [f32]; 3]` (`[r, g, b]`), so the caller owns the
