@@ -87,7 +87,8 @@ pub(crate) mod sealed {
 
         /// Whether this is the scalar reference's lane type, `f32` (`libm::powf`, no flush),
         /// where code that has a scalar form of its own (`crate::encode`'s `c^(1/2.4)`) takes it.
-        const REFERENCE: bool = false;
+        /// The reference is the one lane type that flushes nothing, so this is `!FLUSHES`.
+        const REFERENCE: bool = !Self::FLUSHES;
 
         /// The squared base below which [`super::Lane::pow_sq`] with the exponent `n` is
         /// exactly `+0` (`0`: no such base). The SIMD lanes' squaring path flushes bases below

@@ -33,7 +33,6 @@ impl sealed::Sealed for f32 {
         a | b
     }
     const FLUSHES: bool = false;
-    const REFERENCE: bool = true;
     #[inline(always)]
     fn pow_sq_zero_below(_: &Exponent) -> f32 {
         // `libm::powf` flushes nothing.

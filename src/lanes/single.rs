@@ -260,5 +260,8 @@ mod tests {
             }
         }
         const { assert!(<Single as Sealed>::FLUSHES) };
+        // `encode`'s scalar `c^(1/2.4)` is the reference's alone: `Single` takes the lanes' form.
+        const { assert!(!<Single as Sealed>::REFERENCE && <f32 as Sealed>::REFERENCE) };
+        const { assert!(!<f32x4 as Sealed>::REFERENCE) };
     }
 }
