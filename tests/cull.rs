@@ -30,6 +30,32 @@ fn lit(light: Light, points: &[Vec3], n: Vec3) -> Vec<Vec3> {
     (0..points.len()).map(|i| soa::at(&out, i)).collect()
 }
 
+/// A sphere touching face `face` of the frustum of `vp` from outside: a point `on` of the face
+/// (NDC coordinate `face / 2` at -1 or 1, the others `ndc`) in world space, the unit outward
+/// normal of the face, the center `radius` out from `on`, and the exact distance of that center
+/// to the plane, rounded up to `f32`.
+fn tangent(vp: Mat4, face: usize, ndc: (f32, f32), radius: f32) -> (Vec3, Vec3, Vec3, f32) {
+    let f = Frustum::from_matrix(vp);
+    let mut q = [ndc.0, ndc.1, 0.0];
+    q.rotate_right(2 - face / 2);
+    q[face / 2] = if face % 2 == 0 { -1.0 } else { 1.0 };
+    let on = vp.inverse().project_point3(Vec3::from(q));
+    let plane = f.planes[face];
+    let n = plane.truncate();
+    let unit = -n.normalize();
+    let center = on + unit * radius;
+    let dist = -(0..3)
+        .map(|i| f64::from(n[i]) * f64::from(center[i]))
+        .sum::<f64>()
+        - f64::from(plane.w);
+    let dist = dist / (0..3).map(|i| f64::from(n[i]).powi(2)).sum::<f64>().sqrt();
+    let mut r = dist.max(0.0) as f32;
+    if f64::from(r) < dist {
+        r = r.next_up();
+    }
+    (on, unit, center, r)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
@@ -128,27 +154,27 @@ proptest! {
         let view = Mat4::from_translation(-Vec3::new(eye.0, eye.1, eye.2));
         let vp = proj * view;
         let f = Frustum::from_matrix(vp);
-        // A point of the face (NDC coordinate `face / 2` at -1 or 1), in world space.
-        let mut q = [ndc.0, ndc.1, 0.0];
-        q.rotate_right(2 - face / 2);
-        q[face / 2] = if face % 2 == 0 { -1.0 } else { 1.0 };
-        let on = vp.inverse().project_point3(Vec3::from(q));
-        let plane = f.planes[face];
-        let n = plane.truncate();
-        let unit = -n.normalize();
-        // Outward from the face, then the exact distance of that center to the plane.
-        let center = on + unit * radius;
-        let dist = -(0..3).map(|i| f64::from(n[i]) * f64::from(center[i])).sum::<f64>()
-            - f64::from(plane.w);
-        let dist = dist / (0..3).map(|i| f64::from(n[i]).powi(2)).sum::<f64>().sqrt();
-        let mut r = dist.max(0.0) as f32;
-        if f64::from(r) < dist {
-            r = r.next_up();
-        }
+        let (on, unit, center, r) = tangent(vp, face, ndc, radius);
         prop_assert!(f.intersects_sphere(center, r), "{:?} r {} touches face {} but was rejected", center, r, face);
         // Twice as far out, with half the reach: apart, on the outer side of this face only.
         let out = on + unit * (4.0 * radius + 0.01);
         prop_assert!(!f.intersects_sphere(out, radius), "{:?} r {} is beyond face {}", out, radius, face);
+    }
+
+    /// The same in view space (the eye at the origin), far from the eye and with a small
+    /// radius: the four side planes pass through the origin (`w = 0`), so the whole rounding
+    /// slack of `n·c + w` comes from `|n|·|c|`, and it is much larger than the radius's margin.
+    #[test]
+    fn the_view_space_frustum_keeps_small_tangent_spheres_far_out(
+        depth in 0.9f32..=1.0,
+        face in 0usize..4,
+        radius in 0.0001f32..0.01,
+    ) {
+        let vp = perspective(1.0, 16.0 / 9.0, 0.5, 18.0);
+        let f = Frustum::from_matrix(vp);
+        // (The face's own NDC coordinate is ±1, the depth `depth`, the third 0.)
+        let (_, _, center, r) = tangent(vp, face, (depth, depth), radius);
+        prop_assert!(f.intersects_sphere(center, r), "{:?} r {} touches face {} but was rejected", center, r, face);
     }
 
     /// A sphere that holds a point of the frustum is never rejected by it.
@@ -192,6 +218,18 @@ fn lights_of_unbounded_reach_are_kept_everywhere() {
             attenuation: Attenuation::windowed(1.0).unwrap(),
             ..Light::directional(Vec3::Y, Vec3::ONE)
         },
+        // A windowed point light whose position is not finite has no sphere to cull by (its
+        // terms are NaN, and a culled light would hide them).
+        Light::point(
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+            Vec3::ONE,
+            Attenuation::windowed(1.0).unwrap(),
+        ),
+        Light::point(
+            Vec3::new(0.0, f32::NAN, 0.0),
+            Vec3::ONE,
+            Attenuation::windowed(1.0).unwrap(),
+        ),
     ] {
         assert_eq!(cull::reach(&light), Reach::Everywhere, "{light:?}");
     }
@@ -204,4 +242,17 @@ fn lights_of_unbounded_reach_are_kept_everywhere() {
     ));
     let f = Frustum::from_matrix(perspective(1.0, 1.0, 0.1, 10.0));
     assert!(f.intersects_sphere(Vec3::NAN, 1.0));
+}
+
+/// A sphere of radius 0 on a face of the frustum touches it (the faces are closed), also where
+/// the plane passes through the origin and the sphere is at the origin, so that `n·c + w` and
+/// every term of its rounding slack are exactly 0.
+#[test]
+fn a_point_on_a_face_is_kept() {
+    let f = Frustum {
+        planes: [glam::Vec4::new(1.0, 0.0, 0.0, 0.0); 6],
+    };
+    assert!(f.intersects_sphere(Vec3::ZERO, 0.0));
+    assert!(f.intersects_sphere(Vec3::new(0.0, 3.0, -2.0), 0.0));
+    assert!(!f.intersects_sphere(Vec3::new(-1.0, 0.0, 0.0), 0.5));
 }
