@@ -361,7 +361,10 @@ mod tests {
         let mut u = uniform(0x005e_ed0f_b0c5_u64);
         let mut next = move || u() * 8.0 - 4.0;
         for n in [1usize, 3, 15, 16, 17, 40, 64] {
-            let p: [std::vec::Vec<f32>; 3] = [(); 3].map(|_| (0..n).map(|_| next()).collect());
+            // Away from the origin (in [1, 9)), so that a lane group read past the points (zeros)
+            // would show in the box.
+            let p: [std::vec::Vec<f32>; 3] =
+                [(); 3].map(|_| (0..n).map(|_| next() + 5.0).collect());
             // Unit normals, or as long as the domain allows.
             let mut nrm: [std::vec::Vec<f32>; 3] = [(); 3].map(|_| std::vec::Vec::new());
             for i in 0..n {
