@@ -38,7 +38,7 @@ fn tangent(vp: Mat4, face: usize, ndc: (f32, f32), radius: f32) -> (Vec3, Vec3, 
     let f = Frustum::from_matrix(vp);
     let mut q = [ndc.0, ndc.1, 0.0];
     q.rotate_right(2 - face / 2);
-    q[face / 2] = if face % 2 == 0 { -1.0 } else { 1.0 };
+    q[face / 2] = if face.is_multiple_of(2) { -1.0 } else { 1.0 };
     let on = vp.inverse().project_point3(Vec3::from(q));
     let plane = f.planes[face];
     let n = plane.truncate();

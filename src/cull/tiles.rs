@@ -438,6 +438,87 @@ mod tests {
         assert!(culled > boxes / 10, "only {culled} boxes culled");
     }
 
+    /// A unit vector at the angle `phi` (radians) to the unit `axis`, turned about it by
+    /// `turn` (radians).
+    fn at_angle(axis: Vec3, phi: f32, turn: f32) -> Vec3 {
+        let (u, v) = axis.any_orthonormal_pair();
+        let side = u * libm::cosf(turn) + v * libm::sinf(turn);
+        axis * libm::cosf(phi) + side * libm::sinf(phi)
+    }
+
+    /// A box that holds a point inside the cone (strictly: at most 0.99 of the cutoff angle
+    /// from the axis), or holds the apex itself (points just in front of it are inside), is
+    /// never culled, however the point sits in the box (near a corner too, where the box's
+    /// sphere is loosest).
+    #[test]
+    fn a_box_holding_a_point_of_the_cone_is_kept() {
+        let mut next = uniform(0x51ab_c0de_7e57_0001u64);
+        let cases = if cfg!(miri) { 30 } else { 4000 };
+        for i in 0..cases {
+            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
+            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+            let degrees = 1.0 + next() * 89.0;
+            let Ok(spot) = crate::Spot::from_degrees(dir, degrees, 1.0) else {
+                continue;
+            };
+            let axis = normalize_robust(spot.direction).unwrap();
+            let theta = libm::acosf(spot.cos_cutoff);
+            let p = if i % 4 == 0 {
+                apex
+            } else {
+                let d = at_angle(axis, theta * 0.99 * next(), next() * core::f32::consts::TAU);
+                apex + d * (0.05 + next() * 8.0)
+            };
+            // The point at a random place of a random box, near a corner one time in two.
+            let size = Vec3::new(next(), next(), next()) * 2.0 + Vec3::splat(0.001);
+            let f = Vec3::new(next(), next(), next());
+            let f = if i % 2 == 0 { f * 0.02 } else { f };
+            let lo = p - size * f;
+            let hi = lo + size;
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            assert!(
+                cone_meets(&light, lo, hi),
+                "[{lo}, {hi}] holds {p}, inside the cone of {light:?}"
+            );
+        }
+    }
+
+    /// A box whose sphere is well outside the cone, by twice the test's margin or more, is
+    /// culled: the sphere's distance from the cone is `|V| sin(φ - θ)` for a center at the
+    /// angle `φ` in `(θ, θ + 90°)` from the axis, and the test must find it.
+    #[test]
+    fn a_box_well_outside_the_cone_is_culled() {
+        let mut next = uniform(0x0c0f_fee0_5eed_0002u64);
+        let (mut tested, cases) = (0, if cfg!(miri) { 30 } else { 4000 });
+        for _ in 0..cases {
+            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
+            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+            let Ok(spot) = crate::Spot::from_degrees(dir, 1.0 + next() * 89.0, 1.0) else {
+                continue;
+            };
+            let axis = normalize_robust(spot.direction).unwrap();
+            let theta = libm::acosf(spot.cos_cutoff);
+            let past = 0.05 + next() * 1.5;
+            let t = 0.5 + next() * 8.0;
+            let m = apex + at_angle(axis, theta + past, next() * core::f32::consts::TAU) * t;
+            let half = Vec3::new(next(), next(), next()) * 0.3 * t * libm::sinf(past);
+            let (lo, hi) = (m - half, m + half);
+            let (v, rho) = (f64::from(t), f64::from(half.length()));
+            let distance = v * f64::from(past).sin();
+            let margin = rho + (v + rho) * (1.0 / 131_072.0 + 1.0 / 1024.0);
+            if distance < 2.0 * margin + 1e-3 {
+                continue;
+            }
+            tested += 1;
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            assert!(
+                !cone_meets(&light, lo, hi),
+                "[{lo}, {hi}] is {distance} from the cone of {light:?}, margin {margin}"
+            );
+        }
+        assert!(tested > cases / 4, "only {tested} boxes tested");
+    }
+
     /// The lane test gives [`cull::sphere_intersects_box`]'s answer for every light, boxes
     /// that touch the spheres included.
     #[test]
