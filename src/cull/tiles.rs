@@ -483,6 +483,83 @@ mod tests {
         }
     }
 
+    /// Where the kernels' cosine puts a point inside the cone (`-L·S >= cos_cutoff`, with their
+    /// rounding), a small box around it is kept: points at the edge of the cone, a few ulps of
+    /// the cosine either side, for cutoffs down to 0 (a cone of zero angle lights the points its
+    /// cosine rounds to 1 at, up to about `√(2ε)` off the axis).
+    #[test]
+    fn a_box_around_a_point_the_kernels_light_is_kept() {
+        let mut next = uniform(0xed6e_0f_c0e5_0003u64);
+        let (mut lit, cases) = (0, if cfg!(miri) { 60 } else { 8000 });
+        for i in 0..cases {
+            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
+            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+            let degrees = match i % 4 {
+                0 => 0.0,
+                1 => next() * 0.1,
+                _ => next() * 90.0,
+            };
+            let Ok(spot) = crate::Spot::from_degrees(dir, degrees, 1.0) else {
+                continue;
+            };
+            let axis = normalize_robust(spot.direction).unwrap();
+            let theta = libm::acosf(spot.cos_cutoff);
+            // At the edge: the cutoff angle moved by up to 2^-11 radians either way.
+            let phi = (theta + (next() * 2.0 - 1.0) / 2048.0).max(0.0);
+            let t = 0.5 + next() * 8.0;
+            let p = apex + at_angle(axis, phi, next() * core::f32::consts::TAU) * t;
+            let d = apex - p;
+            let c = -(d / d.length()).dot(axis);
+            if c < spot.cos_cutoff {
+                continue;
+            }
+            lit += 1;
+            let half = Vec3::splat(t * 1e-6);
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            assert!(
+                cone_meets(&light, p - half, p + half),
+                "{p} is lit by the cone of {light:?} (cosine {c}) but its box was culled"
+            );
+        }
+        assert!(lit > cases / 8, "only {lit} points lit");
+    }
+
+    /// The margin for the kernels' edge grows with the distance from the apex of the box's
+    /// farthest point, `|V| + ρ`, not of its center: a cone of zero angle lights a point
+    /// `r · 3·10⁻⁴` off its axis (where its cosine rounds to 1), and a large box with that point
+    /// at its corner nearest the apex, the rest of the box beyond it and off the axis, is kept.
+    #[test]
+    fn a_large_box_with_a_lit_corner_is_kept() {
+        // The axis perpendicular to the box's diagonal (1, 1, 1), along which the box extends.
+        let dir = Vec3::new(1.0, -1.0, 0.0);
+        let spot = crate::Spot::from_degrees(dir, 0.0, 1.0).unwrap();
+        let axis = normalize_robust(dir).unwrap();
+        let diagonal = Vec3::ONE.normalize();
+        let mut found = 0;
+        for k in 0..40 {
+            let apex = Vec3::new(0.25 * k as f32, -0.5, 1.0 + 0.125 * k as f32);
+            // The widest angle off the axis at which the kernels' cosine still rounds to 1.
+            let lit = (0..400).map(|i| 4e-4 - 1e-6 * i as f32).find_map(|phi| {
+                let p = apex + (axis * libm::cosf(phi) + diagonal * libm::sinf(phi));
+                let d = apex - p;
+                (-(d / d.length()).dot(axis) >= spot.cos_cutoff).then_some((p, phi))
+            });
+            let Some((p, phi)) = lit else { continue };
+            if phi < 2e-4 {
+                continue;
+            }
+            found += 1;
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            // ρ = 5: the box's center 5 beyond its lit corner, along the diagonal.
+            let hi = p + Vec3::splat(10.0 / 3.0f32.sqrt());
+            assert!(
+                cone_meets(&light, p, hi),
+                "[{p}, {hi}]: {p} is lit ({phi} off the axis)"
+            );
+        }
+        assert!(found > 10, "only {found} lit points found");
+    }
+
     /// A box whose sphere is well outside the cone, by twice the test's margin or more, is
     /// culled: the sphere's distance from the cone is `|V| sin(φ - θ)` for a center at the
     /// angle `φ` in `(θ, θ + 90°)` from the axis, and the test must find it.
