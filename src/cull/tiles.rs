@@ -489,7 +489,7 @@ mod tests {
     /// cosine rounds to 1 at, up to about `√(2ε)` off the axis).
     #[test]
     fn a_box_around_a_point_the_kernels_light_is_kept() {
-        let mut next = uniform(0xed6e_0f_c0e5_0003u64);
+        let mut next = uniform(0x00ed_6e0f_c0e5_0003_u64);
         let (mut lit, cases) = (0, if cfg!(miri) { 60 } else { 8000 });
         for i in 0..cases {
             let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
