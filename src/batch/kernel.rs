@@ -503,4 +503,141 @@ mod tests {
         let mut sink = Sum::new(&scene, [&mut x, &mut y, &mut z]);
         all_lights_body::<f32, Sum, 0>(&pre, &plans, &s, 3, &mut sink);
     }
+
+    /// `n` points on a sphere of radius 2 about the origin, their normals outward, facing `+z`
+    /// (`flip`: inward), as columns.
+    fn sphere(n: usize, flip: bool) -> ([std::vec::Vec<f32>; 3], [std::vec::Vec<f32>; 3]) {
+        let (mut p, mut q) = ([(); 3].map(|_| std::vec![]), [(); 3].map(|_| std::vec![]));
+        for i in 0..n {
+            let (a, b) = (i as f32 * 0.61, 0.2 + (i % 7) as f32 * 0.17);
+            let u = glam::Vec3::new(
+                libm::cosf(a) * libm::sinf(b),
+                libm::sinf(a) * libm::sinf(b),
+                libm::cosf(b),
+            );
+            let nrm = if flip { -u } else { u };
+            for c in 0..3 {
+                p[c].push(u[c] * 2.0);
+                q[c].push(nrm[c]);
+            }
+        }
+        (p, q)
+    }
+
+    /// [`crate::batch::shade`] of `n` points of `sphere`, as columns.
+    fn shaded(
+        scene: &Scene,
+        m: &Material,
+        p: &[std::vec::Vec<f32>; 3],
+        q: &[std::vec::Vec<f32>; 3],
+        visibility: Option<&[&[f32]]>,
+    ) -> [std::vec::Vec<f32>; 3] {
+        let n = p[0].len();
+        let s = Surfaces {
+            visibility,
+            ..Surfaces::new([&p[0], &p[1], &p[2]], [&q[0], &q[1], &q[2]])
+        };
+        let mut out = [(); 3].map(|_| std::vec![0.0f32; n]);
+        let [x, y, z] = &mut out;
+        crate::batch::shade(scene, m, &s, [x, y, z]).unwrap();
+        out
+    }
+
+    /// The lights of the kernel tests below: a point light with an ambient term, a directional
+    /// one.
+    fn two_lights() -> [Light; 2] {
+        [
+            Light::point(
+                glam::Vec3::new(1.0, 2.0, 6.0),
+                glam::Vec3::new(0.9, 0.7, 0.5),
+                crate::Attenuation::new(1.0, 0.1, 0.01).unwrap(),
+            )
+            .with_ambient(glam::Vec3::splat(0.1)),
+            Light::directional(
+                glam::Vec3::new(-1.0, 1.0, 2.0),
+                glam::Vec3::new(0.3, 0.5, 1.0),
+            ),
+        ]
+    }
+
+    /// Visibility reaches the specialized kernels (`flags::VIS`): a light at visibility 0.5
+    /// gives, bit for bit, what the same light with half its diffuse and specular colors
+    /// gives (a power of two scales exactly), and a light at visibility 0 what it gives with
+    /// neither (its ambient term stays).
+    #[test]
+    fn visibility_reaches_the_kernels() {
+        let lights = two_lights();
+        let scene = Scene::new(&lights, Viewer::Local(glam::Vec3::new(0.0, 0.0, 9.0)));
+        let m = Material::from_coefficients(glam::Vec3::new(0.8, 0.6, 0.4), 0.2, 0.7, 0.6, 16.0);
+        let n = 37;
+        let (p, q) = sphere(n, false);
+        let (half, none) = (std::vec![0.5f32; n], std::vec![0.0f32; n]);
+        let vis: [&[f32]; 2] = [&half, &none];
+        let got = shaded(&scene, &m, &p, &q, Some(&vis));
+        let [a, b] = lights;
+        let dimmed = [
+            Light {
+                diffuse: a.diffuse * 0.5,
+                specular: a.specular * 0.5,
+                ..a
+            },
+            Light {
+                diffuse: glam::Vec3::ZERO,
+                specular: glam::Vec3::ZERO,
+                ..b
+            },
+        ];
+        let want = shaded(
+            &Scene {
+                lights: &dimmed,
+                ..scene
+            },
+            &m,
+            &p,
+            &q,
+            None,
+        );
+        assert_eq!(got, want);
+        let lit = shaded(&scene, &m, &p, &q, None);
+        assert_ne!(got, lit, "the visibility changed nothing");
+    }
+
+    /// A back face's own material reaches the specialized kernels, its exponent too
+    /// (`flags::BACK`): under two-sided lighting, a face turned from the viewer is shaded as the
+    /// front face of the back material with the normal flipped (within the lanes' `2⁻¹⁶`
+    /// bound: the back exponent takes the per-lane `pow`).
+    #[test]
+    fn a_back_material_reaches_the_kernels() {
+        let lights = two_lights();
+        let front =
+            Material::from_coefficients(glam::Vec3::new(0.8, 0.6, 0.4), 0.2, 0.7, 0.6, 64.0);
+        let back = Material::from_coefficients(glam::Vec3::new(0.3, 0.5, 0.9), 0.1, 0.6, 0.8, 4.0);
+        // Inward normals on the half of the sphere facing the viewer: every one turned from it.
+        let viewer = Viewer::Local(glam::Vec3::new(0.0, 0.0, 9.0));
+        let two = Scene {
+            two_sided: true,
+            back: Some(back),
+            ..Scene::new(&lights, viewer)
+        };
+        let n = 37;
+        let (p, outward) = sphere(n, false);
+        let (_, inward) = sphere(n, true);
+        let got = shaded(&two, &front, &p, &inward, None);
+        let want = shaded(&Scene::new(&lights, viewer), &back, &p, &outward, None);
+        let mut lit = 0;
+        for c in 0..3 {
+            for i in 0..n {
+                let (g, w) = (got[c][i], want[c][i]);
+                assert!(
+                    (g - w).abs() <= 1e-4 * w.abs().max(1e-3),
+                    "point {i} channel {c}: {g} vs {w}"
+                );
+                lit += usize::from(w > 0.05);
+            }
+        }
+        assert!(
+            lit > n,
+            "too few lit points ({lit}) to tell the exponents apart"
+        );
+    }
 }
