@@ -63,6 +63,20 @@ proptest! {
             prop_assert!(close(b.magnitude[c], r.magnitude[c]), "S {c}: {} vs {}", b.magnitude[c], r.magnitude[c]);
             prop_assert!(close(b.spread[c], width) || (f64::from(b.spread[c]) - width).abs() <= 1e-6 * r.magnitude[c], "spread {c}: {} vs {width}", b.spread[c]);
             prop_assert!(close(b.flush[c], flush[c]), "C {c}: {} vs {}", b.flush[c], flush[c]);
+            // The tolerances are the documented sums of these (the `S` terms twice where the
+            // scene clamps): `spread + 2⁻¹⁹ S`, `2⁻¹⁶ S + 2⁻³² C`, and the two added.
+            let parts = if clamp { 2.0 } else { 1.0 };
+            let (s, spread, cc) = (f64::from(b.magnitude[c]), f64::from(b.spread[c]), f64::from(b.flush[c]));
+            let reference = spread + s * parts / 524_288.0;
+            let lanes = (s / 65_536.0 + cc / 4_294_967_296.0) * parts;
+            // Rounded up to `f32` (by 2⁻²⁰ and an ulp; `batch` twice: its parts, then their sum).
+            let near = |a: f32, b: f64| {
+                let a = f64::from(a);
+                a >= b * (1.0 - 1e-7) && a <= b * (1.0 + 4e-6) + 1e-38
+            };
+            prop_assert!(near(b.reference()[c], reference), "reference {c}: {} vs {reference}", b.reference()[c]);
+            prop_assert!(near(b.lanes()[c], lanes), "lanes {c}: {} vs {lanes}", b.lanes()[c]);
+            prop_assert!(near(b.batch()[c], reference + lanes), "batch {c}: {} vs {}", b.batch()[c], reference + lanes);
         }
     }
 
