@@ -284,3 +284,35 @@ fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
         );
     }
 }
+
+/// Under two-sided lighting, a point whose normal is within the documented move of facing
+/// the viewer edge-on may be shaded as either face, so the spread covers the difference of the
+/// two, for a normal of any length: the band is `|N·V| <= 2⁻¹⁹ · max(|N|, 1)` (here `|N| = 2`,
+/// `N·V = 2⁻¹⁹`, inside it). One face is lit head-on by the light and the other not at all,
+/// so the faces differ by `I_d · M_d` (the model in `f64`: `I_d · M_d · max(±N̂·L, 0)`).
+/// Outside the band (`N·V = 2⁻¹⁶`) only the facing side counts, and the spread is small.
+#[test]
+fn the_spread_covers_both_faces_of_a_long_normal_seen_edge_on() {
+    let lights = [phong::Light::directional(Vec3::X, Vec3::ONE)];
+    let scene = Scene {
+        two_sided: true,
+        ..Scene::new(&lights, phong::Viewer::Infinite(Vec3::Z))
+    };
+    let m = lit_only(Vec3::splat(0.5), Vec3::ZERO, 1.0);
+    for (facing, inside) in [(MOVE, true), (8.0 * MOVE, false)] {
+        let n = Vec3::new(2.0, 0.0, facing as f32);
+        let b = phong::error_bound(&scene, &m, Vec3::ZERO, n, Vec3::ONE, &PointInputs::NONE);
+        let unit = n.as_dvec3().normalize();
+        let lit = |s: f64| 0.5 * (s * unit.x).max(0.0);
+        let faces = (lit(1.0) - lit(-1.0)).abs();
+        let spread = f64::from(b.spread.x);
+        if inside {
+            assert!(
+                spread >= faces,
+                "spread {spread} < the faces' difference {faces}"
+            );
+        } else {
+            assert!(spread < 1e-3 * faces, "spread {spread} outside the band");
+        }
+    }
+}
