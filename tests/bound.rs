@@ -316,3 +316,79 @@ fn the_spread_covers_both_faces_of_a_long_normal_seen_edge_on() {
         }
     }
 }
+
+/// `S` reads the exponent as the crate does, against the `f64` reference: `0` below `2⁻¹²⁶`
+/// (a subnormal shininess: `0⁰ = 1`, the full highlight), itself from `2⁻¹²⁶` up (`0ⁿ = 0`),
+/// at a point where Blinn-Phong's `N·H` is negative (the viewer below the horizon beside the
+/// light) while the gate `N·L > 0` is open, so that `max(N·H, 0)ⁿ` is `0ⁿ`.
+#[test]
+fn s_reads_a_subnormal_exponent_as_zero() {
+    let lights = [phong::Light::directional(
+        Vec3::new(-0.866, 0.0, 0.5),
+        Vec3::ONE,
+    )];
+    let scene = Scene::new(
+        &lights,
+        phong::Viewer::Infinite(Vec3::new(-0.866, 0.0, -0.6)),
+    );
+    let mut highlights = Vec::new();
+    for shininess in [0.0, 1e-40, f32::MIN_POSITIVE, 1e-30] {
+        let m = lit_only(Vec3::ZERO, Vec3::ONE, shininess);
+        let b = phong::error_bound(
+            &scene,
+            &m,
+            Vec3::ZERO,
+            Vec3::Z,
+            Vec3::ONE,
+            &PointInputs::NONE,
+        );
+        let at = common::Point {
+            p: Vec3::ZERO,
+            n: Vec3::Z,
+            albedo: Vec3::ONE,
+            visibility: None,
+            per_point: common::PerPoint::default(),
+        };
+        let r = common::reference_per_point(&scene, &m, at, common::tolerance::SCALAR);
+        let (s, want) = (f64::from(b.magnitude.x), r.magnitude[0]);
+        assert!(
+            (s - want).abs() <= 1e-6 * want + 1e-30,
+            "n = {shininess:e}: S {s} vs {want}"
+        );
+        highlights.push(s);
+    }
+    // The full highlight for 0 and the subnormal, none for the normal exponents.
+    assert!(highlights[0] > 0.9 && highlights[1] > 0.9, "{highlights:?}");
+    assert!(
+        highlights[2] < 1e-3 && highlights[3] < 1e-3,
+        "{highlights:?}"
+    );
+}
+
+/// The spread covers a concave spot factor moved down: with a spot exponent below 1,
+/// `(-L·S)ᵉ` moves more below `-L·S` than above, and at `-L·S` of a few `2⁻¹⁹` (a 90° cone,
+/// the point near its edge plane) the move down is first order: `x^½ - (x - 2⁻¹⁹)^½`. The
+/// model in `f64`: `I_d · M_d · (-L·S)^½ · N·L`, the light straight above the point.
+#[test]
+fn the_spread_covers_a_concave_spot_moved_down() {
+    let axis = Vec3::new(1.0, 0.0, -5e-6);
+    let spot = phong::Spot::from_degrees(axis, 90.0, 0.5).unwrap();
+    let light = phong::Light::point(Vec3::Z, Vec3::ONE, phong::Attenuation::NONE).with_spot(spot);
+    let lights = [light];
+    let scene = Scene::new(&lights, phong::Viewer::Infinite(Vec3::Z));
+    let m = lit_only(Vec3::ONE, Vec3::ZERO, 1.0);
+    // -L·S, L = +z from the point to the light.
+    let x = -axis.as_dvec3().normalize().z;
+    assert!(x > MOVE && x < 4.0 * MOVE, "-L·S = {x:e}");
+    let down = x.sqrt() - (x - MOVE).max(0.0).sqrt();
+    let up = (x + MOVE).sqrt() - x.sqrt();
+    let spread = spread_at_origin(&scene, &m);
+    assert!(
+        down > 1.2 * up,
+        "not concave enough here: {down:e} vs {up:e}"
+    );
+    assert!(
+        spread >= down * (1.0 - 1e-6),
+        "spread {spread:e} < the move down {down:e}"
+    );
+}
