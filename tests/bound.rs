@@ -41,9 +41,18 @@ proptest! {
     /// with every cosine moved by `2⁻¹⁹` reaches from its value with none moved (two
     /// transcriptions of the crate docs' statement).
     #[test]
-    fn the_bound_is_the_references((s, mode, clamp, (p, n, albedo), occlusion) in case()) {
+    fn the_bound_is_the_references(
+        (s, mode, clamp, (p, n, albedo), occlusion) in case(),
+        amount in proptest::option::of(0.0f32..2.0),
+        power in proptest::option::of(0.0f32..200.0),
+    ) {
         let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
-        let inputs = PointInputs { occlusion, ..PointInputs::NONE };
+        let inputs = PointInputs {
+            occlusion,
+            specular_amount: amount,
+            specular_power: power,
+            ..PointInputs::NONE
+        };
         let b = phong::error_bound(&scene, &s.material, p, n, albedo, &inputs);
         let unclamped = scene.with_clamp_color(false);
         let at = common::Point {
@@ -51,7 +60,7 @@ proptest! {
             n,
             albedo,
             visibility: None,
-            per_point: common::PerPoint { occlusion, ..Default::default() },
+            per_point: common::PerPoint { occlusion, amount, power },
         };
         let r = common::reference_per_point(&unclamped, &s.material, at, common::tolerance::SCALAR);
         let r0 = common::reference_per_point(&unclamped, &s.material, at, 0.0);
