@@ -34,6 +34,91 @@ fn case() -> impl Strategy<
     )
 }
 
+/// `error_bound` at one point agrees with the `f64` reference's statement of the same bound:
+/// `S`, the spread (how far the reference's interval with every cosine moved by `2⁻¹⁹`
+/// reaches from its value with none moved) and `C`; and its tolerances are the documented
+/// sums of them.
+fn agrees_with_the_reference(
+    scene: &Scene,
+    m: &phong::Material,
+    (p, n, albedo): (Vec3, Vec3, Vec3),
+    per_point: common::PerPoint,
+) -> Result<(), TestCaseError> {
+    let inputs = PointInputs {
+        occlusion: per_point.occlusion,
+        specular_amount: per_point.amount,
+        specular_power: per_point.power,
+        ..PointInputs::NONE
+    };
+    let b = phong::error_bound(scene, m, p, n, albedo, &inputs);
+    let unclamped = scene.with_clamp_color(false);
+    let at = common::Point {
+        p,
+        n,
+        albedo,
+        visibility: None,
+        per_point,
+    };
+    let r = common::reference_per_point(&unclamped, m, at, common::tolerance::SCALAR);
+    let r0 = common::reference_per_point(&unclamped, m, at, 0.0);
+    let flush = common::flush_magnitude_per_point(scene, m, albedo, at.per_point);
+    for c in 0..3 {
+        let close = |a: f32, b: f64| (f64::from(a) - b).abs() <= 1e-5 * b.abs() + 1e-30;
+        let (moved, exact) = (r.total()[c], r0.total()[c]);
+        let width = (moved.hi - exact.lo).max(exact.hi - moved.lo);
+        prop_assert!(
+            close(b.magnitude[c], r.magnitude[c]),
+            "S {c}: {} vs {}",
+            b.magnitude[c],
+            r.magnitude[c]
+        );
+        prop_assert!(
+            close(b.spread[c], width)
+                || (f64::from(b.spread[c]) - width).abs() <= 1e-6 * r.magnitude[c],
+            "spread {c}: {} vs {width}",
+            b.spread[c]
+        );
+        prop_assert!(
+            close(b.flush[c], flush[c]),
+            "C {c}: {} vs {}",
+            b.flush[c],
+            flush[c]
+        );
+        // The tolerances are the documented sums of these (the `S` terms twice where the
+        // scene clamps): `spread + 2⁻¹⁹ S`, `2⁻¹⁶ S + 2⁻³² C`, and the two added.
+        let parts = if scene.clamp_color { 2.0 } else { 1.0 };
+        let (s, spread, cc) = (
+            f64::from(b.magnitude[c]),
+            f64::from(b.spread[c]),
+            f64::from(b.flush[c]),
+        );
+        let reference = spread + s * parts / 524_288.0;
+        let lanes = (s / 65_536.0 + cc / 4_294_967_296.0) * parts;
+        // Rounded up to `f32` (by 2⁻²⁰ and an ulp; `batch` twice: its parts, then their sum).
+        let near = |a: f32, b: f64| {
+            let a = f64::from(a);
+            a >= b * (1.0 - 1e-7) && a <= b * (1.0 + 4e-6) + 1e-38
+        };
+        prop_assert!(
+            near(b.reference()[c], reference),
+            "reference {c}: {} vs {reference}",
+            b.reference()[c]
+        );
+        prop_assert!(
+            near(b.lanes()[c], lanes),
+            "lanes {c}: {} vs {lanes}",
+            b.lanes()[c]
+        );
+        prop_assert!(
+            near(b.batch()[c], reference + lanes),
+            "batch {c}: {} vs {}",
+            b.batch()[c],
+            reference + lanes
+        );
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -47,46 +132,8 @@ proptest! {
         power in proptest::option::of(0.0f32..200.0),
     ) {
         let scene = s.scene().with_color_material(mode).with_clamp_color(clamp);
-        let inputs = PointInputs {
-            occlusion,
-            specular_amount: amount,
-            specular_power: power,
-            ..PointInputs::NONE
-        };
-        let b = phong::error_bound(&scene, &s.material, p, n, albedo, &inputs);
-        let unclamped = scene.with_clamp_color(false);
-        let at = common::Point {
-            p,
-            n,
-            albedo,
-            visibility: None,
-            per_point: common::PerPoint { occlusion, amount, power },
-        };
-        let r = common::reference_per_point(&unclamped, &s.material, at, common::tolerance::SCALAR);
-        let r0 = common::reference_per_point(&unclamped, &s.material, at, 0.0);
-        let flush = common::flush_magnitude_per_point(&scene, &s.material, albedo, at.per_point);
-        for c in 0..3 {
-            let close = |a: f32, b: f64| (f64::from(a) - b).abs() <= 1e-5 * b.abs() + 1e-30;
-            let (moved, exact) = (r.total()[c], r0.total()[c]);
-            let width = (moved.hi - exact.lo).max(exact.hi - moved.lo);
-            prop_assert!(close(b.magnitude[c], r.magnitude[c]), "S {c}: {} vs {}", b.magnitude[c], r.magnitude[c]);
-            prop_assert!(close(b.spread[c], width) || (f64::from(b.spread[c]) - width).abs() <= 1e-6 * r.magnitude[c], "spread {c}: {} vs {width}", b.spread[c]);
-            prop_assert!(close(b.flush[c], flush[c]), "C {c}: {} vs {}", b.flush[c], flush[c]);
-            // The tolerances are the documented sums of these (the `S` terms twice where the
-            // scene clamps): `spread + 2⁻¹⁹ S`, `2⁻¹⁶ S + 2⁻³² C`, and the two added.
-            let parts = if clamp { 2.0 } else { 1.0 };
-            let (s, spread, cc) = (f64::from(b.magnitude[c]), f64::from(b.spread[c]), f64::from(b.flush[c]));
-            let reference = spread + s * parts / 524_288.0;
-            let lanes = (s / 65_536.0 + cc / 4_294_967_296.0) * parts;
-            // Rounded up to `f32` (by 2⁻²⁰ and an ulp; `batch` twice: its parts, then their sum).
-            let near = |a: f32, b: f64| {
-                let a = f64::from(a);
-                a >= b * (1.0 - 1e-7) && a <= b * (1.0 + 4e-6) + 1e-38
-            };
-            prop_assert!(near(b.reference()[c], reference), "reference {c}: {} vs {reference}", b.reference()[c]);
-            prop_assert!(near(b.lanes()[c], lanes), "lanes {c}: {} vs {lanes}", b.lanes()[c]);
-            prop_assert!(near(b.batch()[c], reference + lanes), "batch {c}: {} vs {}", b.batch()[c], reference + lanes);
-        }
+        let per_point = common::PerPoint { occlusion, amount, power };
+        agrees_with_the_reference(&scene, &s.material, (p, n, albedo), per_point)?;
     }
 
     /// `shade_point_with` is within `reference()` of the exact model (the reference with no
@@ -400,4 +447,23 @@ fn the_spread_covers_a_concave_spot_moved_down() {
         spread >= down * (1.0 - 1e-6),
         "spread {spread:e} < the move down {down:e}"
     );
+}
+
+/// A light at the point, or within `2⁻⁶⁰` of it (a squared distance of at most `2⁻¹²⁰`): the
+/// bound takes it as the reference does (its direction is zero there), and just past that
+/// distance as an ordinary light; both ways against the `f64` reference.
+#[test]
+fn a_light_at_the_point_is_bounded_as_the_reference_bounds_it() {
+    let m = phong::Material::from_coefficients(Vec3::new(0.8, 0.5, 0.2), 0.1, 0.7, 0.4, 16.0);
+    let near = 2.0f32.powi(-60);
+    for d in [0.0, 1e-30, near, near.next_up() * 1.5, 1e-18, 1e-3] {
+        let light =
+            phong::Light::point(Vec3::new(d, 0.0, 0.0), Vec3::ONE, phong::Attenuation::NONE)
+                .with_ambient(Vec3::splat(0.2));
+        let lights = [light];
+        let scene = Scene::new(&lights, phong::Viewer::Local(Vec3::new(0.0, 1.0, 3.0)));
+        let point = (Vec3::ZERO, Vec3::new(0.6, 0.0, 0.8), Vec3::ONE);
+        agrees_with_the_reference(&scene, &m, point, common::PerPoint::default())
+            .unwrap_or_else(|e| panic!("light {d:e} from the point: {e}"));
+    }
 }
