@@ -467,3 +467,53 @@ fn a_light_at_the_point_is_bounded_as_the_reference_bounds_it() {
             .unwrap_or_else(|e| panic!("light {d:e} from the point: {e}"));
     }
 }
+
+/// Spots at their edges and normals longer than 1, each against the `f64` reference: a hard
+/// edge with the point on it, just inside and just outside (within the move of `-L·S`: either
+/// side's value), a smooth edge with the point on its ramp, and a normal of length 2, whose
+/// cosines move by `2⁻¹⁹ · |N|`.
+#[test]
+fn spot_edges_and_long_normals_are_bounded_as_the_reference_bounds_them() {
+    let m = phong::Material::from_coefficients(Vec3::new(0.8, 0.5, 0.2), 0.1, 0.7, 0.4, 16.0);
+    let viewer = phong::Viewer::Local(Vec3::new(0.3, 0.2, 3.0));
+    let above = |spot: phong::Spot| {
+        phong::Light::point(Vec3::Z, Vec3::ONE, phong::Attenuation::NONE).with_spot(spot)
+    };
+    let mut cases = Vec::new();
+    // -L·S = 0.5 + t with L = +z: the hard 60° cone's edge, on it and about a move either way.
+    for t in [0.0f32, 1e-6, -1e-6, 4e-5] {
+        let spot = phong::Spot::from_degrees(Vec3::new(0.866_025_4, 0.0, -0.5 - t), 60.0, 2.0);
+        cases.push((above(spot.unwrap()), Vec3::Z));
+    }
+    // On the ramp of a smooth edge from 60° (0.5) in to 45° (0.707): -L·S = 0.6.
+    let spot = phong::Spot::from_degrees(Vec3::new(0.8, 0.0, -0.6), 60.0, 2.0).unwrap();
+    let smooth = above(spot).with_smooth_edge_degrees(45.0).unwrap();
+    cases.push((smooth, Vec3::Z));
+    // Just past the ramp of a smooth edge from 90° in to 89.99° (`cos_inner` 1.75e-4), with
+    // a spot exponent of 1/2: `(-L·S)^½` there moves down 0.5% more than up.
+    let x = 1.745e-4f32 + 6e-6;
+    let axis = Vec3::new((1.0 - x * x).sqrt(), 0.0, -x);
+    let spot = phong::Spot::from_degrees(axis, 90.0, 0.5).unwrap();
+    cases.push((
+        above(spot).with_smooth_edge_degrees(89.99).unwrap(),
+        Vec3::Z,
+    ));
+    let mut cases: Vec<_> = cases.into_iter().map(|(l, n)| (l, n, m)).collect();
+    // A normal of length 2, lit at a slant, with only a diffuse term (whose cosine's move is
+    // then the whole spread).
+    let diffuse = lit_only(Vec3::splat(0.6), Vec3::ZERO, 1.0);
+    let slant = phong::Light::point(
+        Vec3::new(1.0, 0.5, 1.0),
+        Vec3::ONE,
+        phong::Attenuation::NONE,
+    );
+    cases.push((slant, Vec3::new(0.0, 0.0, 2.0), diffuse));
+    cases.push((slant, Vec3::new(1.2, 0.0, 1.6), diffuse));
+    for (light, n, m) in cases {
+        let lights = [light];
+        let scene = Scene::new(&lights, viewer);
+        let point = (Vec3::ZERO, n, Vec3::ONE);
+        agrees_with_the_reference(&scene, &m, point, common::PerPoint::default())
+            .unwrap_or_else(|e| panic!("{light:?} at normal {n}: {e}"));
+    }
+}
