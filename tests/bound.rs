@@ -498,7 +498,8 @@ fn spot_edges_and_long_normals_are_bounded_as_the_reference_bounds_them() {
         above(spot).with_smooth_edge_degrees(89.99).unwrap(),
         Vec3::Z,
     ));
-    let mut cases: Vec<_> = cases.into_iter().map(|(l, n)| (l, n, m)).collect();
+    let blinn = phong::Specular::BlinnPhong;
+    let mut cases: Vec<_> = cases.into_iter().map(|(l, n)| (l, n, m, blinn)).collect();
     // A normal of length 2, lit at a slant, with only a diffuse term (whose cosine's move is
     // then the whole spread).
     let diffuse = lit_only(Vec3::splat(0.6), Vec3::ZERO, 1.0);
@@ -507,11 +508,25 @@ fn spot_edges_and_long_normals_are_bounded_as_the_reference_bounds_them() {
         Vec3::ONE,
         phong::Attenuation::NONE,
     );
-    cases.push((slant, Vec3::new(0.0, 0.0, 2.0), diffuse));
-    cases.push((slant, Vec3::new(1.2, 0.0, 1.6), diffuse));
-    for (light, n, m) in cases {
+    cases.push((slant, Vec3::new(0.0, 0.0, 2.0), diffuse, blinn));
+    cases.push((slant, Vec3::new(1.2, 0.0, 1.6), diffuse, blinn));
+    // Phong's `R·V` with a normal of length 2 (`R = 2 (N·L) N - L` moves by `3 · 2⁻¹⁹ · |N|²`),
+    // and with a concave highlight (shininess 1/2) where `R·V` is a few moves above 0.
+    let shiny = lit_only(Vec3::ZERO, Vec3::splat(0.6), 8.0);
+    let phong = phong::Specular::Phong;
+    cases.push((slant, Vec3::new(0.0, 0.0, 2.0), shiny, phong));
+    // `R = r̂`, nearly perpendicular to `V` (`R·V` about 1e-5): `L` is `r` mirrored about `N`.
+    let v0 = Vec3::new(0.3, 0.2, 3.0).normalize();
+    let r = Vec3::new(-v0.z, 0.0, v0.x) + v0 * 1e-5;
+    let grazing = phong::Light::directional(Vec3::new(-r.x, -r.y, r.z), Vec3::ONE);
+    let concave = lit_only(Vec3::ZERO, Vec3::splat(0.6), 0.5);
+    cases.push((grazing, Vec3::Z, concave, phong));
+    for (light, n, m, specular) in cases {
         let lights = [light];
-        let scene = Scene::new(&lights, viewer);
+        let scene = Scene {
+            specular,
+            ..Scene::new(&lights, viewer)
+        };
         let point = (Vec3::ZERO, n, Vec3::ONE);
         agrees_with_the_reference(&scene, &m, point, common::PerPoint::default())
             .unwrap_or_else(|e| panic!("{light:?} at normal {n}: {e}"));
