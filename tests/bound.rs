@@ -521,6 +521,10 @@ fn spot_edges_and_long_normals_are_bounded_as_the_reference_bounds_them() {
     let grazing = phong::Light::directional(Vec3::new(-r.x, -r.y, r.z), Vec3::ONE);
     let concave = lit_only(Vec3::ZERO, Vec3::splat(0.6), 0.5);
     cases.push((grazing, Vec3::Z, concave, phong));
+    // `L + V = 0` exactly (the light straight behind the point from the viewer; the normal
+    // toward the light): no half-vector, so no highlight, but any within a move of it.
+    let behind = phong::Light::directional(-Vec3::new(0.3, 0.2, 3.0), Vec3::ONE);
+    cases.push((behind, -v0, shiny, blinn));
     for (light, n, m, specular) in cases {
         let lights = [light];
         let scene = Scene {
