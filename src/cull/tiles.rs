@@ -429,9 +429,7 @@ mod tests {
                     Vec3::new(next(), next(), next())
                 };
                 let p = lo + (hi - lo) * f;
-                // The kernel's cosine: -L·S = -(d / |d|)·S, d = apex - p.
-                let d = apex - p;
-                let c = -(d / d.length()).dot(axis);
+                let c = kernel_cosine(apex, p, axis);
                 assert!(c < spot.cos_cutoff, "{p} is inside the cone of {light:?}");
             }
         }
@@ -446,6 +444,29 @@ mod tests {
         axis * libm::cosf(phi) + side * libm::sinf(phi)
     }
 
+    /// A random apex in `[-3, 3]³` and spot direction in `[-1, 1]³` (six draws of `next`).
+    fn apex_and_direction(next: &mut impl FnMut() -> f32) -> (Vec3, Vec3) {
+        let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
+        let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+        (apex, dir)
+    }
+
+    /// A white point light at `apex` with the hard spot `(dir, degrees)`, its unit axis, its
+    /// cutoff angle (radians) and cosine; `None` where the spot is invalid.
+    fn spot_light(apex: Vec3, dir: Vec3, degrees: f32) -> Option<(Light, Vec3, f32, f32)> {
+        let spot = crate::Spot::from_degrees(dir, degrees, 1.0).ok()?;
+        let axis = normalize_robust(spot.direction)?;
+        let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+        Some((light, axis, libm::acosf(spot.cos_cutoff), spot.cos_cutoff))
+    }
+
+    /// The kernels' cosine of `p` in the cone of a light at `apex` along the unit `axis`:
+    /// `-L·S = -(d / |d|)·S`, `d = apex - p`.
+    fn kernel_cosine(apex: Vec3, p: Vec3, axis: Vec3) -> f32 {
+        let d = apex - p;
+        -(d / d.length()).dot(axis)
+    }
+
     /// A box that holds a point inside the cone (strictly: at most 0.99 of the cutoff angle
     /// from the axis), or holds the apex itself (points just in front of it are inside), is
     /// never culled, however the point sits in the box (near a corner too, where the box's
@@ -455,14 +476,10 @@ mod tests {
         let mut next = uniform(0x51ab_c0de_7e57_0001u64);
         let cases = if cfg!(miri) { 30 } else { 4000 };
         for i in 0..cases {
-            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
-            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
-            let degrees = 1.0 + next() * 89.0;
-            let Ok(spot) = crate::Spot::from_degrees(dir, degrees, 1.0) else {
+            let (apex, dir) = apex_and_direction(&mut next);
+            let Some((light, axis, theta, _)) = spot_light(apex, dir, 1.0 + next() * 89.0) else {
                 continue;
             };
-            let axis = normalize_robust(spot.direction).unwrap();
-            let theta = libm::acosf(spot.cos_cutoff);
             let p = if i % 4 == 0 {
                 apex
             } else {
@@ -475,7 +492,6 @@ mod tests {
             let f = if i % 2 == 0 { f * 0.02 } else { f };
             let lo = p - size * f;
             let hi = lo + size;
-            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
             assert!(
                 cone_meets(&light, lo, hi),
                 "[{lo}, {hi}] holds {p}, inside the cone of {light:?}"
@@ -492,30 +508,25 @@ mod tests {
         let mut next = uniform(0x00ed_6e0f_c0e5_0003_u64);
         let (mut lit, cases) = (0, if cfg!(miri) { 60 } else { 8000 });
         for i in 0..cases {
-            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
-            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+            let (apex, dir) = apex_and_direction(&mut next);
             let degrees = match i % 4 {
                 0 => 0.0,
                 1 => next() * 0.1,
                 _ => next() * 90.0,
             };
-            let Ok(spot) = crate::Spot::from_degrees(dir, degrees, 1.0) else {
+            let Some((light, axis, theta, cos_cutoff)) = spot_light(apex, dir, degrees) else {
                 continue;
             };
-            let axis = normalize_robust(spot.direction).unwrap();
-            let theta = libm::acosf(spot.cos_cutoff);
             // At the edge: the cutoff angle moved by up to 2^-11 radians either way.
             let phi = (theta + (next() * 2.0 - 1.0) / 2048.0).max(0.0);
             let t = 0.5 + next() * 8.0;
             let p = apex + at_angle(axis, phi, next() * core::f32::consts::TAU) * t;
-            let d = apex - p;
-            let c = -(d / d.length()).dot(axis);
-            if c < spot.cos_cutoff {
+            let c = kernel_cosine(apex, p, axis);
+            if c < cos_cutoff {
                 continue;
             }
             lit += 1;
             let half = Vec3::splat(t * 1e-6);
-            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
             assert!(
                 cone_meets(&light, p - half, p + half),
                 "{p} is lit by the cone of {light:?} (cosine {c}) but its box was culled"
@@ -541,8 +552,7 @@ mod tests {
             // The widest angle off the axis at which the kernels' cosine still rounds to 1.
             let lit = (0..400).map(|i| 4e-4 - 1e-6 * i as f32).find_map(|phi| {
                 let p = apex + (axis * libm::cosf(phi) + diagonal * libm::sinf(phi));
-                let d = apex - p;
-                (-(d / d.length()).dot(axis) >= spot.cos_cutoff).then_some((p, phi))
+                (kernel_cosine(apex, p, axis) >= spot.cos_cutoff).then_some((p, phi))
             });
             let Some((p, phi)) = lit else { continue };
             if phi < 2e-4 {
@@ -568,13 +578,10 @@ mod tests {
         let mut next = uniform(0x0c0f_fee0_5eed_0002u64);
         let (mut tested, cases) = (0, if cfg!(miri) { 30 } else { 4000 });
         for _ in 0..cases {
-            let apex = (Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE) * 3.0;
-            let dir = Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
-            let Ok(spot) = crate::Spot::from_degrees(dir, 1.0 + next() * 89.0, 1.0) else {
+            let (apex, dir) = apex_and_direction(&mut next);
+            let Some((light, axis, theta, _)) = spot_light(apex, dir, 1.0 + next() * 89.0) else {
                 continue;
             };
-            let axis = normalize_robust(spot.direction).unwrap();
-            let theta = libm::acosf(spot.cos_cutoff);
             let past = 0.05 + next() * 1.5;
             let t = 0.5 + next() * 8.0;
             let m = apex + at_angle(axis, theta + past, next() * core::f32::consts::TAU) * t;
@@ -587,7 +594,6 @@ mod tests {
                 continue;
             }
             tested += 1;
-            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
             assert!(
                 !cone_meets(&light, lo, hi),
                 "[{lo}, {hi}] is {distance} from the cone of {light:?}, margin {margin}"
