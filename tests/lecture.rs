@@ -3,7 +3,10 @@
 use approx::assert_relative_eq;
 use glam::{Affine3A, Mat3, Mat4, Quat, Vec3};
 use phong::strategies::unit_vector;
-use phong::{Attenuation, Error, NormalMatrix, half_vector, reflect};
+use phong::{
+    Attenuation, Error, NormalMatrix, blinn_phong_specular, half_vector, lambert, phong_specular,
+    reflect,
+};
 use proptest::prelude::*;
 
 /// The shear of pages 21-23: `M = [[1,1,0],[0,1,0],[0,0,1]]` (rows), i.e. `(x, y, z) -> (x + y, y, z)`.
@@ -105,6 +108,43 @@ proptest! {
         assert_relative_eq!(h.dot(l.cross(v)), 0.0, epsilon = tol);
         let exact = (l.as_dvec3() + v.as_dvec3()).normalize();
         prop_assert!((h.as_dvec3() - exact).length() < f64::from(tol));
+    }
+
+    /// Pages 9-14: the terms on their own, against `f64` written from the formulas: Lambert's
+    /// `max(N·L, 0)`, Phong's `max(R·V, 0)^n` and Blinn-Phong's `max(N·H, 0)^n`. Within
+    /// `2⁻²⁰` absolute of the cosine (a dot of unit vectors, each rounded to an ulp), as `x^n`
+    /// moves it, and `powf`'s ulp.
+    #[test]
+    fn the_terms_on_their_own_are_the_lectures(
+        n in unit_vector(), l in unit_vector(), v in unit_vector(),
+        e in prop_oneof![Just(0.0f32), Just(1.0), 0.0f32..256.0],
+    ) {
+        let (nd, ld, vd) = (n.as_dvec3(), l.as_dvec3(), v.as_dvec3());
+        let cos_tol = 2f64.powi(-20);
+        let check = |got: f32, cos: f64, what: &str| -> Result<(), TestCaseError> {
+            let e = f64::from(e);
+            let want = cos.max(0.0).powf(e);
+            // How far `x^n` moves when `x` moves by `cos_tol`: at most `cos_tol^n` for
+            // `n <= 1` (where the slope is unbounded at 0), else `n x^(n-1) cos_tol`.
+            let moved = if e == 0.0 {
+                0.0
+            } else if e <= 1.0 {
+                cos_tol.powf(e)
+            } else {
+                e * (cos.abs() + cos_tol).min(1.0).powf(e - 1.0) * cos_tol
+            };
+            let tol = moved + 2f64.powi(-22) * want + 1e-30;
+            prop_assert!((f64::from(got) - want).abs() <= tol, "{what}: {got} vs {want} (cos {cos}, n = {e})");
+            Ok(())
+        };
+        let diffuse = f64::from(lambert(n, l));
+        let want = nd.dot(ld).max(0.0);
+        prop_assert!((diffuse - want).abs() <= cos_tol, "lambert: {diffuse} vs {want}");
+        // R and H as given (`reflect` and `half_vector` have their own tests above).
+        let r = reflect(l, n);
+        check(phong_specular(r, v, e), r.as_dvec3().dot(vd), "phong")?;
+        let h = half_vector(l, v);
+        check(blinn_phong_specular(n, h, e), nd.dot(h.as_dvec3()), "blinn-phong")?;
     }
 
     /// H is never NaN for finite input, whatever its size, and zero where L + V = 0.
@@ -225,6 +265,51 @@ fn normal_matrix_handles_mirrors_affine_and_mat4() {
     let exact = exact_normal(Mat3::from(a.matrix3), n);
     assert!((from_affine.transform(n).as_dvec3() - exact).length() < 1e-6);
     assert_eq!(from_affine.transform(Vec3::ZERO), Vec3::ZERO);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1000))]
+
+    /// `matrix()` is `2ᵏ |det M| M⁻ᵀ` (`sign(det M) cof M`) with its largest entry in `[1, 2)`,
+    /// for matrices of any scale: against `f64` through glam's inverse (an independent route to
+    /// the cofactors), within the one rounding to `f32` (`2⁻²⁴` relative to `[1, 2)`: `2⁻²³`).
+    #[test]
+    fn normal_matrix_is_the_scaled_inverse_transpose(m in invertible(), k in -120i32..120) {
+        let m = m * 2f32.powi(k);
+        prop_assume!(m.is_finite() && m.to_cols_array().iter().all(|x| *x == 0.0 || x.is_normal()));
+        let got = NormalMatrix::from_mat3(m).unwrap().matrix();
+        let largest = got.abs().to_cols_array().into_iter().fold(0.0f32, f32::max);
+        prop_assert!((1.0..2.0).contains(&largest), "largest entry {largest}");
+        let d = m.as_dmat3();
+        let exact = d.inverse().transpose() * d.determinant().abs();
+        let top = exact.abs().to_cols_array().into_iter().fold(0.0f64, f64::max);
+        let exact = exact * 2f64.powi(-(top.log2().floor() as i32));
+        for (g, e) in got.to_cols_array().iter().zip(exact.to_cols_array()) {
+            // glam's f64 inverse rounds too (the condition number is below about 100).
+            prop_assert!((f64::from(*g) - e).abs() <= 2f64.powi(-23) + 1e-12, "{got} vs {exact}");
+        }
+    }
+}
+
+/// A cofactor column below `2⁻¹⁰⁰` of the largest makes the matrix singular (its `f32` would
+/// lose bits); one at exactly `2⁻¹⁰⁰`, or above, does not: `diag(1, 1, 2⁻ʲ)` has the cofactor
+/// columns `2⁻ʲ`, `2⁻ʲ` and `1`, and a determinant at Hadamard's bound. At several scales, so
+/// the fraction is taken of the largest column, whatever its size.
+#[test]
+fn normal_matrix_rejects_lost_cofactor_columns() {
+    for k in [-40, -3, 0, 3, 40] {
+        let s = 2f32.powi(k);
+        for j in [99, 100, 101, 110] {
+            let m = Mat3::from_diagonal(Vec3::new(s, s, s * 2f32.powi(-j)));
+            let r = NormalMatrix::from_mat3(m);
+            if j <= 100 {
+                let nm = r.unwrap_or_else(|e| panic!("2^{k} diag(1, 1, 2^-{j}): {e}"));
+                assert_eq!(nm.transform(Vec3::Z), Vec3::Z);
+            } else {
+                assert_eq!(r, Err(Error::SingularMatrix), "2^{k} diag(1, 1, 2^-{j})");
+            }
+        }
+    }
 }
 
 #[test]

@@ -47,15 +47,13 @@ impl NormalMatrix {
         if largest == 0.0 {
             return Err(Error::SingularMatrix);
         }
-        // 2^-e with 2^e <= largest < 2^(e+1) (from the exponent bits; e = -127 for subnormals):
-        // exact scaling, in f64 where it cannot overflow.
-        let e = (largest.to_bits() >> 23) as i64 - 127;
-        let scale = f64::from_bits(((1023 - e) as u64) << 52);
-        let d = DMat3::from_cols(
-            m.x_axis.as_dvec3() * scale,
-            m.y_axis.as_dvec3() * scale,
-            m.z_axis.as_dvec3() * scale,
-        );
+        // In f64 as given: no scaling is needed there. An f32 entry is at most 2^128 and at
+        // least 2^-149 in magnitude (or 0), so every product below (three entries at most: at
+        // most 2^385, at least 2^-447) and every length is a normal f64, far from its range's
+        // ends (2^±1022); scaling the entries by a power of two would scale each of them
+        // exactly, and the power of two that brings the cofactors into [1, 2) below removes it
+        // again: the same bits. (Mutation testing found the scaling that was here redundant.)
+        let d = m.as_dmat3();
         // cof(M) = det(M) M^-T: column i of the cofactor matrix is the cross product of the
         // other two columns of M.
         let cof = DMat3::from_cols(
