@@ -10,7 +10,7 @@
 use super::sink::Sink;
 use super::surfaces::Surfaces;
 use crate::lanes::{Body, COMPACT, Exec, Lane, Vec3x};
-use crate::model::prepare::{LightPlan, Prepared};
+use crate::model::prepare::{LightPlan, Prepared, Skip, fired};
 use crate::model::specialize::{light_kernel, specialized};
 use crate::model::terms::{
     At, Highlight, Sums, add_highlight, add_light_deferred, begin, beyond_reach, finish,
@@ -272,6 +272,7 @@ fn eval<L: Lane, const K: u32, const FULL: bool>(
         for (i, light) in plans.iter().enumerate() {
             let vis = visibility::<L, FULL>(s, i, at);
             if vis.is_none() && beyond_reach(light, light.key, &p) {
+                fired(Skip::Reach);
                 continue;
             }
             light_kernel(pre, light, &p, vis, &mut sums);
@@ -305,6 +306,7 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
     for (i, light) in plans.iter().enumerate() {
         let vis = visibility::<L, FULL>(s, i, at);
         if vis.is_none() && beyond_reach(light, K, p) {
+            fired(Skip::Reach);
             continue;
         }
         let next = add_light_deferred::<L, K, SKIP>(light, p, vis, sums);
@@ -444,6 +446,7 @@ fn blocked_body<L: Lane, S: Sink>(
                 for (i, light) in chunk.iter().enumerate() {
                     let vis = visibility::<L, false>(s, c * CHUNK + i, o);
                     if vis.is_none() && beyond_reach(light, light.key, p) {
+                        fired(Skip::Reach);
                         continue;
                     }
                     light_kernel(pre, light, p, vis, sums);

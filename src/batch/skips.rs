@@ -226,13 +226,21 @@ impl Case {
             .collect()
     }
 
-    /// Every path with the skips equals itself without them.
+    /// Every path with the skips equals itself without them (and skips nothing without them).
     fn check(&self) -> Result<(), TestCaseError> {
         let vis: Vec<&[f32]> = self.vis.iter().flatten().map(Vec::as_slice).collect();
         macro_rules! same {
             ($what:expr, $e:expr) => {
                 let with = $e;
+                // With the skips off, none fires: the two runs take different paths.
+                let before = FIRED.with(core::cell::Cell::get);
                 let without = no_skips(|| $e);
+                prop_assert_eq!(
+                    FIRED.with(core::cell::Cell::get),
+                    before,
+                    "{} skipped with the skips off",
+                    $what
+                );
                 prop_assert!(with == without, "{} differs with the skips", $what);
             };
         }
@@ -278,8 +286,8 @@ fn skips_are_bit_exact() {
         .run(&any::<u64>(), |seed| Case::new(seed).check())
         .unwrap();
     let fired = FIRED.with(core::cell::Cell::get);
-    std::eprintln!("skips fired (light, lit, flush): {fired:?}");
-    for kind in [Skip::Light, Skip::Lit, Skip::Flush] {
+    std::eprintln!("skips fired (light, lit, flush, reach): {fired:?}");
+    for kind in [Skip::Light, Skip::Lit, Skip::Flush, Skip::Reach] {
         assert!(fired[kind as usize] > 0, "{kind:?} never fired: {fired:?}");
     }
 }
@@ -310,11 +318,7 @@ fn uniform_skips_with(k: u64) {
     let scene = Scene::new(&lights, Viewer::Local(Vec3::new(0.0, 0.0, -5.0)));
     let material = Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, 32.0);
     let count = 64;
-    let p: [Vec<f32>; 3] = [
-        (0..count).map(|i| (i % 8) as f32 * 0.1).collect(),
-        (0..count).map(|i| (i / 8) as f32 * 0.1).collect(),
-        std::vec![0.0; count],
-    ];
+    let p = grid(count);
     // Every normal faces away from every light (`N·d < 0`: the lights are far above, the
     // normals point down: `N·d <= 0.995 · 1 - 0.0999 · 100 < 0`); `spread`: alternately tilted
     // left and right by almost 90°.
@@ -335,18 +339,67 @@ fn uniform_skips_with(k: u64) {
         let [r, g, b] = &mut out;
         FIRED.with(|c| c.set([0; 4]));
         batch::shade_lanes::<wide::f32x16>(&scene, &material, &s, [r, g, b]).unwrap();
-        FIRED.with(core::cell::Cell::get)[Skip::Light as usize]
+        FIRED.with(core::cell::Cell::get)
     };
     assert_eq!(
         fired_with(false),
-        4 * k,
+        [4 * k, 0, 0, 0],
         "{k} lights, coherent: every light of every group skipped"
     );
     // (`compact` builds run every scene through the general kernel, which tests every group.)
     let expected = if crate::lanes::COMPACT { 4 * k } else { 0 };
     assert_eq!(
         fired_with(true),
-        expected,
+        [expected, 0, 0, 0],
         "{k} lights, normals 168° apart: no skip tested"
+    );
+}
+
+/// `count` points of the plane `z = 0`, 8 to a row, `0.1` apart.
+fn grid(count: usize) -> [Vec<f32>; 3] {
+    [
+        (0..count).map(|i| (i % 8) as f32 * 0.1).collect(),
+        (0..count).map(|i| (i / 8) as f32 * 0.1).collect(),
+        std::vec![0.0; count],
+    ]
+}
+
+/// As [`the_uniform_kernels_test_skips_in_coherent_groups`], for the highlight's skip: lit
+/// lanes whose highlights are all below the `pow` flush skip it where the group's normals
+/// agree, and do not test it where they are 168° apart.
+#[test]
+fn the_uniform_kernels_test_the_flush_in_coherent_groups() {
+    // A light and a viewer straight above (`H = +z`); every normal tilted 84° from `+z`, so
+    // `N·L = N·H = 0.1045`, lit, and `(N·H)^128 ≈ 3e-126`, far below the flush (`2⁻¹²⁶` is
+    // the smallest normal `f32`; the flush is at `y^64 < 2⁻¹²⁶` or above).
+    let lights = [Light::directional(Vec3::Z, Vec3::ONE); 4];
+    let scene = Scene::new(&lights, Viewer::Infinite(Vec3::Z));
+    let material = Material::from_coefficients(Vec3::ONE, 0.1, 0.7, 0.5, 128.0);
+    let count = 64;
+    let p = grid(count);
+    let (sin, cos) = 84f32.to_radians().sin_cos();
+    let fired_with = |spread: bool| {
+        let nx = (0..count)
+            .map(|i| if spread && i % 2 == 1 { -sin } else { sin })
+            .collect::<Vec<f32>>();
+        let n: [Vec<f32>; 3] = [nx, std::vec![0.0; count], std::vec![cos; count]];
+        let s = Surfaces::new([&p[0], &p[1], &p[2]], [&n[0], &n[1], &n[2]]);
+        let mut out = [(); 3].map(|_| std::vec![0.0; count]);
+        let [r, g, b] = &mut out;
+        FIRED.with(|c| c.set([0; 4]));
+        batch::shade_lanes::<wide::f32x16>(&scene, &material, &s, [r, g, b]).unwrap();
+        assert!(out[0].iter().all(|&c| c > 0.0), "the lanes are lit");
+        FIRED.with(core::cell::Cell::get)
+    };
+    assert_eq!(
+        fired_with(false),
+        [0, 0, 4 * 4, 0],
+        "coherent: every highlight of every group skipped"
+    );
+    let expected = if crate::lanes::COMPACT { 4 * 4 } else { 0 };
+    assert_eq!(
+        fired_with(true),
+        [0, 0, expected, 0],
+        "normals 168° apart: no skip tested"
     );
 }

@@ -161,6 +161,9 @@ pub(crate) enum Skip {
     Lit,
     /// A highlight: every lane below the `pow` flush.
     Flush,
+    /// A windowed light before its kernel is chosen: every lane beyond its reach
+    /// ([`super::terms::beyond_reach`]).
+    Reach,
 }
 
 /// Counts a skip of kind `k` (unit tests; nothing otherwise).
