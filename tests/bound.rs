@@ -341,6 +341,51 @@ fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
     }
 }
 
+/// The spread covers Blinn-Phong's `N·H` where `L + V` is short (the light almost straight
+/// behind the point as the viewer sees it, both grazing): a light turned by `2⁻¹⁹` out of the
+/// plane of `L` and `V` turns `H` by `2⁻¹⁹ sin θ / |L + V|`, the bound's `1 + 4 / |L + V|`,
+/// scaled by `|N|` (a normal of length 1 and one of length 8, used as given). `L` and `V` at
+/// ±1.5 rad from `+z` (`|L + V| = 2 cos 1.5 = 0.14`), then both tilted by `β` about `+x`, so
+/// `H` is `β` from the normal's `+z` and moves `N·H` to first order. The model in `f64`:
+/// `I_s · M_s · (N·H)ⁿ`, at the turned light (both senses), with no diffuse term.
+#[test]
+fn the_spread_covers_blinn_phongs_half_vector_where_l_plus_v_is_short() {
+    let shininess = 32.0f32;
+    for (beta, nlen) in [(0.2f64, 1.0f32), (0.4, 1.0), (0.2, 8.0), (0.4, 8.0)] {
+        let tilt = glam::DQuat::from_rotation_x(beta);
+        let (l, v) = (tilt * in_xz(1.5), tilt * in_xz(-1.5));
+        let lights = [phong::Light::directional(l.as_vec3(), Vec3::ONE)];
+        let scene = Scene::new(&lights, phong::Viewer::Infinite(v.as_vec3()));
+        let m = lit_only(Vec3::ZERO, Vec3::ONE, shininess);
+        let (l32, v32) = (
+            l.as_vec3().as_dvec3().normalize(),
+            v.as_vec3().as_dvec3().normalize(),
+        );
+        let model = |l: glam::DVec3| {
+            let h = (l + v32).normalize();
+            (f64::from(nlen) * h.z).max(0.0).powf(f64::from(shininess))
+        };
+        let exact = model(l32);
+        // About `H` (the tilted `+z`): `L` leaves the plane of `L` and `V`.
+        let axis = tilt * glam::DVec3::Z;
+        let moved = [1.0, -1.0]
+            .map(|sense| {
+                (model(glam::DQuat::from_axis_angle(axis, sense * MOVE) * l32) - exact).abs()
+            })
+            .into_iter()
+            .fold(0.0, f64::max);
+        let len = (l32 + v32).length();
+        let first_order = f64::from(shininess) * exact * beta.tan() * 1.5f64.sin() * MOVE / len;
+        let n = Vec3::Z * nlen;
+        let b = phong::error_bound(&scene, &m, Vec3::ZERO, n, Vec3::ONE, &PointInputs::NONE);
+        let spread = f64::from(b.spread.x);
+        assert!(
+            spread >= moved && moved > 0.9 * first_order,
+            "β = {beta}, |N| = {nlen}: spread {spread:e} < the turned model's move {moved:e} (first order {first_order:e})"
+        );
+    }
+}
+
 /// Under two-sided lighting, a point whose normal is within the documented move of facing
 /// the viewer edge-on may be shaded as either face, so the spread covers the difference of the
 /// two, for a normal of any length: the band is `|N·V| <= 2⁻¹⁹ · max(|N|, 1)` (here `|N| = 2`,

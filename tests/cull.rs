@@ -75,6 +75,13 @@ proptest! {
         };
         prop_assert_eq!(rc, center);
         prop_assert!(radius >= r);
+        // And no more than the documented pad, `r (1 + 2⁻²⁰)`, within its rounding (half an
+        // ulp, `2⁻²⁴` relative): a wider reach would cull and skip less than it may.
+        let padded = f64::from(r) * (1.0 + 2f64.powi(-20));
+        prop_assert!(
+            (f64::from(radius) - padded).abs() <= padded * 2f64.powi(-24),
+            "radius {} for r = {}: not r (1 + 2^-20) = {}", radius, r, padded
+        );
         let d = f32::from_bits((radius.to_bits() as i32 + ulps) as u32);
         let points: Vec<Vec3> = dirs.iter().map(|u| center + *u * d).collect();
         let out = lit(light, &points, Vec3::Z);

@@ -419,6 +419,73 @@ fn attenuation_for_range_reproduces_the_table() {
     assert!(Attenuation::for_range(1e-30).unwrap().factor(1.0) < 1e-20);
 }
 
+/// Between the table's rows and beyond its ends, `for_range`'s `c2` and `c3` against an `f64`
+/// transcription of its doc: linear in `log(range)`-`log(c)` between the rows around `range`
+/// (the first two below the table, the last two above it). Within `1e-5` relative: `libm`'s
+/// `ln` and `exp` in `f32` err by an ulp or two, and `exp` scales the error of its argument
+/// (`|ln c| < 75` here) by `|ln c|`.
+#[test]
+fn attenuation_for_range_interpolates_in_log_log() {
+    let table = common::RANGE_TABLE.map(|row| row.map(f64::from));
+    let exact = |r: f64| -> [f64; 2] {
+        let (a, b) = table
+            .iter()
+            .zip(table.iter().skip(1))
+            .find(|(_, b)| r <= b[0])
+            .unwrap_or((&table[10], &table[11]));
+        let t = (r.ln() - a[0].ln()) / (b[0].ln() - a[0].ln());
+        [1, 2].map(|k| (a[k].ln() + t * (b[k].ln() - a[k].ln())).exp())
+    };
+    let mut ranges: Vec<f32> = (0..=120)
+        .map(|i| 10f32.powf(-2.0 + i as f32 * 0.05))
+        .collect();
+    // Just off each row, where `t` is near 0 or 1.
+    for [r, _, _] in common::RANGE_TABLE {
+        ranges.extend([r * 0.999, r * 1.001]);
+    }
+    for r in ranges {
+        let c = Attenuation::for_range(r).unwrap().coefficients().unwrap();
+        let want = exact(f64::from(r));
+        assert_eq!(c[0], 1.0, "range {r}");
+        for k in 0..2 {
+            assert_relative_eq!(f64::from(c[k + 1]), want[k], max_relative = 1e-5);
+        }
+    }
+}
+
+/// The smallest radius a window accepts is `4 · f32::MIN_POSITIVE`, where `1 / r` is still
+/// finite (`2¹²⁴`); below it, `1 / r` could be `+∞` and the factor `0 · ∞ = NaN`.
+#[test]
+fn windowed_radius_limit() {
+    let a = Attenuation::windowed(f32::MIN_POSITIVE * 4.0).unwrap();
+    assert_eq!(a.factor(0.0), 1.0);
+    assert_eq!(a.factor(1.0), 0.0);
+    for small in [
+        f32::MIN_POSITIVE * 2.0,
+        f32::MIN_POSITIVE,
+        f32::MIN_POSITIVE / 4.0,
+    ] {
+        assert!(Attenuation::windowed(small).is_err(), "radius {small:e}");
+    }
+}
+
+/// An accepted `-0` coefficient is stored as `+0` (`Attenuation::coefficients`), so no sum of
+/// them is `-0` and `1 / (c1 + c2 d + c3 d²)` is never `-∞`.
+#[test]
+fn attenuation_stores_negative_zero_as_positive() {
+    for c in [[-0.0, -0.0, 1.0], [-0.0, 1.0, -0.0], [1.0, -0.0, -0.0]] {
+        let a = Attenuation::new(c[0], c[1], c[2]).unwrap();
+        let got = a.coefficients().unwrap();
+        let want = c.map(|x: f32| x.abs());
+        assert_eq!(got.map(f32::to_bits), want.map(f32::to_bits), "{c:?}");
+        let u = Attenuation::unclamped(c[0], c[1], c[2]).unwrap();
+        assert_eq!(
+            u.coefficients().unwrap().map(f32::to_bits),
+            want.map(f32::to_bits)
+        );
+    }
+}
+
 #[test]
 fn windowed_falloff() {
     let a = Attenuation::windowed(10.0).unwrap();
