@@ -1,13 +1,18 @@
 #!/usr/bin/env python3
 """What `cargo mutants` found, over one run or several (ARCHITECTURE.md, "Checks").
 
-    python3 tools/mutants_report.py DIR [DIR ...]
+    python3 tools/mutants_report.py [--list FILE] DIR [DIR ...]
 
 Each DIR is a `mutants.out` directory (or one holding it), oldest first: a later run's verdict
 on a mutant replaces an earlier one's (`--iterate` runs retest what was missed). Prints the
 verdicts per file (caught, missed, timeout, unviable), the share of the viable mutants caught
 (a timeout counts as caught: the tests did not pass), and every missed mutant that
 `mutants-equivalent.txt` does not explain. Exits 1 if there is one.
+
+With `--list FILE` (the output of `cargo mutants --list` on the tree being judged), only the
+mutants of that tree count: a verdict on a mutant the tree no longer has (its code changed or
+moved since that run) is dropped, and every mutant of the tree without a verdict is counted
+as untested.
 """
 
 import collections
@@ -54,9 +59,22 @@ def equivalents(path):
 
 
 def main():
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    current = None
+    if len(args) >= 2 and args[0] == "--list":
+        current = set(lines(pathlib.Path(args[1])))
+        args = args[2:]
+    if not args:
         sys.exit(__doc__)
-    seen = verdicts(sys.argv[1:])
+    seen = verdicts(args)
+    if current is not None:
+        stale = [n for n in seen if n not in current]
+        seen = {n: v for n, v in seen.items() if n in current}
+        untested = sorted(current - seen.keys())
+        print(f"{len(stale)} verdicts on mutants the tree no longer has, dropped; "
+              f"{len(untested)} of its {len(current)} mutants untested")
+        for n in untested:
+            print(f"untested: {n}")
     root = pathlib.Path(__file__).resolve().parent.parent
     explained = equivalents(root / "mutants-equivalent.txt")
     per_file = collections.defaultdict(collections.Counter)
