@@ -266,9 +266,9 @@ fn lit_only(diffuse: Vec3, specular: Vec3, shininess: f32) -> phong::Material {
     }
 }
 
-/// `error_bound`'s spread (red channel) at the origin, normal `+z`, white albedo.
-fn spread_at_origin(scene: &Scene, m: &phong::Material) -> f64 {
-    let b = phong::error_bound(scene, m, Vec3::ZERO, Vec3::Z, Vec3::ONE, &PointInputs::NONE);
+/// `error_bound`'s spread (red channel) at the origin, normal `n`, white albedo.
+fn spread_at_origin(scene: &Scene, m: &phong::Material, n: Vec3) -> f64 {
+    let b = phong::error_bound(scene, m, Vec3::ZERO, n, Vec3::ONE, &PointInputs::NONE);
     f64::from(b.spread.x)
 }
 
@@ -295,7 +295,7 @@ fn the_spread_covers_a_clamped_attenuation_moved_past_its_kink() {
     let model = |d: f64, cos: f64| (1.0 / (0.5 + 0.5 * d)).min(1.0) * cos.max(0.0);
     let exact = model(1.0, 1.0);
     let far = exact - model(1.0 + MOVE, 1.0 - MOVE);
-    let spread = spread_at_origin(&scene, &m);
+    let spread = spread_at_origin(&scene, &m, Vec3::Z);
     assert!(
         spread >= far && far > 1.4 * MOVE,
         "spread {spread:e} < the far side's move {far:e} (2⁻¹⁹ = {MOVE:e})"
@@ -332,7 +332,7 @@ fn the_spread_covers_phongs_reflection_with_the_normal_and_light_turned() {
             let at = model(turn(n32, sn * MOVE), turn(l32.normalize(), sl * MOVE));
             moved = moved.max((at - exact).abs());
         }
-        let spread = spread_at_origin(&scene, &m);
+        let spread = spread_at_origin(&scene, &m, Vec3::Z);
         let first_order = 3.0 * MOVE * psi.sin() * f64::from(shininess) * exact / psi.cos();
         assert!(
             spread >= moved && moved > 0.9 * first_order,
@@ -376,9 +376,7 @@ fn the_spread_covers_blinn_phongs_half_vector_where_l_plus_v_is_short() {
             .fold(0.0, f64::max);
         let len = (l32 + v32).length();
         let first_order = f64::from(shininess) * exact * beta.tan() * 1.5f64.sin() * MOVE / len;
-        let n = Vec3::Z * nlen;
-        let b = phong::error_bound(&scene, &m, Vec3::ZERO, n, Vec3::ONE, &PointInputs::NONE);
-        let spread = f64::from(b.spread.x);
+        let spread = spread_at_origin(&scene, &m, Vec3::Z * nlen);
         assert!(
             spread >= moved && moved > 0.9 * first_order,
             "β = {beta}, |N| = {nlen}: spread {spread:e} < the turned model's move {moved:e} (first order {first_order:e})"
@@ -483,7 +481,7 @@ fn the_spread_covers_a_concave_spot_moved_down() {
     assert!(x > MOVE && x < 4.0 * MOVE, "-L·S = {x:e}");
     let down = x.sqrt() - (x - MOVE).max(0.0).sqrt();
     let up = (x + MOVE).sqrt() - x.sqrt();
-    let spread = spread_at_origin(&scene, &m);
+    let spread = spread_at_origin(&scene, &m, Vec3::Z);
     assert!(
         down > 1.2 * up,
         "not concave enough here: {down:e} vs {up:e}"
