@@ -4,7 +4,8 @@
 use glam::Vec3;
 
 use super::region::{MARGIN, Reach, reach, sphere_intersects_box};
-use crate::lanes::{Body, Exec, Fast, Lane, Sealed, Vec3x};
+use crate::lanes::dispatch::Level;
+use crate::lanes::{Body, Exec, Lane, Vec3x};
 use crate::types::geometry::normalize_robust;
 use crate::types::{Light, Source};
 
@@ -16,7 +17,43 @@ const MAX_N2: f32 = 1.01;
 /// The box of a tile's points (`position` and `normal`, each of length `n`), or `None` (keep
 /// every light) if a position is not finite, or a normal is not finite or longer than
 /// `√MAX_N2`: outside that domain a light beyond its reach is not an exact zero.
+///
+/// Runs at `level` (on its lanes: the box is the same on any, a minimum and a maximum being
+/// exact).
 pub(crate) fn tile_box(
+    level: Level,
+    position: [&[f32]; 3],
+    normal: [&[f32]; 3],
+    n: usize,
+) -> Option<(Vec3, Vec3)> {
+    let mut out = None;
+    level.run(TileBox {
+        position,
+        normal,
+        n,
+        out: &mut out,
+    });
+    out
+}
+
+/// [`tile_box`]'s arguments and its result, as a [`Body`].
+struct TileBox<'a, 'o> {
+    position: [&'a [f32]; 3],
+    normal: [&'a [f32]; 3],
+    n: usize,
+    out: &'o mut Option<(Vec3, Vec3)>,
+}
+
+impl Body for TileBox<'_, '_> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        *self.out = tile_box_on::<L>(self.position, self.normal, self.n);
+    }
+}
+
+/// [`tile_box`] on the lanes `L`.
+#[inline(always)]
+fn tile_box_on<L: Lane>(
     position: [&[f32]; 3],
     normal: [&[f32]; 3],
     n: usize,
@@ -24,46 +61,71 @@ pub(crate) fn tile_box(
     let [px, py, pz] = position;
     let [nx, ny, nz] = normal;
     // Full lane groups on lanes (min, max, and the checks as masks), the rest one by one.
-    let lanes = <Fast as Lane>::LANES;
+    let lanes = L::LANES;
     let full = n - n % lanes;
-    let zero = Fast::splat(0.0);
+    let zero = L::splat(0.0);
     let (mut lo3, mut hi3) = (
-        Vec3x::<Fast>::splat(Vec3::INFINITY),
-        Vec3x::<Fast>::splat(Vec3::NEG_INFINITY),
+        Vec3x::<L>::splat(Vec3::INFINITY),
+        Vec3x::<L>::splat(Vec3::NEG_INFINITY),
     );
-    let mut bad = Fast::splat(0.0).gt(zero);
+    let mut bad = L::splat(0.0).gt(zero);
     let mut at = 0;
     while at < full {
         // Full groups only (`at + LANES <= full <= n`): loads with no partial path.
-        let load = |c: &[f32]| Fast::load_full(c, at);
-        let p = Vec3x::new(load(px), load(py), load(pz));
-        let nn = Vec3x::new(load(nx), load(ny), load(nz));
+        let p = Vec3x::new(
+            L::load_full(px, at),
+            L::load_full(py, at),
+            L::load_full(pz, at),
+        );
+        let nn = Vec3x::new(
+            L::load_full(nx, at),
+            L::load_full(ny, at),
+            L::load_full(nz, at),
+        );
         // 0 · x is ±0 for finite x, NaN for ±∞ and NaN.
-        let finite = Fast::and(
-            Fast::and((p.x * zero).eq(zero), (p.y * zero).eq(zero)),
+        let finite = L::and(
+            L::and((p.x * zero).eq(zero), (p.y * zero).eq(zero)),
             (p.z * zero).eq(zero),
         );
-        let short = Fast::splat(MAX_N2).ge(nn.length_squared());
-        bad = Fast::not(Fast::and(Fast::not(bad), Fast::and(finite, short)));
+        let short = L::splat(MAX_N2).ge(nn.length_squared());
+        bad = L::not(L::and(L::not(bad), L::and(finite, short)));
         lo3 = Vec3x::new(lo3.x.min(p.x), lo3.y.min(p.y), lo3.z.min(p.z));
         hi3 = Vec3x::new(hi3.x.max(p.x), hi3.y.max(p.y), hi3.z.max(p.z));
         at += lanes;
     }
-    let mut ok = !Fast::any(bad);
+    let mut ok = !L::any(bad);
     let mut lo = Vec3::INFINITY;
     let mut hi = Vec3::NEG_INFINITY;
     for i in 0..lanes.min(full) {
         lo = lo.min(lo3.lane(i));
         hi = hi.max(hi3.lane(i));
     }
+    // The tail, as slices (an iterator's `skip` is a call out of a dispatched body).
+    let (px, py, pz) = (
+        between(px, full, n),
+        between(py, full, n),
+        between(pz, full, n),
+    );
+    let (nx, ny, nz) = (
+        between(nx, full, n),
+        between(ny, full, n),
+        between(nz, full, n),
+    );
     let points = px.iter().zip(py).zip(pz).zip(nx.iter().zip(ny).zip(nz));
-    for (((&x, &y), &z), ((&a, &b), &c)) in points.take(n).skip(full) {
+    for (((&x, &y), &z), ((&a, &b), &c)) in points {
         let p = Vec3::new(x, y, z);
         ok &= p.is_finite() & (a * a + b * b + c * c <= MAX_N2);
         lo = lo.min(p);
         hi = hi.max(p);
     }
     ok.then_some((lo, hi))
+}
+
+/// `c[from..to]`, or as much of it as there is (`from <= to`).
+#[inline(always)]
+fn between(c: &[f32], from: usize, to: usize) -> &[f32] {
+    let c = c.get(from..).unwrap_or(&[]);
+    c.get(..to - from).unwrap_or(c)
 }
 
 /// The lights' reach, for the first [`CACHED`] lights of a scene, as lanes load it: centers and
@@ -339,6 +401,8 @@ impl Iterator for Survivors<'_, '_> {
 mod tests {
     use super::*;
     use crate::Attenuation;
+    use crate::lanes::Fast;
+    use crate::lanes::dispatch::Isa;
 
     /// A deterministic generator of `[0, 1)` (xorshift64), for the tests below.
     fn uniform(mut state: u64) -> impl FnMut() -> f32 {
@@ -360,7 +424,13 @@ mod tests {
         }
         let mut u = uniform(0x005e_ed0f_b0c5_u64);
         let mut next = move || u() * 8.0 - 4.0;
-        for n in [1usize, 3, 15, 16, 17, 40, 64] {
+        // At every level this CPU has (each its own lanes: the same box).
+        let top = Level::detect_or_baseline();
+        let levels = [Isa::Baseline, Isa::Avx2Fma, Isa::Avx512].map(|i| top.at_most(i));
+        let cases = levels
+            .into_iter()
+            .flat_map(|l| [1usize, 3, 15, 16, 17, 40, 64].map(move |n| (l, n)));
+        for (level, n) in cases {
             // Away from the origin (in [1, 9)), so that a lane group read past the points (zeros)
             // would show in the box.
             let p: [std::vec::Vec<f32>; 3] =
@@ -380,20 +450,32 @@ mod tests {
                 lo = lo.min(at(&p, i));
                 hi = hi.max(at(&p, i));
             }
-            assert_eq!(tile_box(cut(&p), cut(&nrm), n), Some((lo, hi)), "n = {n}");
+            assert_eq!(
+                tile_box(level, cut(&p), cut(&nrm), n),
+                Some((lo, hi)),
+                "n = {n}"
+            );
             // One bad point, first (a full group where there is one) or last (the tail).
             for (i, c) in [(0, 0), (n - 1, 2)] {
                 for bad in [f32::NAN, f32::INFINITY] {
                     let mut q = p.clone();
                     q[c][i] = bad;
-                    assert_eq!(tile_box(cut(&q), cut(&nrm), n), None, "n = {n}, point {i}");
+                    assert_eq!(
+                        tile_box(level, cut(&q), cut(&nrm), n),
+                        None,
+                        "n = {n}, point {i}"
+                    );
                 }
                 let mut m = nrm.clone();
                 let v = at(&m, i) * 1.006;
                 for k in 0..3 {
                     m[k][i] = v[k];
                 }
-                assert_eq!(tile_box(cut(&p), cut(&m), n), None, "n = {n}, normal {i}");
+                assert_eq!(
+                    tile_box(level, cut(&p), cut(&m), n),
+                    None,
+                    "n = {n}, normal {i}"
+                );
             }
         }
     }

@@ -21,18 +21,27 @@ use crate::types::checks::expect_len;
 #[inline]
 #[must_use]
 pub fn f16_of(bits: u16) -> f32 {
-    let sign = u32::from(bits & 0x8000) << 16;
-    let exp = u32::from(bits >> 10) & 0x1f;
-    let man = u32::from(bits & 0x3ff);
-    let magnitude = match (exp, man) {
-        // ±0.
-        (0, 0) => 0,
-        // Subnormal: man · 2⁻²⁴, exact in f32 (a 10-bit integer times a power of two).
-        (0, m) => (m as f32 * (1.0 / 16_777_216.0)).to_bits(),
-        // Infinity, or NaN with its payload.
-        (0x1f, m) => 0x7f80_0000 | (m << 13),
-        // Normal: rebias the exponent (15 to 127), widen the mantissa.
-        (e, m) => ((e + 112) << 23) | (m << 13),
+    // Without a branch per value (each case computed, one chosen), so that a loop of them
+    // runs on lanes.
+    let b = u32::from(bits);
+    let sign = (b & 0x8000) << 16;
+    // The exponent and mantissa at their places in an f32.
+    let em = (b & 0x7fff) << 13;
+    let exp = em & 0x0f80_0000;
+    // Normal: rebias the exponent by 127 - 15 = 112.
+    let normal = em + (112 << 23);
+    // Infinity, or NaN with its payload: the exponent all ones (31 + 224 = 255).
+    let special = em + (224 << 23);
+    // Subnormal or zero: man · 2⁻²⁴ = (2⁻¹⁴ + man · 2⁻²⁴) - 2⁻¹⁴, both exact in f32 (the
+    // difference by Sterbenz's lemma).
+    let magic = f32::from_bits(113 << 23);
+    let tiny = (f32::from_bits(em + (113 << 23)) - magic).to_bits();
+    let magnitude = if exp == 0 {
+        tiny
+    } else if exp == 0x0f80_0000 {
+        special
+    } else {
+        normal
     };
     f32::from_bits(sign | magnitude)
 }

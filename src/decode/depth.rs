@@ -4,7 +4,7 @@
 
 use glam::{Mat4, Vec4};
 
-use crate::lanes::{Fast, Lane, Sealed, Vec3x};
+use crate::lanes::{Fast, Lane, Vec3x};
 use crate::types::Error;
 use crate::types::checks::{OUT, check_out, expect_len};
 
@@ -96,22 +96,24 @@ impl Ndc {
 /// operations (the same bits for every lane type), and each coordinate is one correctly
 /// rounded division by `w`. `w = 0` (a point at infinity: the far plane of an infinite
 /// projection) gives infinities or NaN in that lane only.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn view_position<L: Lane>(inv: &Mat4, ndc: Vec3x<L>) -> Vec3x<L> {
-    let row = |r: Vec4| {
+    // A function, not a closure: it inlines into a dispatched body's instruction set.
+    #[inline(always)]
+    fn row<L: Lane>(r: Vec4, ndc: Vec3x<L>) -> L {
         let [a, b, c, d] = r.to_array();
         ndc.x.mul_add(
             L::splat(a),
             ndc.y
                 .mul_add(L::splat(b), ndc.z.mul_add(L::splat(c), L::splat(d))),
         )
-    };
+    }
     let (x, y, z, w) = (
-        row(inv.row(0)),
-        row(inv.row(1)),
-        row(inv.row(2)),
-        row(inv.row(3)),
+        row(inv.row(0), ndc),
+        row(inv.row(1), ndc),
+        row(inv.row(2), ndc),
+        row(inv.row(3), ndc),
     );
     // Three divisions, not a reciprocal and three products: one rounding each, and no
     // overflow of `1/w` for `|w|` below `2⁻¹²⁸` (where `x/w` may be anything: found by the
@@ -211,7 +213,7 @@ pub fn view_positions_ndc(
             y.get_mut(from..to).unwrap_or(&mut []),
             z.get_mut(from..to).unwrap_or(&mut []),
         ];
-        view_row(&inverse_projection, ndc, [width, height], [0, j], row, out);
+        view_row::<Fast>(&inverse_projection, ndc, [width, height], [0, j], row, out);
     }
     Ok(())
 }
@@ -219,8 +221,10 @@ pub fn view_positions_ndc(
 /// Pixels `(i0 + k, j)`, `k < depth.len()`, of a `size = [width, height]` depth image whose
 /// depths are `depth`, to view-space positions in `out` (each as long as `depth`): the row
 /// loop of [`view_positions_ndc`] (`at = [i0, j]`), and what [`crate::tiles::shade_gbuffer`]
-/// decodes a tile's row with (the same lanes, so the same bits).
-pub(crate) fn view_row(
+/// decodes a tile's row with, on its level's lanes `L` (the same bits on every lane type:
+/// correctly rounded operations and the unfused [`Lane::mul_add`]).
+#[inline(always)]
+pub(crate) fn view_row<L: Lane>(
     inv: &Mat4,
     ndc: Ndc,
     size: [usize; 2],
@@ -233,7 +237,7 @@ pub(crate) fn view_row(
     let zero_to_one = ndc.depth == DepthRange::ZeroToOne;
     let up = 1.0 - (2 * j + 1) as f32 / height as f32;
     let ny = if ndc.y_down { -up } else { up };
-    let lanes = <Fast as Lane>::LANES;
+    let lanes = <L as Lane>::LANES;
     let mut i = 0;
     while i < depth.len() {
         let mut col = [0.0f32; 16];
@@ -241,13 +245,13 @@ pub(crate) fn view_row(
             // (2i + 1) / width - 1, exactly as written for each pixel.
             *c = (2 * (i0 + i + k) + 1) as f32 / width as f32 - 1.0;
         }
-        let d = Fast::load_at(depth, i);
+        let d = L::load_at(depth, i);
         let nz = if zero_to_one {
             d
         } else {
-            d * Fast::splat(2.0) - Fast::splat(1.0)
+            d * L::splat(2.0) - L::splat(1.0)
         };
-        let ndc = Vec3x::new(Fast::load(&col), Fast::splat(ny), nz);
+        let ndc = Vec3x::new(L::load(&col), L::splat(ny), nz);
         let p = view_position(inv, ndc);
         let end = (i + lanes).min(depth.len());
         p.store([

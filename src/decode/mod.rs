@@ -67,4 +67,4 @@ pub use normals::{
 };
 
 pub(crate) use depth::view_row;
-pub(crate) use normals::{rg_span, sphere_map_signed};
+pub(crate) use normals::{Octahedral, SphereMapSigned, rg_span};

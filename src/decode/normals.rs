@@ -46,7 +46,7 @@ fn sign_not_zero<L: Lane>(x: L) -> L {
 /// up to rounding: the `1` is below their ulp there), so `|u| + |v|` cannot overflow (it did
 /// for `|u| = |v| = f32::MAX`, a NaN normal; found by the `decode` fuzz target). The encoder is
 /// [`crate::encode::octahedral`].
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn octahedral<L: Lane>(u: L, v: L) -> Vec3x<L> {
     let one = L::splat(1.0);
@@ -72,7 +72,7 @@ pub fn octahedral<L: Lane>(u: L, v: L) -> Vec3x<L> {
 /// (the rim `N.z = 1 - q/2 <= -1` direction, not normalized). Unit length up to rounding for
 /// inputs inside the disc; the encoder is [`crate::encode::sphere_map`] (`f = N.xy / √(8 N.z +
 /// 8)`, `(u, v) = f + 1/2`).
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn sphere_map<L: Lane>(u: L, v: L) -> Vec3x<L> {
     let (two, four) = (L::splat(2.0), L::splat(4.0));
@@ -177,6 +177,7 @@ impl Rg<'_> {
     }
 
     /// Texels `at..at + 16` (zeros past the end) as the signed form `t`, into `tx`, `ty`.
+    #[inline(always)]
     fn signed(&self, at: usize, tx: &mut [f32; 16], ty: &mut [f32; 16]) {
         #[inline(always)]
         fn each<T: Copy>(src: &[[T; 2]], at: usize, t: [&mut [f32; 16]; 2], f: impl Fn(T) -> f32) {
@@ -207,27 +208,50 @@ fn unorm_signed(c: u32, m: u32) -> f32 {
     (2.0 * c as f32 - m as f32) / m as f32
 }
 
+/// A normal encoding's decode on any lane type: what [`rg_span`] runs on each lane group of
+/// signed texels ([`Octahedral`], [`SphereMapSigned`]). A type, not a function pointer, so that
+/// a dispatched body ([`crate::lanes::Body`]) inlines it on its own lanes.
+pub(crate) trait Decoder: Copy {
+    /// The normals of the signed texels `(u, v)`.
+    fn decode<L: Lane>(self, u: L, v: L) -> Vec3x<L>;
+}
+
+/// [`octahedral`].
+#[derive(Clone, Copy)]
+pub(crate) struct Octahedral;
+
+impl Decoder for Octahedral {
+    #[inline(always)]
+    fn decode<L: Lane>(self, u: L, v: L) -> Vec3x<L> {
+        octahedral(u, v)
+    }
+}
+
+/// [`sphere_map_signed`].
+#[derive(Clone, Copy)]
+pub(crate) struct SphereMapSigned;
+
+impl Decoder for SphereMapSigned {
+    #[inline(always)]
+    fn decode<L: Lane>(self, u: L, v: L) -> Vec3x<L> {
+        sphere_map_signed(u, v)
+    }
+}
+
 /// Texels to normals: each texel's signed form through `decode` on the widest lanes.
-fn rg_with(
-    src: Rg,
-    out: [&mut [f32]; 3],
-    decode: fn(Fast, Fast) -> Vec3x<Fast>,
-) -> Result<(), Error> {
+fn rg_with<D: Decoder>(src: Rg, out: [&mut [f32]; 3], decode: D) -> Result<(), Error> {
     check_out(&out, OUT, src.len())?;
-    rg_span(src, 0, out, decode);
+    rg_span::<Fast, D>(src, 0, out, decode);
     Ok(())
 }
 
-/// Texels `at..at + out[0].len()` of `src` to normals through `decode`, into `out` (each as
-/// long as `out[0]`; texels past the end of `src` read as zeros): the loop of [`octahedral_rg`]
-/// and [`sphere_map_rg`], and what [`crate::tiles::shade_gbuffer`] decodes a tile's row with
-/// (the same lanes, so the same bits).
-pub(crate) fn rg_span(
-    src: Rg,
-    at: usize,
-    out: [&mut [f32]; 3],
-    decode: fn(Fast, Fast) -> Vec3x<Fast>,
-) {
+/// Texels `at..at + out[0].len()` of `src` to normals through `decode` on the lanes `L`, into
+/// `out` (each as long as `out[0]`; texels past the end of `src` read as zeros): the loop of
+/// [`octahedral_rg`] and [`sphere_map_rg`], and what [`crate::tiles::shade_gbuffer`] decodes a
+/// tile's row with, at its level. The same bits on every lane type: the decodes use only
+/// correctly rounded operations and [`Lane::mul_add`], unfused everywhere.
+#[inline(always)]
+pub(crate) fn rg_span<L: Lane, D: Decoder>(src: Rg, at: usize, out: [&mut [f32]; 3], decode: D) {
     let n = out[0].len();
     let [x, y, z] = out;
     let (mut tx, mut ty) = ([0.0f32; 16], [0.0f32; 16]);
@@ -236,15 +260,15 @@ pub(crate) fn rg_span(
         src.signed(at.saturating_add(done), &mut tx, &mut ty);
         let mut i = 0;
         while i < 16 {
-            let normal = decode(
-                Fast::load(tx.get(i..).unwrap_or(&[])),
-                Fast::load(ty.get(i..).unwrap_or(&[])),
+            let normal = decode.decode(
+                L::load(tx.get(i..).unwrap_or(&[])),
+                L::load(ty.get(i..).unwrap_or(&[])),
             );
             let o = done + i;
             normal.x.store_at(x, o);
             normal.y.store_at(y, o);
             normal.z.store_at(z, o);
-            i += <Fast as Lane>::LANES;
+            i += L::LANES;
         }
         done = done.saturating_add(16);
     }
@@ -270,7 +294,7 @@ pub(crate) fn rg_span(
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if an output is not as long as `src`.
 pub fn octahedral_rg(src: Rg, out: [&mut [f32]; 3]) -> Result<(), Error> {
-    rg_with(src, out, octahedral::<Fast>)
+    rg_with(src, out, Octahedral)
 }
 
 /// Sphere-map normals straight from G-buffer texels (any [`Rg`] format): each texel read as
@@ -280,5 +304,5 @@ pub fn octahedral_rg(src: Rg, out: [&mut [f32]; 3]) -> Result<(), Error> {
 /// # Errors
 /// [`Error::LengthMismatch`] (nothing written) if an output is not as long as `src`.
 pub fn sphere_map_rg(src: Rg, out: [&mut [f32]; 3]) -> Result<(), Error> {
-    rg_with(src, out, sphere_map_signed::<Fast>)
+    rg_with(src, out, SphereMapSigned)
 }

@@ -26,8 +26,9 @@ use crate::types::{Error, Material, Scene};
 ///
 /// **Bit-identical** to those three passes over full-frame buffers (`decode` into `f32`
 /// slices → [`super::shade_covered`] with [`crate::decode::coverage`]'s mask → [`crate::encode::rgba8`]
-/// or [`crate::encode::xrgb8888`]) at every pixel with a surface: the same decoders on the
-/// same lanes, the same tiles, lights and passes, the encoders' own loop. Pixels without one
+/// or [`crate::encode::xrgb8888`]) at every pixel with a surface: the same decoders (on the
+/// level's lanes, where their bits are those of any lanes), the same tiles, lights and passes,
+/// the encoders' own loop. Pixels without one
 /// (the background) are left untouched, and cost a read of their depth. `tests/frame.rs`
 /// checks it over random G-buffers and sizes, at every level.
 ///

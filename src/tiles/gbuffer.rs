@@ -1,12 +1,13 @@
 //! The encoded G-buffer [`shade_gbuffer`](super::shade_gbuffer) takes ([`GBuffer`], its
 //! normals' encoding [`Normals`]) and the display pixels it writes ([`Pixels`]), with the
-//! decoding of one tile's row: the same functions, on the same lanes, as [`crate::decode`]'s
-//! slice decoders, so the same bits.
+//! decoding of one tile's row: the same functions as [`crate::decode`]'s slice decoders, on the
+//! tile's level's lanes, where they give the same bits as on any (correctly rounded operations
+//! and the unfused [`crate::Lane::mul_add`] only).
 
 use glam::Mat4;
 
-use crate::decode::{self, Ndc, Rg};
-use crate::lanes::{Fast, Vec3x};
+use crate::decode::{self, Ndc, Octahedral, Rg, SphereMapSigned};
+use crate::lanes::Lane;
 
 /// A G-buffer's normals: two-channel texels ([`Rg`]) in one of the two encodings of
 /// [`crate::decode`].
@@ -148,21 +149,36 @@ impl<'a> GBuffer<'a> {
         }
     }
 
+    /// How many of pixels `from..from + w` have a surface ([`GBuffer::covers`], counted
+    /// without a branch per pixel).
+    #[inline]
+    pub(super) fn covered_in(&self, from: usize, w: usize) -> usize {
+        let far = self.ndc.far_depth();
+        let d = self.depth.get(from..).unwrap_or(&[]);
+        let d = d.get(..w).unwrap_or(d);
+        if self.ndc.reverse_z {
+            d.iter().map(|&d| usize::from(d > far)).sum()
+        } else {
+            d.iter().map(|&d| usize::from(d < far)).sum()
+        }
+    }
+
     /// Decodes pixels `(x + k, y)`, `k < w`, of the image (checked: `height` rows) into
-    /// `position`, `normal` and `albedo` (each at least `w` long: the first `w` are written).
-    pub(super) fn decode_row(&self, at: [usize; 3], height: usize, dst: Row<'_>) {
+    /// `position`, `normal` and `albedo` (each at least `w` long: the first `w` are written), on
+    /// the lanes `L` (a tile's level: the slice decoders' bits on every lane type).
+    #[inline(always)]
+    pub(super) fn decode_row<L: Lane>(&self, at: [usize; 3], height: usize, dst: Row<'_>) {
         let [x, y, w] = at;
         let from = y * self.width + x;
         let depth = self.depth.get(from..from + w).unwrap_or(&[]);
         let size = [self.width, height];
         let inv = &self.inverse_projection;
-        decode::view_row(inv, self.ndc, size, [x, y], depth, first(dst.position, w));
-        let decode: fn(Fast, Fast) -> Vec3x<Fast> = match self.normals {
-            Normals::Octahedral(_) => decode::octahedral::<Fast>,
-            Normals::SphereMap(_) => decode::sphere_map_signed::<Fast>,
-        };
-        let (Normals::Octahedral(rg) | Normals::SphereMap(rg)) = self.normals;
-        decode::rg_span(rg, from, first(dst.normal, w), decode);
+        decode::view_row::<L>(inv, self.ndc, size, [x, y], depth, first(dst.position, w));
+        let normal = first(dst.normal, w);
+        match self.normals {
+            Normals::Octahedral(rg) => decode::rg_span::<L, _>(rg, from, normal, Octahedral),
+            Normals::SphereMap(rg) => decode::rg_span::<L, _>(rg, from, normal, SphereMapSigned),
+        }
         let [r, g, b] = dst.albedo;
         let texels = self.albedo.get(from..from + w).unwrap_or(&[]);
         for (((r, g), b), t) in r.iter_mut().zip(g.iter_mut()).zip(b.iter_mut()).zip(texels) {
@@ -175,6 +191,7 @@ impl<'a> GBuffer<'a> {
 }
 
 /// The first `w` values of three columns (or as much as there is).
+#[inline(always)]
 fn first(c: [&mut [f32]; 3], w: usize) -> [&mut [f32]; 3] {
     let [x, y, z] = c;
     let (a, b, c) = (x.len().min(w), y.len().min(w), z.len().min(w));

@@ -124,7 +124,8 @@
 //! into the stack buffers (the pixels with a surface, by [`crate::decode::coverage`]'s test of
 //! their depth), shaded as above, and encoded and written while it is in cache: no
 //! full-frame `f32` buffer, nothing allocated. It runs the decoders' and encoders' own loops
-//! on the same lanes, so every pixel with a surface is bit-identical to the three passes
+//! (the decoders on the call's level's lanes, where they give the bits they give on any), so
+//! every pixel with a surface is bit-identical to the three passes
 //! (decode into full-frame buffers, [`shade_covered`], [`crate::encode::rgba8`]); the others
 //! are left untouched.
 

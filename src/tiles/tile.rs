@@ -11,6 +11,7 @@ use crate::batch::{self, Surfaces};
 use crate::cull::{self, LightCull};
 use crate::encode::{self, ToneMap};
 use crate::lanes::dispatch::Level;
+use crate::lanes::{Body, Exec, Lane};
 use crate::types::{Light, Material, Scene};
 
 /// The points of a tile.
@@ -210,11 +211,18 @@ impl<'a> Image<'a> {
             Input::Points(_, None) => t.w * t.h,
             Input::Points(_, Some(mask)) => covered(
                 |i| mask.get(i).copied().unwrap_or(false),
+                |from, w| span(mask, from, w).iter().filter(|&&c| c).count(),
                 width,
                 t,
                 &mut places,
             ),
-            Input::GBuffer(g, _) => covered(|i| g.covers(i), width, t, &mut places),
+            Input::GBuffer(g, _) => covered(
+                |i| g.covers(i),
+                |from, w| g.covered_in(from, w),
+                width,
+                t,
+                &mut places,
+            ),
         };
         if n == 0 {
             return;
@@ -224,7 +232,7 @@ impl<'a> Image<'a> {
         let pick = Pick { width, t, slots };
         match self.input {
             Input::Points(s, _) => gather_points(s, pick, b),
-            Input::GBuffer(g, height) => decode(g, height, pick, b),
+            Input::GBuffer(g, height) => decode(self.level, g, height, pick, b),
         }
         self.shade(pick, n, b);
         let y0 = t.y - ty;
@@ -269,7 +277,7 @@ impl<'a> Image<'a> {
 
     /// The tile's `n` gathered points (in `b`) culled and shaded into `b.out`.
     fn shade(&self, pick: Pick, n: usize, b: &mut Buffers) {
-        let bounds = cull::tile_box(cut(&b.position, n), cut(&b.normal, n), n);
+        let bounds = cull::tile_box(self.level, cut(&b.position, n), cut(&b.normal, n), n);
         let cap = if self.has().visibility.is_some() {
             VIS_LIGHTS
         } else {
@@ -416,26 +424,16 @@ fn gather_per_point(inputs: [Option<&[f32]>; 3], pick: Pick, b: &mut Buffers) {
 /// The tile's pixels of the G-buffer `g` (`height` rows), decoded into `b` (positions,
 /// normals, albedo: every pixel of the tile, row after row, then the picked ones moved to the
 /// front), and the picked pixels' specular data and occlusion.
-fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
+fn decode(level: Level, g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
     let t = pick.t;
-    for r in 0..t.h {
-        let at = r * t.w;
-        let row = Row {
-            position: b
-                .position
-                .each_mut()
-                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
-            normal: b
-                .normal
-                .each_mut()
-                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
-            albedo: b
-                .albedo
-                .each_mut()
-                .map(|c| c.get_mut(at..).unwrap_or(&mut [])),
-        };
-        g.decode_row([t.x, t.y + r, t.w], height, row);
-    }
+    level.run(DecodeTile {
+        g,
+        height,
+        t,
+        position: &mut b.position,
+        normal: &mut b.normal,
+        albedo: &mut b.albedo,
+    });
     if let Some(slots) = pick.slots {
         let columns = b.position.iter_mut().chain(&mut b.normal);
         for c in columns.chain(&mut b.albedo) {
@@ -443,6 +441,44 @@ fn decode(g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
         }
     }
     gather_per_point([g.specular_amount, g.specular_power, g.occlusion], pick, b);
+}
+
+/// The rows of tile `t` of the G-buffer `g` (checked: `height` rows) decoded into the tile's
+/// columns, a row after another (`row · t.w + column`), at a [`Level`]: a [`Body`], so that
+/// the decoders run on the level's lanes (the slice decoders' bits on any).
+struct DecodeTile<'a, 'b> {
+    g: &'a GBuffer<'a>,
+    height: usize,
+    t: Rect,
+    position: &'b mut [Col; 3],
+    normal: &'b mut [Col; 3],
+    albedo: &'b mut [Col; 3],
+}
+
+impl Body for DecodeTile<'_, '_> {
+    #[inline(always)]
+    fn run<L: Lane>(self) {
+        let t = self.t;
+        let [px, py, pz] = self.position;
+        let [nx, ny, nz] = self.normal;
+        let [ar, ag, ab] = self.albedo;
+        for r in 0..t.h {
+            let at = r * t.w;
+            let row = Row {
+                position: [tail(px, at), tail(py, at), tail(pz, at)],
+                normal: [tail(nx, at), tail(ny, at), tail(nz, at)],
+                albedo: [tail(ar, at), tail(ag, at), tail(ab, at)],
+            };
+            self.g
+                .decode_row::<L>([t.x, t.y + r, t.w], self.height, row);
+        }
+    }
+}
+
+/// `c[at..]` (empty past the end).
+#[inline(always)]
+fn tail(c: &mut Col, at: usize) -> &mut [f32] {
+    c.get_mut(at..).unwrap_or(&mut [])
 }
 
 /// Moves the values of a tile `w` wide (row after row in `c`) at `slots` (places in the tile,
@@ -462,10 +498,23 @@ fn compact(c: &mut Col, slots: &[u8], w: usize) {
     }
 }
 
-/// The covered points of tile `t` of an image `width` wide (`on(i)`: point `i` has a surface):
-/// their places in the tile (`row · TILE_WIDTH + column`, in row-major order) into `slots`;
-/// returns how many.
-fn covered(on: impl Fn(usize) -> bool, width: usize, t: Rect, slots: &mut [u8; POINTS]) -> usize {
+/// The covered points of tile `t` of an image `width` wide (`on(i)`: point `i` has a surface;
+/// `count(from, w)`: how many of points `from..from + w` have one): their places in the tile
+/// (`row · TILE_WIDTH + column`, in row-major order) into `slots`; returns how many. Where every
+/// point is covered, `slots` is not written (the caller takes every point then).
+fn covered(
+    on: impl Fn(usize) -> bool,
+    count: impl Fn(usize, usize) -> usize,
+    width: usize,
+    t: Rect,
+    slots: &mut [u8; POINTS],
+) -> usize {
+    // Most tiles are covered whole: counted a row at a time (a loop without branches, on
+    // lanes), and then no slot is needed.
+    let all: usize = (0..t.h).map(|r| count((t.y + r) * width + t.x, t.w)).sum();
+    if all == t.w * t.h {
+        return all;
+    }
     let mut k = 0;
     for r in 0..t.h {
         let from = (t.y + r) * width + t.x;
@@ -478,6 +527,12 @@ fn covered(on: impl Fn(usize) -> bool, width: usize, t: Rect, slots: &mut [u8; P
         }
     }
     k
+}
+
+/// `s[from..from + w]`, or as much of it as there is.
+fn span<T>(s: &[T], from: usize, w: usize) -> &[T] {
+    let s = s.get(from..).unwrap_or(&[]);
+    s.get(..w).unwrap_or(s)
 }
 
 /// Which points of a tile are gathered and scattered: all of tile `t` (`slots` is `None`), or
