@@ -455,6 +455,16 @@ mod tests {
                 Some((lo, hi)),
                 "n = {n}"
             );
+            // Only the first `n` values are read: NaN past them changes nothing.
+            let (mut pl, mut nl) = (p.clone(), nrm.clone());
+            for c in pl.iter_mut().chain(nl.iter_mut()) {
+                c.extend([f32::NAN; 40]);
+            }
+            assert_eq!(
+                tile_box(level, cut(&pl), cut(&nl), n),
+                Some((lo, hi)),
+                "n = {n}, longer columns"
+            );
             // One bad point, first (a full group where there is one) or last (the tail).
             for (i, c) in [(0, 0), (n - 1, 2)] {
                 for bad in [f32::NAN, f32::INFINITY] {
