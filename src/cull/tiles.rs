@@ -6,6 +6,7 @@ use glam::Vec3;
 use super::region::{MARGIN, Reach, reach, sphere_intersects_box};
 use crate::lanes::dispatch::Level;
 use crate::lanes::{Body, Exec, Lane, Vec3x};
+use crate::types::checks::span;
 use crate::types::geometry::normalize_robust;
 use crate::types::{Light, Source};
 
@@ -101,16 +102,9 @@ fn tile_box_on<L: Lane>(
         hi = hi.max(hi3.lane(i));
     }
     // The tail, as slices (an iterator's `skip` is a call out of a dispatched body).
-    let (px, py, pz) = (
-        between(px, full, n),
-        between(py, full, n),
-        between(pz, full, n),
-    );
-    let (nx, ny, nz) = (
-        between(nx, full, n),
-        between(ny, full, n),
-        between(nz, full, n),
-    );
+    let t = n - full;
+    let (px, py, pz) = (span(px, full, t), span(py, full, t), span(pz, full, t));
+    let (nx, ny, nz) = (span(nx, full, t), span(ny, full, t), span(nz, full, t));
     let points = px.iter().zip(py).zip(pz).zip(nx.iter().zip(ny).zip(nz));
     for (((&x, &y), &z), ((&a, &b), &c)) in points {
         let p = Vec3::new(x, y, z);
@@ -119,13 +113,6 @@ fn tile_box_on<L: Lane>(
         hi = hi.max(p);
     }
     ok.then_some((lo, hi))
-}
-
-/// `c[from..to]`, or as much of it as there is (`from <= to`).
-#[inline(always)]
-fn between(c: &[f32], from: usize, to: usize) -> &[f32] {
-    let c = c.get(from..).unwrap_or(&[]);
-    c.get(..to - from).unwrap_or(c)
 }
 
 /// The lights' reach, for the first [`CACHED`] lights of a scene, as lanes load it: centers and

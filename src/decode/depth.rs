@@ -83,6 +83,14 @@ impl Ndc {
     pub const fn far_depth(&self) -> f32 {
         if self.reverse_z { 0.0 } else { 1.0 }
     }
+
+    /// Whether depth `d` has a surface: nearer than [`Ndc::far_depth`] (`d < 1`, or `d > 0`
+    /// with reverse-Z; NaN: no). [`coverage`]'s test, and the one pass's.
+    #[inline(always)]
+    pub(crate) fn covers(&self, d: f32) -> bool {
+        let far = self.far_depth();
+        if self.reverse_z { d > far } else { d < far }
+    }
 }
 
 /// The view-space point of normalized device coordinates `ndc` under the inverse projection
@@ -271,9 +279,8 @@ pub(crate) fn view_row<L: Lane>(
 /// [`Error::LengthMismatch`] (nothing written) if `out` is not as long as `depth`.
 pub fn coverage(ndc: Ndc, depth: &[f32], out: &mut [bool]) -> Result<(), Error> {
     expect_len(depth.len(), "out", out.len())?;
-    let far = ndc.far_depth();
     for (o, &d) in out.iter_mut().zip(depth) {
-        *o = if ndc.reverse_z { d > far } else { d < far };
+        *o = ndc.covers(d);
     }
     Ok(())
 }

@@ -8,6 +8,7 @@ use glam::Mat4;
 
 use crate::decode::{self, Ndc, Octahedral, Rg, SphereMapSigned};
 use crate::lanes::Lane;
+use crate::types::checks::span;
 
 /// A G-buffer's normals: two-channel texels ([`Rg`]) in one of the two encodings of
 /// [`crate::decode`].
@@ -141,26 +142,18 @@ impl<'a> GBuffer<'a> {
     /// the end).
     #[inline]
     pub(super) fn covers(&self, i: usize) -> bool {
-        let far = self.ndc.far_depth();
-        match self.depth.get(i) {
-            Some(&d) if self.ndc.reverse_z => d > far,
-            Some(&d) => d < far,
-            None => false,
-        }
+        self.depth.get(i).is_some_and(|&d| self.ndc.covers(d))
     }
 
     /// How many of pixels `from..from + w` have a surface ([`GBuffer::covers`], counted
     /// without a branch per pixel).
     #[inline]
     pub(super) fn covered_in(&self, from: usize, w: usize) -> usize {
-        let far = self.ndc.far_depth();
-        let d = self.depth.get(from..).unwrap_or(&[]);
-        let d = d.get(..w).unwrap_or(d);
-        if self.ndc.reverse_z {
-            d.iter().map(|&d| usize::from(d > far)).sum()
-        } else {
-            d.iter().map(|&d| usize::from(d < far)).sum()
-        }
+        let ndc = self.ndc;
+        span(self.depth, from, w)
+            .iter()
+            .map(|&d| usize::from(ndc.covers(d)))
+            .sum()
     }
 
     /// Decodes pixels `(x + k, y)`, `k < w`, of the image (checked: `height` rows) into

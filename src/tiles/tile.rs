@@ -12,6 +12,7 @@ use crate::cull::{self, LightCull};
 use crate::encode::{self, ToneMap};
 use crate::lanes::dispatch::Level;
 use crate::lanes::{Body, Exec, Lane};
+use crate::types::checks::span;
 use crate::types::{Light, Material, Scene};
 
 /// The points of a tile.
@@ -527,12 +528,6 @@ fn covered(
         }
     }
     k
-}
-
-/// `s[from..from + w]`, or as much of it as there is.
-fn span<T>(s: &[T], from: usize, w: usize) -> &[T] {
-    let s = s.get(from..).unwrap_or(&[]);
-    s.get(..w).unwrap_or(s)
 }
 
 /// Which points of a tile are gathered and scattered: all of tile `t` (`slots` is `None`), or

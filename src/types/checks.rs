@@ -107,3 +107,11 @@ pub(crate) fn check_out(
     }
     Ok(())
 }
+
+/// `s[from..from + w]`, or as much of it as there is (empty past the end): a window that
+/// cannot panic, for the loops that read a checked input's rows or tails.
+#[inline(always)]
+pub(crate) fn span<T>(s: &[T], from: usize, w: usize) -> &[T] {
+    let s = s.get(from..).unwrap_or(&[]);
+    s.get(..w).unwrap_or(s)
+}
