@@ -16,7 +16,8 @@
 # shade_split_with, tiles::shade_with, transform_normals_with, the encoders' `_at` forms), so
 # every kind of body is compiled into it, including those no bench builds. A call through a
 # register counts too, unless the register was loaded from the GOT entry of `memcpy`,
-# `memset` or `memmove` in the same kernel (or of an allowed helper); so does a call through a
+# `memset` or `memmove` in the same kernel (or of an allowed helper; directly or by a copy of
+# the register that was); so does a call through a
 # GOT slot itself (`call *0x...(%rip)`), named by the slot's relocation. And no kernel holds
 # SSE4a's `insertq`/`extrq` (below).
 #
@@ -84,6 +85,14 @@ for bench in ${BINARIES:-shade tiles encode dispatch}; do
             reg = $0; sub(/.*\(%rip\),/, "", reg); sub(/[ \t].*/, "", reg)
             a = $0; sub(/.*#[ \t]*/, "", a); sub(/[ \t].*/, "", a)
             loaded[reg] = resolve(a)
+        }
+        # A register copied to another (`mov %r15,%rbx`, then `call *%rbx`): the copy holds
+        # what the first was loaded with.
+        k != "" && /\tmov[ \t]+%[a-z0-9]+,%[a-z0-9]+[ \t]*$/ {
+            pair = $0; sub(/.*\tmov[ \t]+%/, "", pair); sub(/[ \t]+$/, "", pair)
+            split(pair, rr, ",%")
+            if (("%" rr[1]) in loaded) loaded["%" rr[2]] = loaded["%" rr[1]]
+            else delete loaded["%" rr[2]]
         }
         k != "" && /\tcall/ {
             target = $0; sub(/.*\tcall[a-z]*[ \t]*/, "", target)

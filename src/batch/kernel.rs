@@ -332,13 +332,36 @@ pub(crate) fn run<E: Exec, S: Sink>(
     n: usize,
     sink: &mut S,
 ) {
+    run_planned(exec, scene, material, None, s, n, sink);
+}
+
+/// [`run`], with the lights already prepared where `planned` is given: `planned` then stands for
+/// `scene.lights` (each plan `LightPlan::new(light, pre)` for a `pre` with this scene's and
+/// material's viewer, specular model and specular colors, which is all a plan reads of it), and
+/// nothing is prepared. The tiles keep their lights' plans from tile to tile this way.
+pub(crate) fn run_planned<E: Exec, S: Sink>(
+    exec: E,
+    scene: &Scene,
+    material: &Material,
+    planned: Option<&[LightPlan]>,
+    s: &Surfaces,
+    n: usize,
+    sink: &mut S,
+) {
     let pre = Prepared::new(scene, material);
+    let count = planned.map_or(scene.lights.len(), <[LightPlan]>::len);
     // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
     // kernel.)
-    if !COMPACT && scene.lights.len() <= CHUNK {
-        let mut plans = [LightPlan::OFF; CHUNK];
-        let count = prepare(&pre, scene.lights, &mut plans);
-        let plans = plans.get(..count).unwrap_or(&[]);
+    if !COMPACT && count <= CHUNK {
+        let mut local;
+        let plans = match planned {
+            Some(p) => p,
+            None => {
+                local = [LightPlan::OFF; CHUNK];
+                let count = prepare(&pre, scene.lights, &mut local);
+                local.get(..count).unwrap_or(&[])
+            }
+        };
         use crate::model::bits::{flags::*, key::*};
         let uniform = uniform_key(&pre, plans, s);
         let pre = &pre;
@@ -354,6 +377,7 @@ pub(crate) fn run<E: Exec, S: Sink>(
     }
     exec.run(Blocked {
         scene,
+        planned,
         pre: &pre,
         s,
         n,
@@ -375,6 +399,8 @@ fn uniform_key(pre: &Prepared, plans: &[LightPlan], s: &Surfaces) -> Option<u32>
 /// lane groups, through the lights a chunk of [`CHUNK`] at a time.
 struct Blocked<'a, 'o, S> {
     scene: &'a Scene<'a>,
+    /// The lights' plans, where the caller has them ([`run_planned`]).
+    planned: Option<&'a [LightPlan]>,
     pre: &'a Prepared,
     s: &'a Surfaces<'a>,
     n: usize,
@@ -384,7 +410,14 @@ struct Blocked<'a, 'o, S> {
 impl<S: Sink> Body for Blocked<'_, '_, S> {
     #[inline(always)]
     fn run<L: Lane>(self) {
-        blocked_body::<L, S>(self.scene, self.pre, self.s, self.n, self.sink);
+        blocked_body::<L, S>(
+            self.scene,
+            self.planned,
+            self.pre,
+            self.s,
+            self.n,
+            self.sink,
+        );
     }
 }
 
@@ -392,6 +425,7 @@ impl<S: Sink> Body for Blocked<'_, '_, S> {
 #[inline(always)]
 fn blocked_body<L: Lane, S: Sink>(
     scene: &Scene,
+    planned: Option<&[LightPlan]>,
     pre: &Prepared,
     s: &Surfaces,
     n: usize,
@@ -400,7 +434,8 @@ fn blocked_body<L: Lane, S: Sink>(
     let mut plans = [LightPlan::OFF; CHUNK];
     // One chunk of lights (every scene of a `COMPACT` build up to `CHUNK` lights) is prepared
     // once, not for each block (on a Cortex-M4F, 16 of 360 instructions per lane-light).
-    let one = scene.lights.len() <= CHUNK;
+    let one = planned.is_none() && scene.lights.len() <= CHUNK;
+    let count = planned.map_or(scene.lights.len(), <[LightPlan]>::len);
     let prepared = if one {
         prepare(pre, scene.lights, &mut plans)
     } else {
@@ -414,13 +449,20 @@ fn blocked_body<L: Lane, S: Sink>(
         for (g, st) in block.iter_mut().enumerate() {
             *st = (load::<L, false>(pre, s, at + g * L::LANES), Sums::zero());
         }
-        for (c, chunk) in scene.lights.chunks(CHUNK).enumerate() {
-            let k = if one {
-                prepared
-            } else {
-                prepare(pre, chunk, &mut plans)
+        for c in 0..count.div_ceil(CHUNK) {
+            let (from, to) = (c * CHUNK, (c * CHUNK + CHUNK).min(count));
+            let chunk = match planned {
+                Some(p) => p.get(from..to).unwrap_or(&[]),
+                None => {
+                    let k = if one {
+                        prepared
+                    } else {
+                        let lights = scene.lights.get(from..to).unwrap_or(&[]);
+                        prepare(pre, lights, &mut plans)
+                    };
+                    plans.get(..k).unwrap_or(&[])
+                }
             };
-            let chunk = plans.get(..k).unwrap_or(&[]);
             // A chunk of one kind of light (a tile's survivors, usually) goes through the
             // uniform kernel, as `run` sends a scene of one kind: every test resolved, the
             // highlights pipelined, the skips where a group's normals agree. The same bits as

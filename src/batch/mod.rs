@@ -90,13 +90,14 @@ pub use transform::{transform_normals, transform_normals_with};
 
 pub(crate) use surfaces::check;
 
-use kernel::run;
+use kernel::{run, run_planned};
 use sink::{Split, Sum, sum_sink};
 
 use crate::lanes::dispatch::Level;
 use glam::Vec3;
 
 use crate::lanes::{Exec, Lane, On, Vec3x};
+use crate::model::prepare::LightPlan;
 use crate::types::checks::check_out;
 use crate::types::{Error, Material, Scene};
 
@@ -152,22 +153,20 @@ pub fn shade_lanes<L: Lane>(
 /// [`shade_with`] for a caller that has made its checks ([`check`], and the outputs' lengths) on
 /// the scene, material and surfaces it passes (`n` points): [`crate::tiles`] shades each tile
 /// through this, so it runs [`shade`]'s kernels, without validating the scene once per tile.
+///
+/// `planned`: the scene's lights already prepared (for the scene's viewer, specular model and
+/// material; see `kernel::run_planned`), standing for `scene.lights`.
 pub(crate) fn shade_checked(
     level: Level,
     scene: &Scene,
     material: &Material,
+    planned: Option<&[LightPlan]>,
     surfaces: &Surfaces,
     n: usize,
     out: [&mut [f32]; 3],
 ) {
-    run(
-        level,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Sum::new(scene, out),
-    );
+    let sink = &mut Sum::new(scene, out);
+    run_planned(level, scene, material, planned, surfaces, n, sink);
 }
 
 /// [`shade_checked`] into `primary` and `secondary` ([`shade_split`]'s outputs), on `exec`
@@ -176,19 +175,13 @@ pub(crate) fn shade_checked_split<E: Exec>(
     exec: E,
     scene: &Scene,
     material: &Material,
+    planned: Option<&[LightPlan]>,
     surfaces: &Surfaces,
     n: usize,
-    primary: [&mut [f32]; 3],
-    secondary: [&mut [f32]; 3],
+    [primary, secondary]: [[&mut [f32]; 3]; 2],
 ) {
-    run(
-        exec,
-        scene,
-        material,
-        surfaces,
-        n,
-        &mut Split(primary, secondary),
-    );
+    let sink = &mut Split(primary, secondary);
+    run_planned(exec, scene, material, planned, surfaces, n, sink);
 }
 
 /// One channel of what [`shade`] writes from a point's `primary` and `secondary` parts
@@ -292,6 +285,14 @@ fn split_on<E: Exec>(
     check_out(&primary, ["primary[0]", "primary[1]", "primary[2]"], n)?;
     let names = ["secondary[0]", "secondary[1]", "secondary[2]"];
     check_out(&secondary, names, n)?;
-    shade_checked_split(exec, scene, material, surfaces, n, primary, secondary);
+    shade_checked_split(
+        exec,
+        scene,
+        material,
+        None,
+        surfaces,
+        n,
+        [primary, secondary],
+    );
     Ok(())
 }

@@ -59,8 +59,9 @@
 //! The lights' reach spheres are computed once per call, for the first 1024 lights (16 KiB on
 //! the stack; more lights are tested one by one), and tested against a tile's box a lane group
 //! at a time, with the operations of [`crate::cull::sphere_intersects_box`] (so the same answers).
-//! Nothing is allocated: about 39 KiB of buffers live on the stack of the call (the point
-//! buffers, the light list and the reach spheres).
+//! Nothing is allocated: about 49 KiB of buffers live on the stack of the call (the point
+//! buffers, the tile's light list and the previous tile's, whose lights' plans the next tile
+//! copies where it has the same lights, and the reach spheres).
 //!
 //! # Accuracy against `batch::shade`
 //! Culling is exact: a skipped light adds exactly zero to [`batch::shade`]'s sums at every
@@ -251,10 +252,10 @@ fn points(
 
 #[cfg(test)]
 mod tests {
-    /// The stack the module docs state: about 39 KiB of buffers.
+    /// The stack the module docs state: about 49 KiB of buffers.
     #[test]
-    fn the_buffers_are_about_39_kib() {
+    fn the_buffers_are_about_49_kib() {
         let bytes = size_of::<super::Buffers>() + size_of::<super::LightCull>();
-        assert!((36 * 1024..=41 * 1024).contains(&bytes), "{bytes} B");
+        assert!((46 * 1024..=51 * 1024).contains(&bytes), "{bytes} B");
     }
 }

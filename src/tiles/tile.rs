@@ -12,11 +12,67 @@ use crate::cull::{self, LightCull};
 use crate::encode::{self, ToneMap};
 use crate::lanes::dispatch::Level;
 use crate::lanes::{Body, Exec, Lane};
+use crate::model::prepare::{LightPlan, Prepared};
 use crate::types::checks::span;
 use crate::types::{Light, Material, Scene};
 
 /// The points of a tile.
 const POINTS: usize = TILE_WIDTH * TILE_HEIGHT;
+
+/// The columns of a block. A tile's points are held in its buffers **block by block**: blocks of
+/// `BLOCK` columns (the last one narrower where the tile is), left to right, each block's rows
+/// one after another ([`held`]). So a lane group of 16 points is a `4 × 4` square of pixels in a
+/// full tile, not 16 pixels of one row: on `examples/deferred.rs`'s frame, 9% fewer of the
+/// groups have some light to evaluate (`BENCHMARKS.md`). Each point's result does not depend on
+/// where it is held (the kernel's lanes are independent, its skips exact).
+const BLOCK: usize = 4;
+
+/// Where a tile `w` points wide and `h` high holds its point at row `r`, column `c`
+/// ([`BLOCK`]): the block's first column `j = c - c mod BLOCK`, its width `b = min(BLOCK, w - j)`,
+/// and `j · h + r · b + (c - j)`.
+#[inline(always)]
+fn held(r: usize, c: usize, w: usize, h: usize) -> usize {
+    let j = c - c % BLOCK;
+    let b = w.saturating_sub(j).min(BLOCK);
+    j * h + r * b + (c - j)
+}
+
+/// The runs of a tile `w` wide and `h` high: for each row `r` and block of first column `j`,
+/// `(r, j, b)` with `b` the block's width. A run is `b` points next to each other both in the
+/// tile's rows and where the tile holds them (at [`held`]`(r, j, w, h)`).
+fn runs(w: usize, h: usize) -> impl Iterator<Item = (usize, usize, usize)> {
+    (0..h).flat_map(move |r| blocks(w).map(move |(j, b)| (r, j, b)))
+}
+
+/// The blocks of a tile `w` wide: each one's first column `j` and width `b` ([`BLOCK`], the
+/// last one narrower). (Not `step_by`, whose check of a zero step can stay in the code at
+/// `opt-level = "z"`, a panic path.)
+fn blocks(w: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..w.div_ceil(BLOCK)).map(move |k| {
+        let j = k * BLOCK;
+        (j, w.saturating_sub(j).min(BLOCK))
+    })
+}
+
+/// `dst[d..d + b] = src[s..s + b]` (nothing where either is out of bounds), with the common
+/// `b = BLOCK` as one fixed-size copy. (Not `copy_from_slice`, whose length check can stay in
+/// the code at `opt-level = "z"`.)
+#[inline(always)]
+fn copy_run<T: Copy>(dst: &mut [T], d: usize, src: &[T], s: usize, b: usize) {
+    let (Some(d), Some(s)) = (dst.get_mut(d..d + b), src.get(s..s + b)) else {
+        return;
+    };
+    if let (Ok(d), Ok(s)) = (
+        <&mut [T; BLOCK]>::try_from(&mut *d),
+        <&[T; BLOCK]>::try_from(s),
+    ) {
+        *d = *s;
+    } else {
+        for (d, s) in d.iter_mut().zip(s) {
+            *d = *s;
+        }
+    }
+}
 
 /// One column of a tile.
 type Col = [f32; POINTS];
@@ -38,8 +94,8 @@ pub(super) struct Buffers {
     /// Where the lit color is clamped: the secondary colors of the tile, and of a later pass
     /// (GL clamps each sum over every light, so the passes add unclamped parts).
     secondary: [[Col; 3]; 2],
-    lights: [Light; MAX_TILE_LIGHTS],
-    index: [usize; MAX_TILE_LIGHTS],
+    /// The tile's light list, and the previous tile's.
+    list: Lists,
     /// The tile's display pixels, where they are encoded.
     rgba: [[u8; 4]; POINTS],
     /// The same as `0RGB` words.
@@ -59,13 +115,96 @@ impl Buffers {
             out: [Z; 3],
             pass: [Z; 3],
             secondary: [[Z; 3]; 2],
-            lights: [Light::directional(Vec3::Z, Vec3::ZERO); MAX_TILE_LIGHTS],
-            index: [0; MAX_TILE_LIGHTS],
+            list: Lists {
+                plans: [[LightPlan::OFF; MAX_TILE_LIGHTS]; 2],
+                index: [[0; MAX_TILE_LIGHTS]; 2],
+                len: [0; 2],
+                cur: 0,
+                seen: 0,
+            },
             rgba: [[0; 4]; POINTS],
             xrgb: [0; POINTS],
         }
     }
 }
+
+/// A tile's light list (its lights' indices in the scene and their plans, `LightPlan::new`),
+/// and the previous tile's (its last pass's). Neighboring tiles share most of their lights, and
+/// both lists are in scene order: one walk through the previous list finds the plans it has,
+/// which are copied rather than made again (on `examples/deferred.rs`'s frame, a plan costs
+/// about 130 instructions to make and a tile has about 23 lights).
+pub(super) struct Lists {
+    plans: [[LightPlan; MAX_TILE_LIGHTS]; 2],
+    index: [[usize; MAX_TILE_LIGHTS]; 2],
+    /// How many of each list are its tile's.
+    len: [usize; 2],
+    /// The list being filled (the other is the previous tile's).
+    cur: usize,
+    /// How far the walk through the previous list has come.
+    seen: usize,
+}
+
+impl Lists {
+    /// The lists, the one being filled first, then the previous one.
+    fn split(&mut self) -> (Half<'_>, Half<'_>) {
+        let [p0, p1] = &mut self.plans;
+        let [i0, i1] = &mut self.index;
+        let [l0, l1] = &mut self.len;
+        if self.cur == 0 {
+            ((p0, i0, l0), (p1, i1, l1))
+        } else {
+            ((p1, i1, l1), (p0, i0, l0))
+        }
+    }
+
+    /// Starts a tile's list.
+    fn begin(&mut self) {
+        self.seen = 0;
+    }
+
+    /// Light `i` of the scene (`light`) at place `k` of the tile's list: its plan copied from the
+    /// previous tile's list where that has it, made for `pre` otherwise. The lights come in
+    /// scene order.
+    fn put(&mut self, k: usize, i: usize, light: &Light, pre: &Prepared) {
+        let mut seen = self.seen;
+        let ((plans, index, _), (old_plans, old_index, old_len)) = self.split();
+        let old = old_index.get(..*old_len).unwrap_or(&[]);
+        while old.get(seen).is_some_and(|&j| j < i) {
+            seen += 1;
+        }
+        let plan = match (old.get(seen), old_plans.get(seen)) {
+            (Some(&j), Some(p)) if j == i => *p,
+            _ => LightPlan::new(light, pre),
+        };
+        if let (Some(p), Some(x)) = (plans.get_mut(k), index.get_mut(k)) {
+            *p = plan;
+            *x = i;
+        }
+        self.seen = seen;
+    }
+
+    /// Ends the tile's list, its last pass's `k` lights: the next tile's previous list.
+    fn end(&mut self, k: usize) {
+        let ((_, _, len), _) = self.split();
+        *len = k;
+        self.cur ^= 1;
+    }
+
+    /// The first `k` plans and indices of the tile's list.
+    fn current(&self, k: usize) -> (&[LightPlan], &[usize]) {
+        let c = usize::from(self.cur != 0);
+        let plans = self.plans.get(c).and_then(|p| p.get(..k));
+        let index = self.index.get(c).and_then(|x| x.get(..k));
+        (plans.unwrap_or(&[]), index.unwrap_or(&[]))
+    }
+}
+
+/// One of [`Lists`]' lists: its plans, indices and length.
+type Half<'l> = (
+    &'l mut [LightPlan; MAX_TILE_LIGHTS],
+    &'l mut [usize; MAX_TILE_LIGHTS],
+    &'l mut usize,
+);
 
 /// Where an image's points come from.
 #[derive(Clone, Copy)]
@@ -102,6 +241,8 @@ pub(super) struct Image<'a> {
     level: Level,
     scene: &'a Scene<'a>,
     material: &'a Material,
+    /// The scene and material prepared, for the lights' plans.
+    pre: Prepared,
     input: Input<'a>,
     width: usize,
     cull: &'a LightCull<'a>,
@@ -121,6 +262,7 @@ impl<'a> Image<'a> {
             level,
             scene,
             material,
+            pre: Prepared::new(scene, material),
             input: Input::Points(surfaces, None),
             width,
             cull,
@@ -140,6 +282,7 @@ impl<'a> Image<'a> {
             level,
             scene,
             material,
+            pre: Prepared::new(scene, material),
             input: Input::GBuffer(g, height),
             width: g.width,
             cull,
@@ -287,14 +430,10 @@ impl<'a> Image<'a> {
         // The survivors, in scene order, a pass whenever the list is full.
         let mut k = 0;
         let mut first = true;
+        b.list.begin();
         for i in self.cull.survivors(self.level, bounds) {
-            if let (Some(l), Some(x), Some(light)) = (
-                b.lights.get_mut(k),
-                b.index.get_mut(k),
-                self.scene.lights.get(i),
-            ) {
-                *l = *light;
-                *x = i;
+            if let Some(light) = self.scene.lights.get(i) {
+                b.list.put(k, i, light, &self.pre);
                 k += 1;
             }
             if k >= cap {
@@ -306,6 +445,7 @@ impl<'a> Image<'a> {
         if k > 0 || first {
             self.pass(pick, n, k, first, b);
         }
+        b.list.end(k);
         if self.scene.clamp_color {
             // GL's clamp of the sums over every light: each part, then their sum.
             let [sec, _] = &b.secondary;
@@ -324,11 +464,13 @@ impl<'a> Image<'a> {
     /// tile clamps their sums.
     fn pass(&self, pick: Pick, n: usize, k: usize, first: bool, b: &mut Buffers) {
         let (scene, material, s) = (self.scene, self.material, self.has());
-        let lights = b.lights.get(..k).unwrap_or(&[]);
+        // The pass's lights, as their plans (the kernel's scene has none of its own).
+        let (plans, index) = b.list.current(k);
+        let (lights, planned) = (&[], Some(plans));
         // Visibility: the pass's lights' slices, gathered for the tile.
         let mut vis: [&[f32]; VIS_LIGHTS] = [&[]; VIS_LIGHTS];
         if let Some(v) = s.visibility {
-            for (d, &i) in b.visibility.iter_mut().zip(b.index.get(..k).unwrap_or(&[])) {
+            for (d, &i) in b.visibility.iter_mut().zip(index) {
                 pick.gather(d, v.get(i).copied().unwrap_or(&[]));
             }
             for (r, c) in vis.iter_mut().zip(&b.visibility) {
@@ -355,11 +497,12 @@ impl<'a> Image<'a> {
             let [sec, _] = &mut b.secondary;
             let sec = sec.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
             let scene = first_of(scene);
-            batch::shade_checked_split(self.level, &scene, material, &tile, n, o, sec);
+            let parts = [o, sec];
+            batch::shade_checked_split(self.level, &scene, material, planned, &tile, n, parts);
         } else if first {
             let scene = Scene { lights, ..*scene };
             let o = b.out.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
-            batch::shade_checked(self.level, &scene, material, &tile, n, o);
+            batch::shade_checked(self.level, &scene, material, planned, &tile, n, o);
         } else {
             // The lights' terms only: no emission, no global ambient (the first pass has them).
             let dark = |m: &Material| Material {
@@ -375,11 +518,12 @@ impl<'a> Image<'a> {
             if clamp {
                 let [_, sec] = &mut b.secondary;
                 let sec = sec.each_mut().map(|c| c.get_mut(..n).unwrap_or(&mut []));
-                batch::shade_checked_split(self.level, &scene, &dark(material), &tile, n, p, sec);
+                let m = dark(material);
+                batch::shade_checked_split(self.level, &scene, &m, planned, &tile, n, [p, sec]);
                 let [acc, pass] = &mut b.secondary;
                 add(acc, pass, n);
             } else {
-                batch::shade_checked(self.level, &scene, &dark(material), &tile, n, p);
+                batch::shade_checked(self.level, &scene, &dark(material), planned, &tile, n, p);
             }
             add(&mut b.out, &b.pass, n);
         }
@@ -423,8 +567,9 @@ fn gather_per_point(inputs: [Option<&[f32]>; 3], pick: Pick, b: &mut Buffers) {
 }
 
 /// The tile's pixels of the G-buffer `g` (`height` rows), decoded into `b` (positions,
-/// normals, albedo: every pixel of the tile, row after row, then the picked ones moved to the
-/// front), and the picked pixels' specular data and occlusion.
+/// normals, albedo: every pixel of the tile, row after row, then moved to where the tile holds
+/// them, [`BLOCK`], or the picked ones to the front), and the picked pixels' specular data and
+/// occlusion.
 fn decode(level: Level, g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers) {
     let t = pick.t;
     level.run(DecodeTile {
@@ -435,10 +580,11 @@ fn decode(level: Level, g: &GBuffer, height: usize, pick: Pick, b: &mut Buffers)
         normal: &mut b.normal,
         albedo: &mut b.albedo,
     });
-    if let Some(slots) = pick.slots {
-        let columns = b.position.iter_mut().chain(&mut b.normal);
-        for c in columns.chain(&mut b.albedo) {
-            compact(c, slots, t.w);
+    let columns = b.position.iter_mut().chain(&mut b.normal);
+    for c in columns.chain(&mut b.albedo) {
+        match pick.slots {
+            None => to_blocks(c, t),
+            Some(slots) => compact(c, slots, t.w),
         }
     }
     gather_per_point([g.specular_amount, g.specular_power, g.occlusion], pick, b);
@@ -482,18 +628,46 @@ fn tail(c: &mut Col, at: usize) -> &mut [f32] {
     c.get_mut(at..).unwrap_or(&mut [])
 }
 
+/// Moves the values of tile `t` (row after row in `c`) to where the tile holds them
+/// ([`held`]).
+fn to_blocks(c: &mut Col, t: Rect) {
+    let rows = *c;
+    if full(t) {
+        let (rows, _) = rows.as_chunks::<BLOCK>();
+        let (runs, _) = c.as_chunks_mut::<BLOCK>();
+        // Block `b`'s run of row `r` is the row's run `b`.
+        let (blocks, _) = runs.as_chunks_mut::<TILE_HEIGHT>();
+        for (b, block) in blocks.iter_mut().enumerate() {
+            for (r, run) in block.iter_mut().enumerate() {
+                if let Some(s) = rows.get(r * (TILE_WIDTH / BLOCK) + b) {
+                    *run = *s;
+                }
+            }
+        }
+    } else {
+        for (r, j, b) in runs(t.w, t.h) {
+            copy_run(c, held(r, j, t.w, t.h), &rows, r * t.w + j, b);
+        }
+    }
+}
+
+/// Whether `t` is a whole tile, [`TILE_WIDTH`] × [`TILE_HEIGHT`] (most are): its runs are all
+/// [`BLOCK`] long, and the moves take constant bounds.
+#[inline(always)]
+fn full(t: Rect) -> bool {
+    (t.w, t.h) == (TILE_WIDTH, TILE_HEIGHT)
+}
+
 /// Moves the values of a tile `w` wide (row after row in `c`) at `slots` (places in the tile,
-/// `row · TILE_WIDTH + column`, increasing) to the front of `c`, in order. In place: the `k`-th
-/// slot's value is at `row · w + column >= k`, not yet overwritten.
+/// `row · TILE_WIDTH + column`) to the front of `c`, in the slots' order.
 fn compact(c: &mut Col, slots: &[u8], w: usize) {
-    for (k, &slot) in slots.iter().enumerate() {
+    let rows = *c;
+    for (d, &slot) in c.iter_mut().zip(slots) {
         let (r, col) = (
             usize::from(slot) / TILE_WIDTH,
             usize::from(slot) % TILE_WIDTH,
         );
-        if let Some(&v) = c.get(r * w + col)
-            && let Some(d) = c.get_mut(k)
-        {
+        if let Some(&v) = rows.get(r * w + col) {
             *d = v;
         }
     }
@@ -501,8 +675,9 @@ fn compact(c: &mut Col, slots: &[u8], w: usize) {
 
 /// The covered points of tile `t` of an image `width` wide (`on(i)`: point `i` has a surface;
 /// `count(from, w)`: how many of points `from..from + w` have one): their places in the tile
-/// (`row · TILE_WIDTH + column`, in row-major order) into `slots`; returns how many. Where every
-/// point is covered, `slots` is not written (the caller takes every point then).
+/// (`row · TILE_WIDTH + column`), block by block and row by row in each ([`BLOCK`]), into
+/// `slots`; returns how many. Where every point is covered, `slots` is not written (the caller
+/// takes every point then, held as [`held`] says).
 fn covered(
     on: impl Fn(usize) -> bool,
     count: impl Fn(usize, usize) -> usize,
@@ -517,21 +692,24 @@ fn covered(
         return all;
     }
     let mut k = 0;
-    for r in 0..t.h {
-        let from = (t.y + r) * width + t.x;
-        for c in 0..t.w {
-            if let (true, Some(slot)) = (on(from + c), slots.get_mut(k)) {
-                // r · TILE_WIDTH + c < POINTS = 128: a u8.
-                *slot = (r * TILE_WIDTH + c) as u8;
-                k += 1;
+    for (j, b) in blocks(t.w) {
+        for r in 0..t.h {
+            let from = (t.y + r) * width + t.x;
+            for c in j..j + b {
+                if let (true, Some(slot)) = (on(from + c), slots.get_mut(k)) {
+                    // r · TILE_WIDTH + c < POINTS = 128: a u8.
+                    *slot = (r * TILE_WIDTH + c) as u8;
+                    k += 1;
+                }
             }
         }
     }
     k
 }
 
-/// Which points of a tile are gathered and scattered: all of tile `t` (`slots` is `None`), or
-/// those at `slots` (places in the tile, `row · TILE_WIDTH + column`).
+/// Which points of a tile are gathered and scattered: all of tile `t` (`slots` is `None`, held
+/// as [`held`] says), or those at `slots` (places in the tile, `row · TILE_WIDTH + column`, held
+/// in the slots' order).
 #[derive(Clone, Copy)]
 struct Pick<'s> {
     width: usize,
@@ -588,26 +766,48 @@ struct Rect {
     h: usize,
 }
 
-/// Copies the tile's points of `src` (the whole image) into `dst` (row after row).
+/// Copies the tile's points of `src` (the whole image) into `dst`, where the tile holds them
+/// ([`held`]).
 fn gather(dst: &mut [f32], src: &[f32], width: usize, t: Rect) {
-    for r in 0..t.h {
-        let from = (t.y + r) * width + t.x;
-        let row = src.get(from..from + t.w).unwrap_or(&[]);
-        let to = dst.get_mut(r * t.w..).unwrap_or(&mut []);
-        for (d, s) in to.iter_mut().zip(row) {
-            *d = *s;
+    if full(t) {
+        let (runs, _) = dst.as_chunks_mut::<BLOCK>();
+        for r in 0..TILE_HEIGHT {
+            let from = (t.y + r) * width + t.x;
+            let row = src.get(from..from + TILE_WIDTH).unwrap_or(&[]);
+            let (row, _) = row.as_chunks::<BLOCK>();
+            for (b, run) in row.iter().enumerate() {
+                if let Some(d) = runs.get_mut(b * TILE_HEIGHT + r) {
+                    *d = *run;
+                }
+            }
+        }
+    } else {
+        for (r, j, b) in runs(t.w, t.h) {
+            let from = (t.y + r) * width + t.x + j;
+            copy_run(dst, held(r, j, t.w, t.h), src, from, b);
         }
     }
 }
 
-/// Copies the tile's results `src` (row after row) into `dst`, whose row 0 is image row `y0`.
+/// Copies the tile's results `src` (held as [`held`] says) into `dst`, whose row 0 is image
+/// row `y0`.
 fn scatter<T: Copy>(dst: &mut [T], src: &[T], width: usize, t: Rect, y0: usize) {
-    for r in 0..t.h {
-        let to = (t.y - y0 + r) * width + t.x;
-        let row = dst.get_mut(to..to + t.w).unwrap_or(&mut []);
-        let from = src.get(r * t.w..).unwrap_or(&[]);
-        for (d, s) in row.iter_mut().zip(from) {
-            *d = *s;
+    if full(t) {
+        let (runs, _) = src.as_chunks::<BLOCK>();
+        for r in 0..TILE_HEIGHT {
+            let to = (t.y - y0 + r) * width + t.x;
+            let row = dst.get_mut(to..to + TILE_WIDTH).unwrap_or(&mut []);
+            let (row, _) = row.as_chunks_mut::<BLOCK>();
+            for (b, d) in row.iter_mut().enumerate() {
+                if let Some(run) = runs.get(b * TILE_HEIGHT + r) {
+                    *d = *run;
+                }
+            }
+        }
+    } else {
+        for (r, j, b) in runs(t.w, t.h) {
+            let to = (t.y - y0 + r) * width + t.x + j;
+            copy_run(dst, to, src, held(r, j, t.w, t.h), b);
         }
     }
 }
