@@ -132,6 +132,7 @@
 
 mod frame;
 mod gbuffer;
+mod list;
 #[cfg(feature = "rayon")]
 mod par;
 mod size;
