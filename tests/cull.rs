@@ -64,7 +64,7 @@ proptest! {
     #[test]
     fn a_windowed_light_is_zero_outside_its_reach(
         c in (-4.0f32..4.0, -4.0f32..4.0, -4.0f32..4.0),
-        r in 0.1f32..20.0,
+        r in phong::strategies::float_in(0.1f32..20.0),
         dirs in proptest::collection::vec(phong::strategies::unit_vector(), 1..40),
         ulps in -8i32..64,
     ) {
@@ -154,7 +154,7 @@ proptest! {
     fn the_frustum_keeps_tangent_spheres_and_rejects_each_side(
         ndc in (-1.0f32..=1.0, -1.0f32..=1.0),
         face in 0usize..6,
-        radius in 0.001f32..2.0,
+        radius in phong::strategies::float_in(0.001f32..2.0),
         eye in (-20.0f32..20.0, -20.0f32..20.0, -20.0f32..20.0),
     ) {
         let proj = perspective(1.0, 16.0 / 9.0, 0.5, 18.0);
@@ -175,7 +175,7 @@ proptest! {
     fn the_view_space_frustum_keeps_small_tangent_spheres_far_out(
         depth in 0.9f32..=1.0,
         face in 0usize..4,
-        radius in 0.0001f32..0.01,
+        radius in phong::strategies::float_in(0.0001f32..0.01),
     ) {
         let vp = perspective(1.0, 16.0 / 9.0, 0.5, 18.0);
         let f = Frustum::from_matrix(vp);

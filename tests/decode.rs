@@ -211,9 +211,9 @@ proptest! {
     fn view_positions_match_the_inverse_projection(
         w in 1usize..40,
         h in 1usize..20,
-        fovy in 0.3f32..2.5,
-        aspect in 0.3f32..3.0,
-        near in 0.01f32..1.0,
+        fovy in phong::strategies::float_in(0.3f32..2.5),
+        aspect in phong::strategies::float_in(0.3f32..3.0),
+        near in phong::strategies::float_in(0.01f32..1.0),
         far in 2.0f32..500.0,
         gl in any::<bool>(),
         seed in any::<u64>(),
@@ -453,8 +453,8 @@ proptest! {
     fn depth_decodes_under_every_ndc(
         w in 1usize..24,
         h in 1usize..12,
-        fovy in 0.4f32..2.0,
-        near in 0.05f32..1.0,
+        fovy in phong::strategies::float_in(0.4f32..2.0),
+        near in phong::strategies::float_in(0.05f32..1.0),
         far in 5.0f32..200.0,
         api in 0usize..5,
         seed in any::<u64>(),

@@ -172,7 +172,7 @@ fn frame(w: usize, h: usize) -> impl Strategy<Value = Frame> {
 fn windowed() -> impl Strategy<Value = Light> {
     (
         (-4.0f32..4.0, -3.0f32..3.0, -20.0f32..0.5),
-        prop_oneof![0.3f32..3.0, 3.0f32..40.0],
+        prop_oneof![phong::strategies::float_in(0.3f32..3.0), 3.0f32..40.0],
         phong::strategies::color(),
     )
         .prop_map(|((x, y, z), r, c)| {

@@ -79,7 +79,7 @@ proptest! {
 
     /// Page 15: R is L mirrored about N: R·N = L·N, |R| = |L|, and R lies in the plane of L and N.
     #[test]
-    fn reflection_mirrors_l_about_n(l in unit_vector(), n in unit_vector(), s in 0.1f32..10.0) {
+    fn reflection_mirrors_l_about_n(l in unit_vector(), n in unit_vector(), s in phong::strategies::float_in(0.1f32..10.0)) {
         let l = l * s;
         let r = reflect(l, n);
         assert_relative_eq!(r.dot(n), l.dot(n), epsilon = 4e-6 * s);
@@ -229,7 +229,7 @@ proptest! {
     /// matrix's exact normal (the rounded inputs' normals differ by up to the conditioning
     /// times `ε`, which a fixed tolerance between the two results cannot cover).
     #[test]
-    fn normal_matrix_ignores_uniform_scale(m in invertible(), k in -40i32..40, s in prop_oneof![1e-6f32..1e-3, 0.1f32..10.0, 1e3f32..1e6], n in unit_vector()) {
+    fn normal_matrix_ignores_uniform_scale(m in invertible(), k in -40i32..40, s in prop_oneof![phong::strategies::float_in(1e-6f32..1e-3), phong::strategies::float_in(0.1f32..10.0), phong::strategies::float_in(1e3f32..1e6)], n in unit_vector()) {
         let a = NormalMatrix::from_mat3(m).unwrap().transform(n);
         let p = 2f32.powi(k);
         prop_assert_eq!(NormalMatrix::from_mat3(m * p).unwrap().transform(n), a);

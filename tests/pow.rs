@@ -99,7 +99,7 @@ proptest! {
     /// `[127.5, 128)` once rounded `k` up to 128 and gave `+∞` for results up to `3.4e38`.)
     #[test]
     fn pow_is_infinite_only_where_the_result_overflows(
-        x in prop_oneof![Just(2.0f32), 1.0001f32..64.0],
+        x in prop_oneof![Just(2.0f32), phong::strategies::float_in(1.0001f32..64.0)],
         y in prop_oneof![120.0f64..128.5, 127.5f64..128.0],
     ) {
         let n = (y / f64::from(x).log2()) as f32;

@@ -3,11 +3,13 @@
 //! reject limits, which a `prop_filter` on `strategies::scene` used to exhaust).
 
 use phong::strategies::{
-    AttenuationKinds, LightOptions, MaterialOptions, SceneOptions, SceneSpec, color, gl_light,
-    gl_scene, light_from, scene_from,
+    AttenuationKinds, LightOptions, MaterialOptions, SceneOptions, SceneSpec, color, float_in,
+    gl_light, gl_scene, light_from, scene_from,
 };
 use phong::{Attenuation, Light, Source, Specular, SpotEdge, Viewer};
 use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::TestRunner;
 
 fn attenuation_kind(a: &Attenuation) -> &'static str {
     if *a == Attenuation::NONE {
@@ -142,4 +144,61 @@ fn a_light_of_no_kind_is_reported() {
         },
         color(),
     );
+}
+
+/// `n` values drawn from `s`, each shrunk as far as it goes when `shrink`.
+fn draws(s: &impl Strategy<Value = f32>, n: usize, shrink: bool) -> Vec<f32> {
+    let mut runner = TestRunner::default();
+    (0..n)
+        .map(|_| {
+            let mut t = s.new_tree(&mut runner).unwrap();
+            while shrink && t.simplify() {}
+            t.current()
+        })
+        .collect()
+}
+
+/// `1 - 2⁻²⁴ ..= 1 + 2⁻²³` holds three floats, and proptest's own `a..=b` steps down from `b`
+/// by `2⁻²³` to `1 - 2⁻²³`, below `a`: about one draw in eight reaches its clamp, whose debug
+/// assertion fails. `float_in` draws every one of the three and nothing else; and it shrinks
+/// to the end nearest zero, as proptest's ranges do (seen on a wider range: proptest's binary
+/// search stops a float short of it in one this narrow, mirrored or not).
+#[test]
+fn float_in_draws_a_range_proptest_clamps_without_panicking() {
+    let (a, b) = (1.0 - f32::EPSILON / 2.0, 1.0 + f32::EPSILON);
+    let got = draws(&float_in(a..=b), 400, false);
+    for want in [a, 1.0, b] {
+        assert!(got.contains(&want), "{want} never drawn");
+    }
+    assert!(got.iter().all(|x| [a, 1.0, b].contains(x)), "{got:?}");
+    let open = draws(&float_in(a..b), 400, false);
+    assert!(open.contains(&a) && open.contains(&1.0) && !open.contains(&b));
+    assert!(
+        draws(&float_in(0.05..3.0), 20, true)
+            .iter()
+            .all(|&x| x == 0.05)
+    );
+    assert!(
+        draws(&float_in(-3.0..=-0.05), 20, true)
+            .iter()
+            .all(|&x| x == -0.05)
+    );
+}
+
+proptest! {
+    /// Every value of `float_in(a..b)` is in `[a, b)` and of `float_in(a..=b)` in `[a, b]`,
+    /// over ends of any sign and magnitude.
+    #[test]
+    fn float_in_stays_in_its_range(
+        (a, b) in (-1e6f32..1e6, -1e6f32..1e6)
+            .prop_filter("not empty", |(a, b)| a != b)
+            .prop_map(|(a, b)| (a.min(b), a.max(b))),
+    ) {
+        for x in draws(&float_in(a..b), 64, false) {
+            prop_assert!(a <= x && x < b, "{x} not in {a}..{b}");
+        }
+        for x in draws(&float_in(a..=b), 64, false) {
+            prop_assert!(a <= x && x <= b, "{x} not in {a}..={b}");
+        }
+    }
 }

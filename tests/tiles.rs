@@ -45,8 +45,8 @@ impl Image {
 fn image(w: usize, h: usize, lights: usize) -> impl Strategy<Value = Image> {
     let n = w * h;
     (
-        0.02f32..0.5,
-        0.02f32..0.5,
+        phong::strategies::float_in(0.02f32..0.5),
+        phong::strategies::float_in(0.02f32..0.5),
         proptest::collection::vec(0.5f32..18.0, n),
         proptest::collection::vec(unit_vector(), n),
         proptest::option::of(proptest::collection::vec(0.0f32..1.0, n)),
@@ -82,7 +82,7 @@ fn windowed() -> impl Strategy<Value = Light> {
         -1.0f32..21.0,
         -1.0f32..21.0,
         -19.0f32..1.0,
-        0.05f32..3.0,
+        phong::strategies::float_in(0.05f32..3.0),
         phong::strategies::color(),
         phong::strategies::color(),
     )
@@ -101,7 +101,7 @@ fn spotted() -> impl Strategy<Value = Light> {
         unit_vector(),
         2.0f32..=90.0,
         prop_oneof![Just(0.0f32), 0.0f32..40.0],
-        proptest::option::of(0.1f32..=1.0),
+        proptest::option::of(phong::strategies::float_in(0.1f32..=1.0)),
         0usize..3,
         phong::strategies::color(),
     )

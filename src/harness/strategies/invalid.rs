@@ -19,7 +19,11 @@ pub fn material() -> impl Strategy<Value = Material> {
         super::material::material(),
         0usize..5,
         bad_float(),
-        prop_oneof![bad_float(), -1000.0f32..-1e-6, 4096.001f32..1e9],
+        prop_oneof![
+            bad_float(),
+            -1000.0f32..-1e-6,
+            super::values::float_in(4096.001f32..1e9)
+        ],
     )
         .prop_map(|(mut m, field, bad, bad_n)| {
             match field {

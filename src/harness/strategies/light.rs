@@ -6,7 +6,7 @@ use std::vec::Vec;
 use glam::Vec3;
 use proptest::prelude::*;
 
-use super::values::{color, exponent, position, unit_vector};
+use super::values::{color, exponent, float_in, position, unit_vector};
 use crate::types::{Attenuation, Light, Source, Spot, SpotEdge};
 
 /// Every kind of [`Attenuation`]: none, the lecture's clamped polynomial, GL's unclamped one
@@ -88,14 +88,14 @@ pub fn attenuation_of(kinds: AttenuationKinds) -> BoxedStrategy<Attenuation> {
     }
     if kinds.clamped {
         any.push(
-            (0.05f32..=2.0, c(), c())
+            (float_in(0.05f32..=2.0), c(), c())
                 .prop_filter_map("valid", |(a, b, q)| Attenuation::new(a, b, q).ok())
                 .boxed(),
         );
     }
     if kinds.unclamped {
         any.push(
-            (0.05f32..=2.0, c(), c())
+            (float_in(0.05f32..=2.0), c(), c())
                 .prop_filter_map("valid", |(a, b, q)| Attenuation::unclamped(a, b, q).ok())
                 .boxed(),
         );

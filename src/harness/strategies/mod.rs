@@ -68,5 +68,5 @@ pub use light::{
 pub use material::{MaterialOptions, color_material, material, material_from};
 pub use scene::{SceneOptions, SceneSpec, gl_scene, scene, scene_from, scene_with, viewer};
 pub use values::{
-    color, exponent, exponent_in, position, signed_color, surface_point, unit_vector,
+    color, exponent, exponent_in, float_in, position, signed_color, surface_point, unit_vector,
 };

@@ -2,12 +2,48 @@
 
 use std::vec::Vec;
 
-use core::ops::RangeInclusive;
+use core::ops::{Bound, RangeBounds, RangeInclusive};
 
 use glam::Vec3;
 use proptest::prelude::*;
 
 use crate::lanes::exponent::MAX_EXPONENT;
+
+/// An `f32` in `range` (`a..b` or `a..=b`, finite ends), drawn as proptest draws its own
+/// float ranges (the same values, shrinking toward the end nearest zero) but never tripping
+/// proptest's debug assertion.
+///
+/// proptest 1.12 splits `[a, b]` into steps of `ulp(max(|a|, |b|))` counted from the end of
+/// larger magnitude; when that is `b` (`|a| < |b|`) and `a` is not a multiple of the step, the
+/// last step reaches below `a`, and the clamp that follows asserts `a - x < step` with a
+/// negative step, which fails whenever it is reached: `0.05f32..3.0` panics in a debug build
+/// in up to one draw in `1.2 · 10⁷` (one step in that many), and a test run draws millions. Such a range is drawn here as
+/// `-(-b..=-a)`, whose steps count from `-b`, so nothing is clamped below; `a..b` is
+/// `a..=b.next_down()`.
+///
+/// # Panics
+/// If an end is unbounded or not finite, or the range is empty (a mistake in the harness,
+/// reported when the strategy is made).
+pub fn float_in(range: impl RangeBounds<f32>) -> impl Strategy<Value = f32> + Clone {
+    let a = match range.start_bound() {
+        Bound::Included(&a) => a,
+        Bound::Excluded(&a) => a.next_up(),
+        Bound::Unbounded => f32::NAN,
+    };
+    let b = match range.end_bound() {
+        Bound::Included(&b) => b,
+        Bound::Excluded(&b) => b.next_down(),
+        Bound::Unbounded => f32::NAN,
+    };
+    assert!(
+        a.is_finite() && b.is_finite() && a <= b,
+        "float_in: {a}..={b} is not a finite, non-empty range"
+    );
+    let mirror = a.abs() < b.abs();
+    let (lo, hi) = if mirror { (-b, -a) } else { (a, b) };
+    let sign: fn(f32) -> f32 = if mirror { |x| -x } else { |x| x };
+    (lo..=hi).prop_map(sign)
+}
 
 /// Unit vectors, uniform on the sphere (`z` uniform in `[-1, 1]`, azimuth uniform), normalized
 /// in `f32` so `|v| = 1` within an ulp.
@@ -70,7 +106,7 @@ pub fn exponent_in(range: RangeInclusive<f32>, fractional: bool) -> BoxedStrateg
         any.push((2, (ilo..=ihi).prop_map(f32::from).boxed()));
     }
     if fractional {
-        any.push((2, (lo..=hi).boxed()));
+        any.push((2, float_in(lo..=hi).boxed()));
         any.push((1, Just(lo).boxed()));
         any.push((1, Just(hi).boxed()));
     }
