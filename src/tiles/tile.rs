@@ -575,15 +575,20 @@ fn full(t: Rect) -> bool {
     (t.w, t.h) == (TILE_WIDTH, TILE_HEIGHT)
 }
 
+/// The row and column of a place in a tile, `row · TILE_WIDTH + column` (a slot of
+/// [`covered`]).
+#[inline(always)]
+fn place(slot: u8) -> (usize, usize) {
+    let slot = usize::from(slot);
+    (slot / TILE_WIDTH, slot % TILE_WIDTH)
+}
+
 /// Moves the values of a tile `w` wide (row after row in `c`) at `slots` (places in the tile,
 /// `row · TILE_WIDTH + column`) to the front of `c`, in the slots' order.
 fn compact(c: &mut Col, slots: &[u8], w: usize) {
     let rows = *c;
     for (d, &slot) in c.iter_mut().zip(slots) {
-        let (r, col) = (
-            usize::from(slot) / TILE_WIDTH,
-            usize::from(slot) % TILE_WIDTH,
-        );
+        let (r, col) = place(slot);
         if let Some(&v) = rows.get(r * w + col) {
             *d = v;
         }
@@ -642,10 +647,7 @@ impl Pick<'_> {
             Some(slots) => {
                 let t = self.t;
                 for (d, &slot) in dst.iter_mut().zip(slots) {
-                    let (r, c) = (
-                        usize::from(slot) / TILE_WIDTH,
-                        usize::from(slot) % TILE_WIDTH,
-                    );
+                    let (r, c) = place(slot);
                     if let Some(v) = src.get((t.y + r) * self.width + t.x + c) {
                         *d = *v;
                     }
@@ -661,10 +663,7 @@ impl Pick<'_> {
             Some(slots) => {
                 let t = self.t;
                 for (s, &slot) in src.iter().zip(slots) {
-                    let (r, c) = (
-                        usize::from(slot) / TILE_WIDTH,
-                        usize::from(slot) % TILE_WIDTH,
-                    );
+                    let (r, c) = place(slot);
                     if let Some(d) = dst.get_mut((t.y - y0 + r) * self.width + t.x + c) {
                         *d = *s;
                     }
