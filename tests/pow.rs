@@ -152,3 +152,36 @@ fn two_to_the_127_6_is_finite() {
         );
     }
 }
+
+/// NaNs of both signs and several payloads (a fused and an unfused multiply-add of the same NaN
+/// can give either sign, and `wasm32` leaves it unspecified).
+const NANS: [u32; 4] = [0x7fc0_0000, 0xffc0_0000, 0x7f80_0001, 0xff81_2345];
+
+/// `NaN^n` is NaN for `n > 0` and `1` for `n = 0` on every lane type, whatever the NaN's sign:
+/// the polynomial's exponent split reads the bits, and once gave `0` for a negative NaN and
+/// `2^128` for a positive one, so a NaN lane's `0 · pow` was `0` on one path and NaN on another.
+#[test]
+fn nan_to_any_power_is_nan_on_every_lane_type() {
+    use phong::lanes::Single;
+    for bits in NANS {
+        let x = f32::from_bits(bits);
+        for n in [0.0f32, 0.3, 1.0, 1.5, 2.0, 7.0, 32.0, 32.5, 100.5, 4096.0] {
+            let e = Exponent::new(n);
+            let got = [
+                ("f32x4 pow", f32x4::splat(x).pow(&e).lane(3)),
+                ("f32x4 pow_sq", f32x4::splat(x).pow_sq(&e).lane(0)),
+                ("f32x16 pow", f32x16::splat(x).pow(&e).lane(15)),
+                ("f32x16 pow_sq", f32x16::splat(x).pow_sq(&e).lane(7)),
+                ("Single pow", Single::splat(x).pow(&e).lane(0)),
+                ("Single pow_sq", Single::splat(x).pow_sq(&e).lane(0)),
+            ];
+            for (what, v) in got {
+                if n == 0.0 {
+                    assert_eq!(v, 1.0, "{what}: NaN({bits:#x})^0");
+                } else {
+                    assert!(v.is_nan(), "{what}: NaN({bits:#x})^{n} = {v}");
+                }
+            }
+        }
+    }
+}

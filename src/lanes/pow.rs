@@ -198,7 +198,7 @@ fn pow_int<T: Lane>(x: T, k: u8) -> T {
     acc
 }
 
-/// `2^(n·log2 x)`, `0` at `x = 0`.
+/// `2^(n·log2 x)`, `0` at `x = 0`, NaN at a NaN `x` (whatever its sign and payload).
 ///
 /// For `n >= 1` two cases need no code: `x = 0` and subnormal `x` come out of the exponent split
 /// as `log2 x <= -126`, so `n·log2 x` clamps to `-65` and the result is flushed to `0`, within
@@ -207,12 +207,20 @@ fn pow_int<T: Lane>(x: T, k: u8) -> T {
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
 fn pow_poly<T: Lane>(x: T, n: f32) -> T {
+    // A NaN `x` gives NaN, as `powf`: the exponent split reads `x`'s bits, and for a NaN those
+    // give a finite `log2` (an exponent of `-127` or `128` by the NaN's sign), so the result
+    // would be `0` or `2^128` by a sign bit that differs between instruction sequences (a fused
+    // or an unfused multiply-add of the same NaN normal, `wasm32`'s unspecified NaN signs) and
+    // so between lane types, levels and the tiles' decode paths. A NaN lane's `0 · pow` is then
+    // NaN on every path, as in the `f32` reference.
     if n >= 1.0 {
         let (t, e) = x.split_exponent_normal();
-        exp2_log2(t, e, n)
+        T::select(x.eq(x), exp2_log2(t, e, n), x)
     } else {
         let (t, e) = x.split_exponent();
-        T::select(x.eq(T::splat(0.0)), T::splat(0.0), exp2_log2(t, e, n))
+        let zero = T::splat(0.0);
+        let r = T::select(x.eq(zero), zero, exp2_log2(t, e, n));
+        T::select(x.eq(x), r, x)
     }
 }
 
@@ -275,8 +283,9 @@ pub(crate) fn zero_if_tiny<T: Lane>(n: T) -> T {
 /// subnormal is ever an operand or a result: `x < 2⁻¹²⁶` is taken as 0 by a compare and a
 /// select (for `n >= 1` its power is below `2⁻⁶³` anyway; for smaller `n`, such a base is a
 /// cosine within rounding of 0, where `x^n` is ill-conditioned), the exponent split is bit
-/// arithmetic, and results below `2⁻⁶⁴` are 0, as in [`pow`]. `0^n = 0` for `n > 0`, and
-/// `x^0 = 1` (also `0^0`). The caller takes an exponent below `2⁻¹²⁶` as 0 before it halves
+/// arithmetic, and results below `2⁻⁶⁴` are 0, as in [`pow`]. `0^n = 0` for `n > 0`,
+/// `NaN^n = NaN` for `n > 0` (whatever the NaN's sign: [`pow_poly`]), and `x^0 = 1` (also
+/// `0^0` and `NaN^0`, as `powf`). The caller takes an exponent below `2⁻¹²⁶` as 0 before it halves
 /// it, as [`Exponent::new`] does, so a positive `n` here is at least `2⁻¹²⁷`; one below
 /// `2⁻¹²⁶` is raised to `2⁻¹²⁶` (the same `1` for every normal `x`, and no subnormal operand).
 #[cfg_attr(debug_assertions, inline)]
@@ -288,7 +297,8 @@ pub(crate) fn pow_lanes<T: Lane>(x: T, n: T) -> T {
     let x = T::select(tiny.gt(x), zero, x);
     let (t, e) = x.split_exponent_normal();
     let r = exp2_log2_lanes(t, e, n.max(tiny));
-    let r = T::select(x.eq(zero), zero, r);
+    // `0` at `x = 0`, NaN at a NaN `x` ([`pow_poly`]): the same select as a zero test alone.
+    let r = T::select(x.gt(zero), r, x);
     // x^0 = 1, also at x = 0.
     T::select(n.eq(zero), one, r)
 }
