@@ -44,6 +44,15 @@ pub fn par_shade_covered(
     bands(scene, material, surfaces, width, Some(coverage), out)
 }
 
+/// A band's buffers, made once per piece of work rayon splits off (`for_each_init`) and
+/// reused for the bands it runs, as the one-thread calls reuse theirs: a band leaves nothing
+/// in them that the next one reads (the light lists only give their plans where the next
+/// tile has the same light, and those plans are the same whichever tile made them). On the
+/// heap, so a thread's stack need not hold them.
+fn buffers() -> std::boxed::Box<Buffers> {
+    std::boxed::Box::new(Buffers::new())
+}
+
 /// [`par_shade`] (`coverage`: `None`) and [`par_shade_covered`]: the checks, then the bands of
 /// [`TILE_HEIGHT`](super::TILE_HEIGHT) rows across threads.
 fn bands(
@@ -68,10 +77,9 @@ fn bands(
         .zip(g.par_chunks_mut(band_len))
         .zip(bl.par_chunks_mut(band_len))
         .enumerate()
-        .for_each(|(i, ((r, g), bl))| {
+        .for_each_init(buffers, |b, (i, ((r, g), bl))| {
             let rows = r.len() / width;
-            let mut b = std::boxed::Box::new(Buffers::new());
-            image.band(i * TILE_HEIGHT, rows, &mut Out::Linear([r, g, bl]), &mut b);
+            image.band(i * TILE_HEIGHT, rows, &mut Out::Linear([r, g, bl]), b);
         });
     Ok(())
 }
@@ -100,9 +108,8 @@ pub fn par_shade_gbuffer(
     let cull = std::boxed::Box::new(LightCull::new(scene.lights));
     let level = Level::detect_or_baseline();
     let image = Image::gbuffer(level, scene, material, gbuffer, height, &cull);
-    let band = |i: usize, rows: usize, out: Pixels| {
-        let mut b = std::boxed::Box::new(Buffers::new());
-        image.band(i * TILE_HEIGHT, rows, &mut Out::Pixels(out, tone), &mut b);
+    let band = |b: &mut Buffers, i: usize, rows: usize, out: Pixels| {
+        image.band(i * TILE_HEIGHT, rows, &mut Out::Pixels(out, tone), b);
     };
     let width = gbuffer.width;
     match out {
@@ -110,13 +117,17 @@ pub fn par_shade_gbuffer(
             pixels
                 .par_chunks_mut(band_len)
                 .enumerate()
-                .for_each(|(i, p)| band(i, p.len() / width, Pixels::Rgba8 { pixels: p, alpha }));
+                .for_each_init(buffers, |b, (i, p)| {
+                    band(b, i, p.len() / width, Pixels::Rgba8 { pixels: p, alpha })
+                });
         }
         Pixels::Xrgb8888(words) => {
             words
                 .par_chunks_mut(band_len)
                 .enumerate()
-                .for_each(|(i, w)| band(i, w.len() / width, Pixels::Xrgb8888(w)));
+                .for_each_init(buffers, |b, (i, w)| {
+                    band(b, i, w.len() / width, Pixels::Xrgb8888(w))
+                });
         }
     }
     Ok(())
