@@ -299,6 +299,79 @@ proptest! {
     }
 }
 
+/// A surface seen from above whose neighboring normals agree (the kernels' skips are tested per
+/// lane group there, as on a frame): `w × h` points `0.25` apart on the plane `z = -2`, each
+/// moved up or down by `0..0.2`, each normal tilted from `+z` by up to 45°.
+fn coherent_image(w: usize, h: usize) -> impl Strategy<Value = Image> {
+    let n = w * h;
+    (
+        proptest::collection::vec(0.0f32..0.2, n),
+        proptest::collection::vec((-1.0f32..1.0, -1.0f32..1.0), n),
+    )
+        .prop_map(move |(bump, tilt)| {
+            let col = |f: &dyn Fn(usize) -> f32| (0..n).map(f).collect::<Vec<f32>>();
+            let normal = |i: usize| Vec3::new(tilt[i].0, tilt[i].1, 1.0).normalize();
+            Image {
+                width: w,
+                position: [
+                    col(&|i| (i % w) as f32 * 0.25),
+                    col(&|i| (i / w) as f32 * 0.25),
+                    col(&|i| -2.0 + bump[i]),
+                ],
+                normal: [
+                    col(&|i| normal(i).x),
+                    col(&|i| normal(i).y),
+                    col(&|i| normal(i).z),
+                ],
+                albedo: None,
+                visibility: None,
+            }
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The frame's case: every light a windowed point light of one kind (all with an ambient
+    /// term or none), more of them than a kernel's chunk of 16 and up to a tile's list, in front
+    /// of the surface, behind it (facing away) and out of reach, over coherent normals: so a
+    /// tile's survivors take the specialized kernel through all its lights with the skips
+    /// tested first (`model::terms::idle`), and `batch::shade` the chunked one. Bit for bit.
+    #[test]
+    fn a_tiles_many_lights_of_one_kind_over_a_coherent_surface(
+        lights in proptest::collection::vec(
+            (-1.0f32..11.0, -1.0f32..4.0, -5.0f32..1.0, phong::strategies::float_in(0.05f32..3.0)),
+            17..=64,
+        ),
+        ambient in any::<bool>(),
+        shininess in prop_oneof![Just(32.0f32), Just(24.5f32), Just(128.0f32)],
+        img in (1usize..40, 1usize..12).prop_flat_map(|(w, h)| coherent_image(w, h)),
+    ) {
+        let lights: Vec<Light> = lights
+            .iter()
+            .map(|&(x, y, z, r)| {
+                let l = Light::point(Vec3::new(x, y, z), Vec3::new(0.9, 0.7, 0.5), Attenuation::windowed(r).unwrap());
+                if ambient { l.with_ambient(Vec3::splat(0.05)) } else { l }
+            })
+            .collect();
+        let scene = Scene::new(&lights, Viewer::Local(Vec3::new(5.0, 1.5, 6.0)));
+        let m = Material::from_coefficients(Vec3::new(0.8, 0.6, 0.4), 0.1, 0.7, 0.5, shininess);
+        let n = img.len();
+        let surf = img.surfaces(None);
+        let mut t = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let mut b = t.clone();
+        tiles::shade(&scene, &m, &surf, img.width, t.each_mut().map(|c| &mut c[..])).unwrap();
+        batch::shade(&scene, &m, &surf, b.each_mut().map(|c| &mut c[..])).unwrap();
+        for c in 0..3 {
+            for i in 0..n {
+                prop_assert_eq!(t[c][i].to_bits(), b[c][i].to_bits(), "point {} channel {}", i, c);
+            }
+        }
+        // Not vacuous: some point is lit (the lights in front of it reach it).
+        prop_assume!(t.iter().flatten().any(|&c| c > 0.1));
+    }
+}
+
 #[cfg(feature = "rayon")]
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]

@@ -2,7 +2,10 @@
 //! model's terms, and handed to a [`Sink`]. [`run`] prepares the scene and picks the kernel: one
 //! fully specialized for a scene of one kind of light ([`AllLights`] with `K = FIXED | key`),
 //! the general one ([`AllLights`] with `K = 0`), or, past [`CHUNK`] lights, [`Blocked`] (whose
-//! chunks of one kind of light take the fully specialized loop too: [`chunk_uniform`]).
+//! chunks of one kind of light take the fully specialized loop too: [`chunk_uniform`]). A
+//! caller's plans of one kind ([`run_planned`]: a tile's survivors, up to [`PLANNED`]) take
+//! [`AllLights`] whatever their number. Where a group's normals agree, the fully specialized
+//! loop tests every light's skips first, without a branch ([`idle`]), and runs only the others.
 //!
 //! Each kernel is a [`Body`]: [`Exec::run`] compiles it for the instruction set it runs at
 //! ([`crate::lanes`]), so nothing here may use a closure that touches lanes (see `lanes::run`).
@@ -13,12 +16,15 @@ use crate::lanes::{Body, COMPACT, Exec, Lane, Vec3x};
 use crate::model::prepare::{LightPlan, Prepared, Skip, fired};
 use crate::model::specialize::{light_kernel, specialized};
 use crate::model::terms::{
-    At, Highlight, Sums, add_highlight, add_light_deferred, begin, beyond_reach, finish,
+    At, Highlight, Sums, add_highlight, add_light_deferred, begin, beyond_reach, finish, idle,
 };
 use crate::types::{Light, Material, Scene};
 
 /// Lights prepared at once; more lights are taken in chunks of this many.
 const CHUNK: usize = 16;
+/// Lights' plans a caller's (`run_planned`) uniform scene may have for the kernel that takes each
+/// lane group through all of them (a tile's list holds at most this many: `tiles::MAX_TILE_LIGHTS`).
+const PLANNED: usize = 64;
 /// Lane groups per block when the lights come in several chunks.
 const BLOCK: usize = 8;
 
@@ -175,7 +181,10 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
     // The buffers hold a group of every lane type, and the visibility of a chunk of lights
     // (`AllLights` is made for at most `CHUNK` lights: `run`).
     const { assert!(L::LANES <= MAX_LANES) };
-    debug_assert!(plans.len() <= CHUNK, "tail_group: more lights than a chunk");
+    debug_assert!(
+        plans.len() <= CHUNK || s.visibility.is_none(),
+        "tail_group: more lights than a chunk, with visibility"
+    );
     debug_assert!(
         s.visibility.is_none_or(|v| v.len() <= CHUNK),
         "tail_group: visibility of more lights than a chunk"
@@ -303,6 +312,36 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
     // Software-pipelined: each light's geometry is issued before the previous light's
     // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
     let mut pending: Option<Highlight<L>> = None;
+    if SKIP && plans.len() <= 64 {
+        // The skip tests first, for every light without a branch, then only the lights that
+        // may add something ([`idle`]: the same decisions as the tests in the loop below).
+        let mut live = 0u64;
+        for (i, light) in plans.iter().enumerate() {
+            let vis = visibility::<L, FULL>(s, i, at);
+            let idle = vis.is_none() && idle::<L, K>(light, p);
+            if idle {
+                fired(Skip::Light);
+            }
+            live |= u64::from(!idle).wrapping_shl(i as u32);
+        }
+        while live != 0 {
+            let i = live.trailing_zeros() as usize;
+            live &= live - 1;
+            let Some(light) = plans.get(i) else {
+                break;
+            };
+            let vis = visibility::<L, FULL>(s, i, at);
+            let next = add_light_deferred::<L, K, SKIP>(light, p, vis, sums);
+            if let Some(h) = pending {
+                add_highlight::<L, K>(pre, p, h, sums);
+            }
+            pending = next;
+        }
+        if let Some(h) = pending {
+            add_highlight::<L, K>(pre, p, h, sums);
+        }
+        return;
+    }
     for (i, light) in plans.iter().enumerate() {
         let vis = visibility::<L, FULL>(s, i, at);
         if vis.is_none() && beyond_reach(light, K, p) {
@@ -352,7 +391,10 @@ pub(crate) fn run_planned<E: Exec, S: Sink>(
     let count = planned.map_or(scene.lights.len(), <[LightPlan]>::len);
     // (With `COMPACT`, every scene takes the blocked path below: one copy of the general
     // kernel.)
-    if !COMPACT && count <= CHUNK {
+    // A tile's survivors (up to `PLANNED` plans of one kind, no visibility) take the fully
+    // specialized loop too: each group through all of them, not a chunk at a time.
+    let long = planned.is_some_and(|p| p.len() <= PLANNED && uniform_key(&pre, p, s).is_some());
+    if !COMPACT && (count <= CHUNK || long) {
         let mut local;
         let plans = match planned {
             Some(p) => p,

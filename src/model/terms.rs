@@ -394,6 +394,40 @@ pub(crate) fn beyond_reach<T: Lane>(light: &LightPlan, k: u32, at: &At<T>) -> bo
     !T::any(T::not(out))
 }
 
+/// Whether [`add_light_deferred`] with its skips (`SKIP`), given no visibility, returns at its
+/// first test with nothing added to any lane of `at`: `light` is off, or every lane is gone
+/// (beyond a windowed light's reach, as [`beyond_reach`]), or, where the light has no ambient
+/// term, every lane is gone or faces away (`N·d ≤ 0`, `N·L ≤ 0` for a directional light). A spot
+/// is idle only beyond its reach here (its other test needs its cone). The same tests on the same
+/// values, so the same decisions, without a branch between them: a kernel tests a chunk of
+/// lights this way first and runs only the others (a group's skip tests, each a branch the
+/// lights of a frame take in no pattern, are then mostly not taken).
+#[inline(always)]
+pub(crate) fn idle<T: Lane, const K: u32>(light: &LightPlan, at: &At<T>) -> bool {
+    let k = if has(K, flags::FIXED) { K } else { light.key };
+    if has(k, key::OFF) {
+        return true;
+    }
+    let zero = T::splat(0.0);
+    let ambient = has(k, key::AMBIENT);
+    if has(k, key::POINT) {
+        let d = Vec3x::splat(light.at) - at.p;
+        let gone = if has(k, key::ATT_WINDOW) {
+            T::and(at.tame, d.length_squared().ge(T::splat(light.att[1])))
+        } else {
+            zero.gt(zero)
+        };
+        if ambient || has(k, key::CONE) {
+            return T::all(gone);
+        }
+        let away = T::and(at.tame, zero.ge(at.n.dot(d)));
+        T::all(T::or(gone, away))
+    } else {
+        let away = T::and(at.tame, zero.ge(at.n.dot(Vec3x::splat(light.at))));
+        !ambient && T::all(away)
+    }
+}
+
 /// Adds a [`Highlight`] to `sums`: `weight · color · y^(n/2)` (front or back exponent).
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
