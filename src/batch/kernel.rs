@@ -312,9 +312,11 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
     // Software-pipelined: each light's geometry is issued before the previous light's
     // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
     let mut pending: Option<Highlight<L>> = None;
-    if SKIP && plans.len() <= 64 {
+    if SKIP && L::LANES > 1 && plans.len() <= 64 {
         // The skip tests first, for every light without a branch, then only the lights that
-        // may add something ([`idle`]: the same decisions as the tests in the loop below).
+        // may add something ([`idle`]: the same decisions as the tests in the loop below). (Not
+        // on one lane, whose tests are its own anyway: the microcontroller's code stays as it
+        // was.)
         let mut live = 0u64;
         for (i, light) in plans.iter().enumerate() {
             let vis = visibility::<L, FULL>(s, i, at);
