@@ -4,8 +4,8 @@
 //! the general one ([`AllLights`] with `K = 0`), or, past [`CHUNK`] lights, [`Blocked`] (whose
 //! chunks of one kind of light take the fully specialized loop too: [`chunk_uniform`]). A
 //! caller's plans of one kind ([`run_planned`]: a tile's survivors, up to [`PLANNED`]) take
-//! [`AllLights`] whatever their number. Where a group's normals agree, the fully specialized
-//! loop tests every light's skips first, without a branch ([`idle`]), and runs only the others.
+//! [`AllLights`] whatever their number; where a group's normals agree, that loop tests each of
+//! their skips first, without a branch ([`idle`]), and runs only the other lights.
 //!
 //! Each kernel is a [`Body`]: [`Exec::run`] compiles it for the instruction set it runs at
 //! ([`crate::lanes`]), so nothing here may use a closure that touches lanes (see `lanes::run`).
@@ -312,11 +312,13 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
     // Software-pipelined: each light's geometry is issued before the previous light's
     // highlight (its `pow`), so the two long chains overlap. Highlights still go in order.
     let mut pending: Option<Highlight<L>> = None;
-    if SKIP && L::LANES > 1 && plans.len() <= 64 {
+    if SKIP && L::LANES > 1 && plans.len() > CHUNK && plans.len() <= PLANNED {
         // The skip tests first, for every light without a branch, then only the lights that
-        // may add something ([`idle`]: the same decisions as the tests in the loop below). (Not
-        // on one lane, whose tests are its own anyway: the microcontroller's code stays as it
-        // was.)
+        // may add something ([`idle`]: the same decisions as the tests in the loop below). For
+        // a tile's many survivors only ([`run_planned`]): a few lights' branches go the same way
+        // group after group, and there the tests in the loop cost less (`coherent/16k` in
+        // `benches/shade.rs`, 4 lights, ran 1.1-1.6x the time with this). Not on one lane,
+        // whose tests are its own anyway (the microcontroller's code stays as it was).
         let mut live = 0u64;
         for (i, light) in plans.iter().enumerate() {
             let vis = visibility::<L, FULL>(s, i, at);
