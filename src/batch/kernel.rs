@@ -179,7 +179,8 @@ fn tail_group<L: Lane, S: Sink, const K: u32>(
     sink: &mut S,
 ) {
     // The buffers hold a group of every lane type, and the visibility of a chunk of lights
-    // (`AllLights` is made for at most `CHUNK` lights: `run`).
+    // (`AllLights` is made for at most `CHUNK` lights, or up to `PLANNED` without visibility:
+    // `run_planned`).
     const { assert!(L::LANES <= MAX_LANES) };
     debug_assert!(
         plans.len() <= CHUNK || s.visibility.is_none(),
