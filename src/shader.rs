@@ -6,7 +6,7 @@ use crate::lanes::COMPACT;
 use crate::model::point::start;
 use crate::model::prepare::{LightPlan, Prepared};
 use crate::model::specialize::{light_kernel, specialized};
-use crate::model::terms::{At, Highlight, Sums, add_highlight, add_light_deferred, finish, total};
+use crate::model::terms::{At, Highlight, Sums, finish, pipelined, pipelined_end, total};
 use crate::types::{Error, Light, Material, PointInputs, Scene};
 
 /// Lights a [`Shader`] prepares up front; lights past these are prepared at each call.
@@ -224,14 +224,8 @@ impl<'a> Shader<'a> {
         let pre = &self.pre;
         let mut pending: Option<Highlight<f32>> = None;
         for plan in self.plans.iter().take(self.lights.len()) {
-            let next = add_light_deferred::<f32, K, true>(plan, at, None, sums);
-            if let Some(h) = pending {
-                add_highlight::<f32, K>(pre, at, h, sums);
-            }
-            pending = next;
+            pipelined::<f32, K, true>(pre, plan, at, None, sums, &mut pending);
         }
-        if let Some(h) = pending {
-            add_highlight::<f32, K>(pre, at, h, sums);
-        }
+        pipelined_end::<f32, K>(pre, at, sums, pending);
     }
 }

@@ -16,7 +16,7 @@ use crate::lanes::{Body, COMPACT, Exec, Lane, Vec3x};
 use crate::model::prepare::{LightPlan, Prepared, Skip, fired};
 use crate::model::specialize::{light_kernel, specialized};
 use crate::model::terms::{
-    At, Highlight, Sums, add_highlight, add_light_deferred, begin, beyond_reach, finish, idle,
+    At, Highlight, Sums, begin, beyond_reach, finish, idle, pipelined, pipelined_end,
 };
 use crate::types::{Light, Material, Scene};
 
@@ -336,15 +336,9 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
                 break;
             };
             let vis = visibility::<L, FULL>(s, i, at);
-            let next = add_light_deferred::<L, K, SKIP>(light, p, vis, sums);
-            if let Some(h) = pending {
-                add_highlight::<L, K>(pre, p, h, sums);
-            }
-            pending = next;
+            pipelined::<L, K, SKIP>(pre, light, p, vis, sums, &mut pending);
         }
-        if let Some(h) = pending {
-            add_highlight::<L, K>(pre, p, h, sums);
-        }
+        pipelined_end::<L, K>(pre, p, sums, pending);
         return;
     }
     for (i, light) in plans.iter().enumerate() {
@@ -353,15 +347,9 @@ fn uniform_lights<L: Lane, const K: u32, const FULL: bool, const SKIP: bool>(
             fired(Skip::Reach);
             continue;
         }
-        let next = add_light_deferred::<L, K, SKIP>(light, p, vis, sums);
-        if let Some(h) = pending {
-            add_highlight::<L, K>(pre, p, h, sums);
-        }
-        pending = next;
+        pipelined::<L, K, SKIP>(pre, light, p, vis, sums, &mut pending);
     }
-    if let Some(h) = pending {
-        add_highlight::<L, K>(pre, p, h, sums);
-    }
+    pipelined_end::<L, K>(pre, p, sums, pending);
 }
 
 /// The kernel: each lane group through the lights in scene order (as `shade_point` sums them),

@@ -450,6 +450,38 @@ pub(crate) fn add_highlight<T: Lane, const K: u32>(
     sums.specular = Vec3x::splat(h.color).scale_add(h.weight * s, sums.specular);
 }
 
+/// One light of a kernel's software pipeline (`batch`'s uniform loop, `Shader`'s): its terms up
+/// to the highlight, then the previous light's highlight (`pending`), and this one's left
+/// pending.
+#[inline(always)]
+pub(crate) fn pipelined<T: Lane, const K: u32, const SKIP: bool>(
+    pre: &Prepared,
+    light: &LightPlan,
+    p: &At<T>,
+    vis: Option<T>,
+    sums: &mut Sums<T>,
+    pending: &mut Option<Highlight<T>>,
+) {
+    let next = add_light_deferred::<T, K, SKIP>(light, p, vis, sums);
+    if let Some(h) = *pending {
+        add_highlight::<T, K>(pre, p, h, sums);
+    }
+    *pending = next;
+}
+
+/// The end of a [`pipelined`] loop: the last light's highlight, if one is pending.
+#[inline(always)]
+pub(crate) fn pipelined_end<T: Lane, const K: u32>(
+    pre: &Prepared,
+    p: &At<T>,
+    sums: &mut Sums<T>,
+    pending: Option<Highlight<T>>,
+) {
+    if let Some(h) = pending {
+        add_highlight::<T, K>(pre, p, h, sums);
+    }
+}
+
 /// Adds one light's contribution to `sums`: [`add_light_deferred`], then its highlight.
 #[cfg_attr(debug_assertions, inline)]
 #[cfg_attr(not(debug_assertions), inline(always))]
