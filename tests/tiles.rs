@@ -693,3 +693,54 @@ fn narrow_spots_are_never_culled_where_batch_lights_them() {
         "no point was lit: the test would not see a culled light"
     );
 }
+
+/// A hard 90° spot (`cos_cutoff = 0`) whose apex is within `2⁻⁶⁰` of the points, behind them
+/// as its axis goes: the kernels take such a point as at the light (`L = 0`, so `-L·S = 0`,
+/// inside the cone), so the light's ambient term reaches it, and the tile must keep the light
+/// (the fuzzer's `tiles` case: a point at the origin, the light `2.6·10⁻²⁷` from it, culled
+/// by the cone test, which measured the exact geometry).
+#[test]
+fn a_90_degree_spot_at_the_points_is_never_culled() {
+    let m = Material {
+        ambient: Vec3::new(1.75, 1.25, 0.75),
+        ..Material::GL_DEFAULT
+    };
+    let mut lit = 0;
+    for k in 0..24u32 {
+        let t = k as f32;
+        let apex = Vec3::new(1.0 + 0.1 * t, -2.25 + 0.2 * t, 1.0 - 0.15 * t) * 1e-27;
+        // The axis from the apex away from the points, turned a little: the points lie
+        // behind the apex.
+        let spot = phong::Spot {
+            direction: apex * 1e27 + Vec3::new(0.25, -0.5, 0.125) * (t / 24.0),
+            cos_cutoff: 0.0,
+            exponent: 0.0,
+        };
+        let light = Light::point(apex, Vec3::new(1.5, 0.0, 0.0), Attenuation::NONE)
+            .with_ambient(Vec3::new(0.25, 0.5, 1.0))
+            .with_spot(spot);
+        let s = SceneSpec {
+            lights: vec![light],
+            ambient: Vec3::ZERO,
+            viewer: Viewer::Infinite(Vec3::Z),
+            specular: phong::Specular::Phong,
+            two_sided: false,
+            back: None,
+            material: m,
+        };
+        // Points at the origin: each tile's box is that one point, the apex outside it.
+        let n = 8;
+        let (zero, one) = (vec![0.0; n], vec![1.0; n]);
+        let img = Image {
+            width: 1 << (k % 4),
+            position: [zero.clone(), zero.clone(), zero.clone()],
+            normal: [zero.clone(), zero, one],
+            albedo: None,
+            visibility: None,
+        };
+        let (tt, bb) = shade_both(&s, &img, tiles::shade);
+        assert_eq!(tt, bb, "apex {apex}");
+        lit += bb[2].iter().filter(|&&v| v > 0.0).count();
+    }
+    assert!(lit > 0, "no point got the light's ambient term");
+}

@@ -196,6 +196,12 @@ fn axis_gap<L: Lane>(c: L, lo: L, hi: L) -> L {
 /// the kernels' own edge, which their cosine's few ulps move by about `kε / sin θ` radians, up
 /// to `√(2kε)` for a cutoff near 1 (a cone of zero angle, `cos θ = 1`, lights the points its
 /// cosine rounds to 1 at). NaN anywhere keeps the light.
+///
+/// A box within [`AT_APEX`] of the apex on every axis is kept first: it may hold points the
+/// kernels take as at the light (closer than `2⁻⁶⁰`, [`NEAR2`](crate::model::terms::NEAR2)),
+/// where `L = 0`, so `-L·S = 0`, which a 90° cone (`cos_cutoff = 0`, hard edge) counts as
+/// inside whatever side of the apex the point lies on; and this test's lengths would
+/// underflow there.
 fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let (Source::Point(apex), Some(spot)) = (light.source, light.spot) else {
         return true;
@@ -203,6 +209,17 @@ fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let Some(axis) = normalize_robust(spot.direction) else {
         return true;
     };
+    // Each gap is exact or rounded toward it (one of its two terms is 0), and rounding is
+    // monotonic: a gap above `AT_APEX` is a true one, so every point of the box is farther
+    // than `2⁻⁵⁹` on that axis, its squared distance at least `2⁻¹¹⁸` with the kernels'
+    // rounding, above their `2⁻¹²⁰`. NaN gives a gap of 0: kept.
+    let gap = |lo: f32, hi: f32, c: f32| (lo - c).max(0.0) + (c - hi).max(0.0);
+    if gap(lo.x, hi.x, apex.x) <= AT_APEX
+        && gap(lo.y, hi.y, apex.y) <= AT_APEX
+        && gap(lo.z, hi.z, apex.z) <= AT_APEX
+    {
+        return true;
+    }
     let cos = spot.cos_cutoff;
     let sin = libm::sqrtf((1.0 - cos * cos).max(0.0));
     let m = (lo + hi) * 0.5;
@@ -217,6 +234,10 @@ fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
     let apart = outside > margin;
     !apart
 }
+
+/// `2⁻⁵⁹`: a box this close to a spot's apex on every axis keeps the light ([`cone_meets`]),
+/// twice the distance (`2⁻⁶⁰`) below which the kernels take a point as at the light.
+const AT_APEX: f32 = 1.0 / 576_460_752_303_423_488.0;
 
 /// Whether `light` may reach the box `bounds` (`None`: keep every light).
 fn keep(light: &Light, bounds: Option<(Vec3, Vec3)>) -> bool {
@@ -540,10 +561,57 @@ mod tests {
     }
 
     /// The kernels' cosine of `p` in the cone of a light at `apex` along the unit `axis`:
-    /// `-L·S = -(d / |d|)·S`, `d = apex - p`.
+    /// `-L·S = -(d / |d|)·S`, `d = apex - p`; `0` where `|d|² <= 2⁻¹²⁰` (the kernels' `L = 0`
+    /// at the light).
     fn kernel_cosine(apex: Vec3, p: Vec3, axis: Vec3) -> f32 {
         let d = apex - p;
+        if d.length_squared() <= crate::model::terms::NEAR2 {
+            return 0.0;
+        }
         -(d / d.length()).dot(axis)
+    }
+
+    /// A box that holds points the kernels take as at the light (closer than `2⁻⁶⁰`: `L = 0`,
+    /// so `-L·S = 0`, inside a hard 90° cone) is kept, on whatever side of the apex, though
+    /// the exact geometry puts it outside the cone (the fuzzer's case: a point at the origin,
+    /// the light `2.6·10⁻²⁷` from it); a point `2⁻⁵⁷` behind the apex is still culled.
+    #[test]
+    fn a_box_at_the_apex_of_a_90_degree_cone_is_kept() {
+        let mut next = uniform(0x0a9e_c0de_0090_0001_u64);
+        let tiny = 1.0 / 4_611_686_018_427_387_904.0; // 2^-62
+        let (mut behind, cases) = (0, if cfg!(miri) { 40 } else { 4000 });
+        for i in 0..cases {
+            let mut v = || Vec3::new(next(), next(), next()) * 2.0 - Vec3::ONE;
+            // Apexes and points of the scale of 2^-62 (or 1e-27), each axis of `d` at most 2^-61.
+            let scale = if i % 2 == 0 { tiny } else { 1e-27 };
+            let apex = v() * scale;
+            let dir = v();
+            let p = v() * scale;
+            let Some(axis) = normalize_robust(dir) else {
+                continue;
+            };
+            let spot = crate::Spot {
+                direction: dir,
+                cos_cutoff: 0.0,
+                exponent: 0.0,
+            };
+            let light = Light::point(apex, Vec3::ONE, Attenuation::NONE).with_spot(spot);
+            assert_eq!(kernel_cosine(apex, p, axis), 0.0, "{p} is not at the light");
+            if (p - apex).dot(axis) < 0.0 {
+                behind += 1;
+            }
+            assert!(
+                cone_meets(&light, p, p) && cone_meets(&light, p.min(apex), p.max(apex)),
+                "{p} is at the light {light:?} but its box was culled"
+            );
+            // 2^-57 behind the apex along the axis's largest component: culled.
+            let k = axis.abs().max_element();
+            let step = Vec3::select(axis.abs().cmpeq(Vec3::splat(k)), -axis.signum(), Vec3::ZERO);
+            let far = apex + step * (4.0 * AT_APEX);
+            assert!(kernel_cosine(apex, far, axis) < 0.0);
+            assert!(!cone_meets(&light, far, far), "{far} is behind {light:?}");
+        }
+        assert!(behind > cases / 4, "only {behind} points behind the apex");
     }
 
     /// A box that holds a point inside the cone (strictly: at most 0.99 of the cutoff angle

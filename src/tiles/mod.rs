@@ -38,7 +38,9 @@
 //! 2. every light whose [`crate::cull::reach`] sphere misses that box ([`crate::cull::sphere_intersects_box`])
 //!    is skipped, and so is a spot light whose cone misses it (a conservative test of the
 //!    box's bounding sphere against the cone, with a margin for rounding; outside its cone a
-//!    spot's every term is exactly zero), whatever its attenuation; other lights of unbounded
+//!    spot's every term is exactly zero; a box within `2⁻⁵⁹` of the apex keeps it, as the
+//!    kernels take a point closer than `2⁻⁶⁰` as at the light, inside a 90° cone), whatever
+//!    its attenuation; other lights of unbounded
 //!    reach ([`Reach::Everywhere`](crate::cull::Reach::Everywhere): directional, or polynomial or no attenuation) are kept.
 //!    The survivors go, in scene order, into a list of [`MAX_TILE_LIGHTS`] lights on the stack;
 //! 3. the tile is shaded by [`batch::shade`]'s kernels with the survivors. A tile with more
