@@ -25,9 +25,21 @@
 //! # Ok::<(), phong::Error>(())
 //! ```
 
+mod cone;
 mod region;
 mod tiles;
 
 pub use region::{Frustum, Reach, reach, sphere_intersects_box};
 
 pub(crate) use tiles::{LightCull, tile_box};
+
+/// A deterministic generator of `[0, 1)` (xorshift64), for the tests of `tiles` and `cone`.
+#[cfg(test)]
+fn uniform(mut state: u64) -> impl FnMut() -> f32 {
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    }
+}

@@ -3,6 +3,7 @@
 
 use glam::{Mat4, Vec3, Vec4};
 
+use crate::lanes::Lane;
 use crate::types::{Light, Source};
 
 /// Where a light can contribute.
@@ -53,6 +54,15 @@ pub fn sphere_intersects_box(center: Vec3, radius: f32, min: Vec3, max: Vec3) ->
     // 2⁻⁶³) always meets: a subnormal square has lost the precision the margin allows for.
     let apart = r2 >= f32::MIN_POSITIVE && d2 > r2 * MARGIN;
     !apart
+}
+
+/// `max(lo - c, 0) + max(c - hi, 0)`: how far `c` is outside `[lo, hi]` on one axis, on any
+/// lanes (the cached spheres' lane test, `tiles.rs`; one `f32` for the cone test's apex,
+/// `cone.rs`). A function, not a closure: it runs inside the dispatched kernels (`lanes::run`).
+#[inline(always)]
+pub(super) fn axis_gap<L: Lane>(c: L, lo: L, hi: L) -> L {
+    let z = L::splat(0.0);
+    (lo - c).max(z) + (c - hi).max(z)
 }
 
 /// A view frustum as six planes `n·p + w >= 0` inside (left, right, bottom, top, near, far).
