@@ -642,6 +642,32 @@ fn bad_input_is_an_error_and_nothing_is_written() {
     );
 }
 
+/// A scene of `light` alone, no global ambient, the viewer at infinity along +z.
+fn lone_light(light: Light, specular: phong::Specular, material: Material) -> SceneSpec {
+    SceneSpec {
+        lights: vec![light],
+        ambient: Vec3::ZERO,
+        viewer: Viewer::Infinite(Vec3::Z),
+        specular,
+        two_sided: false,
+        back: None,
+        material,
+    }
+}
+
+/// An image `width` wide of points at `(x, 0, 0)` facing +z.
+fn on_the_x_axis(width: usize, x: Vec<f32>) -> Image {
+    let n = x.len();
+    let (zero, one) = (vec![0.0; n], vec![1.0; n]);
+    Image {
+        width,
+        position: [x, zero.clone(), zero.clone()],
+        normal: [zero.clone(), zero, one],
+        albedo: None,
+        visibility: None,
+    }
+}
+
 /// A spot of cutoff 1 (a cone of zero angle) whose axis passes through the points, and
 /// narrow cones with the points on their rim: where `batch::shade` lights a point, so does
 /// the tile (the fuzzer's `specular/spot-cutoff-1-culled`: the cull measured the distance
@@ -662,27 +688,12 @@ fn narrow_spots_are_never_culled_where_batch_lights_them() {
             };
             let light = Light::point(apex, Vec3::ONE, Attenuation::new(1.0, 0.22, 0.2).unwrap())
                 .with_spot(spot);
-            let s = SceneSpec {
-                lights: vec![light],
-                ambient: Vec3::ZERO,
-                viewer: Viewer::Infinite(Vec3::Z),
-                specular: phong::Specular::BlinnPhong,
-                two_sided: false,
-                back: None,
-                material: m,
-            };
+            let s = lone_light(light, phong::Specular::BlinnPhong, m);
             // Points at the origin (on the axis) and around it, a rim's width apart.
             let n = 8;
             let r = apex.length() * (1.0 - cutoff * cutoff).max(0.0).sqrt();
             let x: Vec<f32> = (0..n).map(|i| r * (i as f32 / 4.0 - 0.75)).collect();
-            let (zero, one) = (vec![0.0; n], vec![1.0; n]);
-            let img = Image {
-                width: n,
-                position: [x, zero.clone(), zero.clone()],
-                normal: [zero.clone(), zero, one],
-                albedo: None,
-                visibility: None,
-            };
+            let img = on_the_x_axis(n, x);
             let (tt, bb) = shade_both(&s, &img, tiles::shade);
             assert_eq!(tt, bb, "apex {apex}, cutoff {cutoff}");
             lit += bb[0].iter().filter(|&&v| v > 0.0).count();
@@ -719,25 +730,9 @@ fn a_90_degree_spot_at_the_points_is_never_culled() {
         let light = Light::point(apex, Vec3::new(1.5, 0.0, 0.0), Attenuation::NONE)
             .with_ambient(Vec3::new(0.25, 0.5, 1.0))
             .with_spot(spot);
-        let s = SceneSpec {
-            lights: vec![light],
-            ambient: Vec3::ZERO,
-            viewer: Viewer::Infinite(Vec3::Z),
-            specular: phong::Specular::Phong,
-            two_sided: false,
-            back: None,
-            material: m,
-        };
+        let s = lone_light(light, phong::Specular::Phong, m);
         // Points at the origin: each tile's box is that one point, the apex outside it.
-        let n = 8;
-        let (zero, one) = (vec![0.0; n], vec![1.0; n]);
-        let img = Image {
-            width: 1 << (k % 4),
-            position: [zero.clone(), zero.clone(), zero.clone()],
-            normal: [zero.clone(), zero, one],
-            albedo: None,
-            visibility: None,
-        };
+        let img = on_the_x_axis(1 << (k % 4), vec![0.0; 8]);
         let (tt, bb) = shade_both(&s, &img, tiles::shade);
         assert_eq!(tt, bb, "apex {apex}");
         lit += bb[2].iter().filter(|&&v| v > 0.0).count();
