@@ -59,6 +59,9 @@ pub(super) fn cone_meets(light: &Light, lo: Vec3, hi: Vec3) -> bool {
 /// twice the distance (`2⁻⁶⁰`) below which the kernels take a point as at the light.
 const AT_APEX: f32 = 1.0 / 576_460_752_303_423_488.0;
 
+// Tied to the kernels' threshold at build time: `AT_APEX²` is `4 · NEAR2` (`2⁻¹¹⁸`), exactly.
+const _: () = assert!(AT_APEX * AT_APEX == 4.0 * crate::model::terms::NEAR2);
+
 #[cfg(test)]
 mod tests {
     use super::*;
